@@ -1,0 +1,3 @@
+from dexonomy_core.cli.app import main
+
+main()

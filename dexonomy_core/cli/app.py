@@ -1,0 +1,80 @@
+"""Root of the ``dexonomy`` CLI.
+
+Start-up must stay instant (``tools/bench/startup.py``): this module and the per-noun command
+modules import only typer and the light core; mujoco, warp, pinocchio and coal are imported
+inside the command functions that need them.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import sys
+
+import typer
+
+from dexonomy_core import __version__
+from dexonomy_core.errors import DexonomyError
+
+# Core command modules (dexonomy_core.cli.<name>), each exposing register(app).
+CORE_COMMAND_MODULES = ("plugins", "hands", "taxonomy", "objects")
+
+app = typer.Typer(
+    name="dexonomy",
+    help="Synthesise dexterous grasps of every GRASP-taxonomy type, for any object and any hand.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"dexonomy {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True, help="Show the version."),
+) -> None:
+    """Synthesise dexterous grasps of every GRASP-taxonomy type, for any object and any hand."""
+
+
+def build_app() -> typer.Typer:
+    """Attach the core commands and every plugin's commands to the root app (once)."""
+    if getattr(app, "_dexonomy_built", False):
+        return app
+    for name in CORE_COMMAND_MODULES:
+        module = importlib.import_module(f"dexonomy_core.cli.{name}")
+        module.register(app)
+    from dexonomy_core.plugins import plugin_manager
+
+    plugin_manager().hook.dexonomy_register_commands(app=app)
+    app._dexonomy_built = True  # type: ignore[attr-defined]
+    return app
+
+
+def debug_enabled() -> bool:
+    return os.environ.get("DEXONOMY_DEBUG", "") not in ("", "0", "false", "no")
+
+
+def report_error(exc: DexonomyError) -> None:
+    """One line on stderr: what is wrong and what to do."""
+    typer.secho(f"error: {exc}", fg=typer.colors.RED, err=True)
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Console-script entry point: run the CLI, turning DexonomyError into one line + exit 2."""
+    try:
+        build_app()
+        app(args=argv, prog_name="dexonomy", standalone_mode=True)
+    except DexonomyError as exc:
+        if debug_enabled():
+            raise
+        report_error(exc)
+        sys.exit(2)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

@@ -1,0 +1,122 @@
+"""The plugin contract: every hook a dexonomy plugin may implement.
+
+A plugin is a module (or object) registered under the entry-point group ``dexonomy`` in its
+distribution's metadata, exactly as the built-in plugins in ``plugins/`` are::
+
+    [project.entry-points.dexonomy]
+    my_hand = "my_package.dexonomy_plugin"
+
+and implements any of the hooks below with ``@dexonomy_core.hookimpl``. A function whose name
+starts with ``dexonomy_`` but matches no hook is rejected at load time (pluggy
+``check_pending``), so a misspelled hook never silently does nothing.
+
+Every ``dexonomy_register_*`` hook is called once per process with a registry to fill; results
+are not collected (the registry is the result). Heavy imports (mujoco, warp, pinocchio, coal)
+belong inside the objects a plugin registers, never at module import time: plugins are loaded
+for every command, including ``dexonomy --help``.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import pluggy
+
+if TYPE_CHECKING:  # heavy or circular types only for the type checker
+    import typer
+
+    from dexonomy_core.registries import (
+        CheckResult,
+        HandRegistry,
+        SinkRegistry,
+        StageRegistry,
+        TaxonomyRegistry,
+    )
+
+PROJECT_NAME = "dexonomy"
+
+hookspec = pluggy.HookspecMarker(PROJECT_NAME)
+hookimpl = pluggy.HookimplMarker(PROJECT_NAME)
+
+
+@hookspec
+def dexonomy_register_hands(registry: HandRegistry) -> None:
+    """Add hand descriptions.
+
+    Args:
+        registry: call ``registry.add(name, path_to_hand_yaml)`` once per hand. The YAML is
+            validated lazily, when the hand is used, so a broken description in one plugin
+            never stops the others from loading.
+
+    Call semantics: every implementation is called once; duplicate hand names are an error
+    that names both plugins. Since 0.1.
+    """
+
+
+@hookspec
+def dexonomy_register_taxonomy(registry: TaxonomyRegistry) -> None:
+    """Add grasp-type definition files and template folders.
+
+    Args:
+        registry: ``registry.add_types_file(path)`` adds a YAML of grasp types (schema of
+            ``taxonomy/grasp_types.yaml``); ``registry.add_template_dir(path)`` adds a folder
+            laid out as ``<hand>/<slug>[_<variant>].yaml``.
+
+    Call semantics: every implementation is called once; a grasp-type number or slug defined
+    twice is an error. Since 0.1.
+    """
+
+
+@hookspec
+def dexonomy_register_stages(registry: StageRegistry) -> None:
+    """Add implementations of pipeline stages.
+
+    Args:
+        registry: ``registry.add(kind, name, factory)`` where ``kind`` is one of
+            ``registry.kinds`` (``align``, ``refine``, ``validate``, ``evolve``) and
+            ``factory(config: Mapping[str, Any]) -> Stage`` builds a configured stage (see
+            :class:`dexonomy_core.stages.Stage`). Import heavy libraries inside the factory.
+
+    Call semantics: every implementation is called once; ``(kind, name)`` pairs are unique.
+    Since 0.1.
+    """
+
+
+@hookspec
+def dexonomy_register_sinks(registry: SinkRegistry) -> None:
+    """Add record sinks (loggers, dataset writers, exporters).
+
+    Args:
+        registry: ``registry.add(name, factory)`` where ``factory(run: RunInfo) -> Sink``
+            opens a sink for one run (see :class:`dexonomy_core.logging.Sink`).
+
+    Call semantics: every implementation is called once; names are unique. Since 0.1.
+    """
+
+
+@hookspec
+def dexonomy_register_commands(app: typer.Typer) -> None:
+    """Add CLI sub-commands to the ``dexonomy`` Typer app.
+
+    Args:
+        app: the root Typer application; use ``app.command()`` or ``app.add_typer()``.
+
+    Call semantics: called once when the CLI starts, so keep this cheap (no heavy imports).
+    Since 0.1.
+    """
+
+
+@hookspec
+def dexonomy_check_hand(hand: Any) -> list[CheckResult] | None:
+    """Extra checks run by ``dexonomy hands check``.
+
+    Args:
+        hand: the loaded hand (:class:`dexonomy_core.hand.LoadedHand`): description, compiled
+            MuJoCo model and spec.
+
+    Returns:
+        A list of :class:`dexonomy_core.registries.CheckResult` (or None for no checks).
+
+    Call semantics: every implementation is called; the lists are concatenated in plugin
+    order and shown as rows of the check table; any failed result fails the check. Since 0.1.
+    """

@@ -1,0 +1,1 @@
+"""Built-in dexonomy plugins, each registered by entry point exactly like a third-party one."""

@@ -1,0 +1,1 @@
+"""Built-in plugin hands_builtin (placeholder)."""

@@ -1,0 +1,1 @@
+"""Built-in plugin log_mcap (placeholder)."""

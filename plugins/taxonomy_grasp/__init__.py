@@ -1,0 +1,1 @@
+"""Built-in plugin taxonomy_grasp (placeholder)."""

@@ -1,0 +1,50 @@
+"""Shared test set-up.
+
+Offline asset roots: where ``../shared`` exists beside the checkout (the developers' machines
+and CI), point ``MENAGERIE_ROOT`` and ``DEXONOMY_ASSETS`` at it unless already set. Tests that
+need the YCB scans use the ``ycb_dir`` fixture, which skips cleanly when they are absent.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+SHARED = REPO_ROOT.parent / "shared"
+
+if (SHARED / "menagerie").is_dir():
+    os.environ.setdefault("MENAGERIE_ROOT", str(SHARED / "menagerie"))
+if (SHARED / "assets").is_dir():
+    os.environ.setdefault("DEXONOMY_ASSETS", str(SHARED / "assets"))
+os.environ.setdefault("WARP_CACHE_PATH", str(Path.home() / ".cache" / "dexonomy-warp-tests"))
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--runslow", action="store_true", default=False, help="also run tests marked slow")
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    if config.getoption("--runslow") or "slow" in (config.getoption("-m") or ""):
+        return
+    skip_slow = pytest.mark.skip(reason="slow: run with --runslow")
+    for item in items:
+        if "slow" in item.keywords:
+            item.add_marker(skip_slow)
+
+
+@pytest.fixture(scope="session")
+def shared_dir() -> Path:
+    if not SHARED.is_dir():
+        pytest.skip("../shared is not present on this machine")
+    return SHARED
+
+
+@pytest.fixture(scope="session")
+def ycb_dir(shared_dir: Path) -> Path:
+    path = shared_dir / "objects" / "ycb"
+    if not path.is_dir():
+        pytest.skip("../shared/objects/ycb is not present")
+    return path
