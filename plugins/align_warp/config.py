@@ -1,0 +1,143 @@
+"""Configuration of the Warp global-alignment stage (paper §IV-B, METHOD.md §2).
+
+Every length is in metres, every angle in degrees, unless the field name says otherwise.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields
+from typing import Any
+
+from dexonomy_core.errors import ConfigError
+
+DEDUP_GROUPS = ("object", "object_template")
+
+
+@dataclass(frozen=True)
+class AlignConfig:
+    """Knobs of the alignment stage.
+
+    Energy (summed over the template's contacts, as in the paper)::
+
+        L = k_p Σ_i ||p_h,i − p_o,i||² + k_n Σ_i ||n_h,i − n_o,i||²
+
+    with distances in metres and ``n_o`` the object's *inward* face normal at the nearest
+    point, so that a perfect match has ``n_h = n_o``. The contact-match filter does not threshold
+    ``L``: it requires *every* contact to be within ``max_contact_dist`` and ``max_contact_angle_deg``
+    (real units, per contact — neither a sum nor a mean). ``max_energy`` (sum form, optional) adds a
+    threshold on ``L`` itself.
+
+    Rotation is optimised as an unnormalised quaternion (normalised inside the energy), the
+    translation in metres, and (optionally) the scale as ``log s``.
+
+    Attributes:
+        k_p: weight of the squared contact distance, 1/m².
+        k_n: weight of the squared normal difference (dimensionless).
+        steps: Adam iterations.
+        lr_rot: Adam step on the quaternion components (dimensionless).
+        lr_trans: Adam step on the translation, metres.
+        lr_scale: Adam step on log-scale.
+        lr_final_ratio: the step sizes decay geometrically to this fraction of the above.
+        adam_beta1, adam_beta2, adam_eps: Adam constants.
+        optimize_scale: also optimise the object scale.
+        scale_bounds: (min, max) metres that an optimised scale is clamped to; None = the range
+            of the sampled scales (×0.8 / ×1.25 when a single scale is given).
+        palm_side_min_cos: pose sanity: the object centre must lie in the palm half-space,
+            ``dot(palm_normal, unit(c − palm_origin)) > palm_side_min_cos`` ...
+        palm_side_near: ... or be within this distance of ``palm_origin`` (metres).
+        max_contact_dist: contact-match filter: every contact within this distance, metres.
+        max_contact_angle_deg: ... and its normal within this angle of the object's inward normal.
+        max_energy: optional threshold on the summed energy L (None: not used).
+        skeleton_inside_test: also reject skeleton segments fully inside the object (winding number).
+        winding_accuracy: Warp fast-winding-number accuracy (2.0 is Warp's default).
+        quality_threshold: grasp-quality filter: keep residual e < this value (units of the QP).
+        quality_mu: (tangential, torsional) friction coefficients for the quality QP.
+        dedup_max_per_group: farthest-point de-duplication keeps at most this many per group
+            (None: no count limit).
+        dedup_min_distance: ... and stops when the farthest remaining pose is closer than this
+            (weighted distance, see the weights).
+        dedup_w_rot: weight of the rotation angle (per radian).
+        dedup_w_trans: weight of the translation distance (per metre).
+        dedup_w_scale: weight of the scale difference (per metre of half-diagonal).
+        dedup_group: ``"object"`` (one pool per object, as the reference) or ``"object_template"``.
+    """
+
+    k_p: float = 1000.0
+    k_n: float = 1.0
+    steps: int = 100
+    lr_rot: float = 1e-2
+    lr_trans: float = 5e-3
+    lr_scale: float = 1e-2
+    lr_final_ratio: float = 0.02
+    adam_beta1: float = 0.9
+    adam_beta2: float = 0.999
+    adam_eps: float = 1e-8
+    optimize_scale: bool = False
+    scale_bounds: tuple[float, float] | None = None
+    palm_side_min_cos: float = 0.1
+    palm_side_near: float = 0.1
+    max_contact_dist: float = 0.02
+    max_contact_angle_deg: float = 30.0
+    max_energy: float | None = None
+    skeleton_inside_test: bool = True
+    winding_accuracy: float = 2.0
+    quality_threshold: float = 0.01
+    quality_mu: tuple[float, float] = (0.2, 0.001)
+    dedup_max_per_group: int | None = 10
+    dedup_min_distance: float = 0.1
+    dedup_w_rot: float = 1.0
+    dedup_w_trans: float = 10.0
+    dedup_w_scale: float = 10.0
+    dedup_group: str = "object"
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        positive = ("k_p", "steps", "lr_rot", "lr_trans", "lr_scale", "lr_final_ratio", "max_contact_dist")
+        for name in positive:
+            if not getattr(self, name) > 0:
+                raise ConfigError(
+                    f"align config {name}={getattr(self, name)!r} must be > 0", "give a positive value"
+                )
+        if self.k_n < 0:
+            raise ConfigError(f"align config k_n={self.k_n!r} must be >= 0", "give a non-negative value")
+        if not 0 < self.max_contact_angle_deg <= 180:
+            raise ConfigError(
+                f"align config max_contact_angle_deg={self.max_contact_angle_deg!r} is not in (0, 180]",
+                "give an angle in degrees",
+            )
+        if self.dedup_group not in DEDUP_GROUPS:
+            raise ConfigError(
+                f"align config dedup_group={self.dedup_group!r} is unknown",
+                f"use one of {', '.join(DEDUP_GROUPS)}",
+            )
+        if self.dedup_max_per_group is not None and self.dedup_max_per_group < 1:
+            raise ConfigError("align config dedup_max_per_group must be >= 1 or None", "give a count or null")
+        if self.scale_bounds is not None and not 0 < self.scale_bounds[0] <= self.scale_bounds[1]:
+            raise ConfigError(
+                f"align config scale_bounds={self.scale_bounds!r} is invalid", "give 0 < min <= max"
+            )
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any] | None) -> AlignConfig:
+        """Build from a plain mapping (CLI / YAML); unknown keys are an error that lists the valid ones."""
+        values = dict(values or {})
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ConfigError(
+                f"unknown align config key(s): {', '.join(unknown)}",
+                f"valid keys: {', '.join(sorted(known))}",
+            )
+        for key in ("scale_bounds", "quality_mu"):
+            if values.get(key) is not None:
+                values[key] = tuple(float(v) for v in values[key])
+        return cls(**values)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain, JSON-serialisable dict (for ``summary.json``)."""
+        out = asdict(self)
+        for key in ("scale_bounds", "quality_mu"):
+            if out[key] is not None:
+                out[key] = list(out[key])
+        return out

@@ -1,0 +1,488 @@
+"""The Warp global-alignment stage: sample → optimise → post-filter (paper §IV-B).
+
+``WarpAligner(config, device=...).run(inputs) -> AlignmentResult``. Only warp and numpy are
+needed at run time, so the same code runs on ``device="cpu"`` (CI) and ``device="cuda"``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any, Protocol
+
+import numpy as np
+from dexonomy_plugins.align_warp.arrays import AlignmentInputs, AlignmentResult, Candidates
+from dexonomy_plugins.align_warp.config import AlignConfig
+from dexonomy_plugins.align_warp.dedup import farthest_point_select
+from dexonomy_plugins.align_warp.rotations import quat_normalize, quat_to_matrix, wxyz_to_xyzw, xyzw_to_wxyz
+from dexonomy_plugins.align_warp.sampling import InitialSamples, sample_initial_poses
+
+from dexonomy_core.errors import StageError
+
+if TYPE_CHECKING:
+    import warp as wp
+
+FILTERS = ("pose_sanity", "contact_match", "skeleton", "quality", "dedup")
+"""Post-filters in the order they run (``AlignmentResult.removed_by`` keeps this order)."""
+
+
+class QualityFn(Protocol):
+    """Batched grasp-quality QP: the residual e per grasp (lower is better).
+
+    Args:
+        points: (K, M, 3) float64, metres, object frame (origin = object centre, the torque arm).
+        normals: (K, M, 3) float64, unit inward object normals.
+        n_contacts: (K,) int, valid rows of ``points`` / ``normals``.
+        mu: (tangential, torsional) friction coefficients.
+
+    Returns:
+        (K,) float64 residuals e (paper eq. 5, g = 0).
+    """
+
+    def __call__(
+        self, points: np.ndarray, normals: np.ndarray, n_contacts: np.ndarray, mu: tuple[float, float]
+    ) -> np.ndarray: ...
+
+
+def _sync(device: str) -> None:
+    import warp as wp
+
+    wp.synchronize_device(device)
+
+
+class WarpScene:
+    """Device-side arrays for one batch of samples (meshes, padded template arrays, indices).
+
+    Args:
+        inputs: templates and objects.
+        template_index, object_index: (N,) int per sample.
+        device: Warp device, ``"cpu"`` or ``"cuda[:i]"``.
+    """
+
+    def __init__(
+        self, inputs: AlignmentInputs, template_index: np.ndarray, object_index: np.ndarray, device: str
+    ) -> None:
+        import warp as wp
+
+        self.device = device
+        self.n = len(template_index)
+        tpls = inputs.templates
+        self.m = max(t.n_contacts for t in tpls)
+        self.s_max = max(1, max(len(t.segments) for t in tpls))
+        n_t = len(tpls)
+        hp = np.zeros((n_t, self.m, 3))
+        hn = np.zeros((n_t, self.m, 3))
+        cw = np.zeros((n_t, self.m))
+        sa = np.zeros((n_t, self.s_max, 3))
+        sb = np.zeros((n_t, self.s_max, 3))
+        ns = np.zeros(n_t, dtype=np.int32)
+        for k, t in enumerate(tpls):
+            hp[k, : t.n_contacts] = t.points
+            hn[k, : t.n_contacts] = t.normals
+            cw[k, : t.n_contacts] = 1.0
+            sa[k, : len(t.segments)] = t.segments[:, 0]
+            sb[k, : len(t.segments)] = t.segments[:, 1]
+            ns[k] = len(t.segments)
+        self.hand_p_np, self.hand_n_np, self.contact_w_np = hp, hn, cw
+        self.n_contacts_np = np.array([t.n_contacts for t in tpls])
+        f32 = np.float32
+        self.hand_p: Any = wp.array(hp.astype(f32), dtype=wp.vec3, device=device)
+        self.hand_n: Any = wp.array(hn.astype(f32), dtype=wp.vec3, device=device)
+        self.contact_w: Any = wp.array(cw.astype(f32), dtype=float, device=device)
+        self.seg_a: Any = wp.array(sa.astype(f32), dtype=wp.vec3, device=device)
+        self.seg_b: Any = wp.array(sb.astype(f32), dtype=wp.vec3, device=device)
+        self.n_segments: Any = wp.array(ns, dtype=int, device=device)
+        self.meshes = [
+            wp.Mesh(
+                points=wp.array(o.vertices.astype(f32), dtype=wp.vec3, device=device),
+                indices=wp.array(o.faces.astype(np.int32).reshape(-1), dtype=int, device=device),
+                support_winding_number=True,
+            )
+            for o in inputs.objects
+        ]
+        self.mesh_ids: Any = wp.array(
+            np.array([m.id for m in self.meshes], dtype=np.uint64), dtype=wp.uint64, device=device
+        )
+        self.tpl_idx_np = np.asarray(template_index, dtype=np.int32)
+        self.obj_idx_np = np.asarray(object_index, dtype=np.int32)
+        self.tpl_idx: Any = wp.array(self.tpl_idx_np, dtype=int, device=device)
+        self.obj_idx: Any = wp.array(self.obj_idx_np, dtype=int, device=device)
+        self.y = wp.zeros((self.n, self.m), dtype=wp.vec3, device=device)
+        self.nf = wp.zeros((self.n, self.m), dtype=wp.vec3, device=device)
+        self.energy = wp.zeros(self.n, dtype=float, device=device, requires_grad=True)
+
+    def params_array(self, params: np.ndarray) -> wp.array:
+        """(N, 8) numpy -> device array with gradient storage."""
+        import warp as wp
+
+        return wp.array(params.astype(np.float32), dtype=float, device=self.device, requires_grad=True)
+
+    def closest(self, params: wp.array) -> None:
+        """Fill ``self.y`` / ``self.nf`` with the nearest points / outward face normals."""
+        import warp as wp
+        from dexonomy_plugins.align_warp import kernels
+
+        wp.launch(
+            kernels.closest_points_kernel,
+            dim=(self.n, self.m),
+            inputs=[params, self.tpl_idx, self.obj_idx, self.mesh_ids, self.hand_p, self.contact_w],
+            outputs=[self.y, self.nf],
+            device=self.device,
+        )
+
+    def record_energy(self, params: wp.array, k_p: float, k_n: float) -> wp.Tape:
+        """Zero and compute ``self.energy`` from the current nearest points, on a new tape."""
+        import warp as wp
+        from dexonomy_plugins.align_warp import kernels
+
+        self.energy.zero_()
+        tape = wp.Tape()
+        with tape:
+            wp.launch(
+                kernels.energy_kernel,
+                dim=(self.n, self.m),
+                inputs=[
+                    params,
+                    self.tpl_idx,
+                    self.hand_p,
+                    self.hand_n,
+                    self.contact_w,
+                    self.y,
+                    self.nf,
+                    k_p,
+                    k_n,
+                ],
+                outputs=[self.energy],
+                device=self.device,
+            )
+        return tape
+
+
+def pack_params(quat_wxyz: np.ndarray, pos: np.ndarray, scale: np.ndarray) -> np.ndarray:
+    """(N,4) w,x,y,z + (N,3) metres + (N,) metres -> (N, 8) kernel parameters."""
+    return np.concatenate([wxyz_to_xyzw(quat_wxyz), pos, np.log(scale)[:, None]], axis=1)
+
+
+def unpack_params(params: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(N, 8) kernel parameters -> unit w,x,y,z (N,4), position (N,3) metres, scale (N,) metres."""
+    p = np.asarray(params, dtype=np.float64)
+    return quat_normalize(xyzw_to_wxyz(p[:, :4])), p[:, 4:7], np.exp(p[:, 7])
+
+
+def energy_and_gradient(
+    scene: WarpScene, params: np.ndarray, k_p: float, k_n: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Energy (N,) and its gradient (N, 8) w.r.t. the packed parameters (for tests and tools)."""
+    import warp as wp
+
+    p = scene.params_array(params)
+    scene.closest(p)
+    tape = scene.record_energy(p, k_p, k_n)
+    tape.backward(grads={scene.energy: wp.ones(scene.n, dtype=float, device=scene.device)})
+    return scene.energy.numpy().astype(np.float64), p.grad.numpy().astype(np.float64)
+
+
+def optimise(
+    scene: WarpScene, params0: np.ndarray, cfg: AlignConfig, scale_bounds: tuple[float, float]
+) -> np.ndarray:
+    """Adam on all samples at once; returns the final (N, 8) parameters (device arrays left with
+    the nearest points of the final pose in ``scene.y`` / ``scene.nf``)."""
+    import warp as wp
+    from dexonomy_plugins.align_warp import kernels
+
+    dev = scene.device
+    params = scene.params_array(params0)
+    m1 = wp.zeros((scene.n, 8), dtype=float, device=dev)
+    m2 = wp.zeros((scene.n, 8), dtype=float, device=dev)
+    lr_scale = cfg.lr_scale if cfg.optimize_scale else 0.0
+    lr: Any = wp.array(
+        np.array([cfg.lr_rot] * 4 + [cfg.lr_trans] * 3 + [lr_scale], dtype=np.float32), device=dev
+    )
+    ones = wp.ones(scene.n, dtype=float, device=dev)
+    log_lo, log_hi = float(np.log(scale_bounds[0])), float(np.log(scale_bounds[1]))
+    tape = None
+    for k in range(cfg.steps):
+        scene.closest(params)
+        if tape is None:  # the energy launch only reads its inputs: record once, replay its adjoint
+            tape = scene.record_energy(params, cfg.k_p, cfg.k_n)
+        tape.backward(grads={scene.energy: ones})
+        frac = k / max(cfg.steps - 1, 1)
+        wp.launch(
+            kernels.adam_kernel,
+            dim=(scene.n, 8),
+            inputs=[
+                params,
+                params.grad,
+                m1,
+                m2,
+                lr,
+                float(cfg.lr_final_ratio**frac),
+                cfg.adam_beta1,
+                cfg.adam_beta2,
+                float(1.0 / (1.0 - cfg.adam_beta1 ** (k + 1))),
+                float(1.0 / (1.0 - cfg.adam_beta2 ** (k + 1))),
+                cfg.adam_eps,
+                log_lo,
+                log_hi,
+            ],
+            device=dev,
+        )
+        tape.zero()
+    scene.closest(params)
+    return params.numpy().astype(np.float64)
+
+
+class PoseEvaluation:
+    """Contact errors of the final poses (numpy, float64).
+
+    Attributes:
+        quat (N,4) w,x,y,z; pos (N,3) m; scale (N,) m; dist (N,M) m; cos (N,M);
+        points_obj (N,M,3) m object frame; normals_obj (N,M,3) inward; energy (N,) (sum over
+        contacts); valid (N,M) bool.
+    """
+
+    def __init__(self, scene: WarpScene, params: np.ndarray, cfg: AlignConfig) -> None:
+        self.quat, self.pos, self.scale = unpack_params(params)
+        y = scene.y.numpy().astype(np.float64)
+        nf = scene.nf.numpy().astype(np.float64)
+        tpl = scene.tpl_idx_np
+        self.valid = scene.contact_w_np[tpl] > 0
+        rot = quat_to_matrix(self.quat)
+        p_o = self.pos[:, None, :] + self.scale[:, None, None] * np.einsum("nij,nmj->nmi", rot, y)
+        n_o = -np.einsum("nij,nmj->nmi", rot, nf)
+        dp = scene.hand_p_np[tpl] - p_o
+        dn = scene.hand_n_np[tpl] - n_o
+        self.dist = np.where(self.valid, np.linalg.norm(dp, axis=2), 0.0)
+        self.cos = np.where(self.valid, np.sum(scene.hand_n_np[tpl] * n_o, axis=2), 1.0)
+        self.energy = np.sum(
+            self.valid * (cfg.k_p * np.sum(dp * dp, axis=2) + cfg.k_n * np.sum(dn * dn, axis=2)), axis=1
+        )
+        self.points_obj = np.where(self.valid[..., None], self.scale[:, None, None] * y, 0.0)
+        self.normals_obj = np.where(self.valid[..., None], -nf, 0.0)
+
+    @property
+    def max_dist(self) -> np.ndarray:
+        return self.dist.max(axis=1)
+
+    @property
+    def max_angle_deg(self) -> np.ndarray:
+        return np.degrees(np.arccos(np.clip(self.cos.min(axis=1), -1.0, 1.0)))
+
+
+def skeleton_hits(scene: WarpScene, params: np.ndarray, sample: np.ndarray, cfg: AlignConfig) -> np.ndarray:
+    """(K,) int: skeleton segments of each listed sample that cross or lie inside the object."""
+    import warp as wp
+    from dexonomy_plugins.align_warp import kernels
+
+    k = len(sample)
+    hit = wp.zeros(max(k, 1), dtype=int, device=scene.device)
+    if k:
+        p: Any = wp.array(params.astype(np.float32), dtype=float, device=scene.device)
+        wp.launch(
+            kernels.skeleton_kernel,
+            dim=(k, scene.s_max),
+            inputs=[
+                p,
+                wp.array(sample.astype(np.int32), dtype=int, device=scene.device),
+                scene.tpl_idx,
+                scene.obj_idx,
+                scene.mesh_ids,
+                scene.seg_a,
+                scene.seg_b,
+                scene.n_segments,
+                int(cfg.skeleton_inside_test),
+                float(cfg.winding_accuracy),
+            ],
+            outputs=[hit],
+            device=scene.device,
+        )
+    return hit.numpy()[:k]
+
+
+class WarpAligner:
+    """Global alignment on Warp.
+
+    Args:
+        config: an :class:`AlignConfig` or a mapping of its fields.
+        device: Warp device (``"cpu"``, ``"cuda"``, ``"cuda:1"``).
+        quality_fn: batched grasp-quality QP (:class:`QualityFn`); None skips the quality
+            filter (reported in ``AlignmentResult.skipped_filters``).
+    """
+
+    kind = "align"
+    name = "warp"
+
+    def __init__(
+        self,
+        config: AlignConfig | Mapping[str, Any] | None = None,
+        *,
+        device: str = "cpu",
+        quality_fn: QualityFn | Callable[..., np.ndarray] | None = None,
+    ) -> None:
+        self.config = config if isinstance(config, AlignConfig) else AlignConfig.from_mapping(config)
+        self.device = device
+        self.quality_fn = quality_fn
+
+    def _scale_bounds(self, scales: list[float]) -> tuple[float, float]:
+        if self.config.scale_bounds is not None:
+            return self.config.scale_bounds
+        lo, hi = min(scales), max(scales)
+        return (lo * 0.8, hi * 1.25) if lo == hi else (lo, hi)
+
+    def run(self, inputs: AlignmentInputs) -> AlignmentResult:
+        """Sample, optimise and filter; see :class:`AlignmentResult`."""
+        import warp as wp
+
+        cfg = self.config
+        try:
+            dev = str(wp.get_device(self.device))
+        except Exception as exc:  # warp raises a bare RuntimeError / ValueError
+            raise StageError(
+                f"Warp device {self.device!r} is not available ({exc})", "use --device cpu"
+            ) from None
+        timings: dict[str, float] = {}
+        t_start = time.perf_counter()
+
+        samples = sample_initial_poses(inputs)
+        scene = WarpScene(inputs, samples.template_index, samples.object_index, dev)
+        _sync(dev)
+        timings["sampling"] = time.perf_counter() - t_start
+
+        t0 = time.perf_counter()
+        params = optimise(
+            scene,
+            pack_params(samples.obj_quat, samples.obj_pos, samples.scale),
+            cfg,
+            self._scale_bounds(list(inputs.scales)),
+        )
+        ev = PoseEvaluation(scene, params, cfg)
+        _sync(dev)
+        timings["optimisation"] = time.perf_counter() - t0
+
+        alive = np.arange(len(samples))
+        removed: dict[str, int] = {}
+        skipped: list[str] = []
+        quality = np.full(len(samples), np.nan)
+
+        def step(name: str, keep_mask: np.ndarray, t_begin: float) -> None:
+            nonlocal alive
+            removed[name] = int(len(alive) - int(keep_mask.sum()))
+            alive = alive[keep_mask]
+            timings[name] = time.perf_counter() - t_begin
+
+        # 1. pose sanity: the object centre is on the palm side
+        t0 = time.perf_counter()
+        palm_n = np.array([t.palm_normal for t in inputs.templates])[samples.template_index[alive]]
+        palm_o = np.array([t.palm_origin for t in inputs.templates])[samples.template_index[alive]]
+        rel = ev.pos[alive] - palm_o
+        r = np.linalg.norm(rel, axis=1)
+        cos_palm = np.sum(rel * palm_n, axis=1) / np.maximum(r, 1e-12)
+        step("pose_sanity", (r < cfg.palm_side_near) | (cos_palm > cfg.palm_side_min_cos), t0)
+
+        # 2. contact match, per contact, real units
+        t0 = time.perf_counter()
+        cos_min = np.cos(np.radians(cfg.max_contact_angle_deg))
+        ok = np.all((ev.dist[alive] <= cfg.max_contact_dist) & (ev.cos[alive] >= cos_min), axis=1)
+        if cfg.max_energy is not None:
+            ok &= ev.energy[alive] <= cfg.max_energy
+        step("contact_match", ok, t0)
+
+        # 3. skeleton penetration (segment crossing + fully inside)
+        t0 = time.perf_counter()
+        hits = skeleton_hits(scene, params, alive, cfg)
+        _sync(dev)
+        step("skeleton", hits == 0, t0)
+
+        # 4. grasp quality (batched QP)
+        t0 = time.perf_counter()
+        if self.quality_fn is None or len(alive) == 0:
+            if self.quality_fn is None:
+                skipped.append("quality")
+            step("quality", np.ones(len(alive), dtype=bool), t0)
+        else:
+            e = np.asarray(
+                self.quality_fn(
+                    ev.points_obj[alive],
+                    ev.normals_obj[alive],
+                    scene.n_contacts_np[samples.template_index[alive]],
+                    cfg.quality_mu,
+                ),
+                dtype=np.float64,
+            ).reshape(-1)
+            if len(e) != len(alive):
+                raise StageError(
+                    f"quality_fn returned {len(e)} values for {len(alive)} grasps",
+                    "return one residual per grasp",
+                )
+            quality[alive] = e
+            step("quality", np.isfinite(e) & (e < cfg.quality_threshold), t0)
+
+        # 5. farthest-point de-duplication per group
+        t0 = time.perf_counter()
+        keep = self._dedup(samples, ev, alive)
+        removed["dedup"] = int(len(alive) - len(keep))
+        alive = keep
+        timings["dedup"] = time.perf_counter() - t0
+        timings["total"] = time.perf_counter() - t_start
+
+        cands = Candidates(
+            sample_index=alive.astype(np.int64),
+            template_index=samples.template_index[alive].astype(np.int64),
+            object_index=samples.object_index[alive].astype(np.int64),
+            scale=ev.scale[alive],
+            obj_quat=ev.quat[alive],
+            obj_pos=ev.pos[alive],
+            energy=ev.energy[alive],
+            max_contact_dist=ev.max_dist[alive],
+            max_contact_angle_deg=ev.max_angle_deg[alive],
+            contact_points_obj=ev.points_obj[alive],
+            contact_normals_obj=ev.normals_obj[alive],
+            n_contacts=scene.n_contacts_np[samples.template_index[alive]].astype(np.int64),
+            quality=quality[alive],
+        )
+        return AlignmentResult(
+            candidates=cands,
+            samples=len(samples),
+            removed_by={name: removed[name] for name in FILTERS},
+            skipped_filters=skipped,
+            timings=timings,
+            device=dev,
+            seed=inputs.seed,
+            config=cfg.to_dict(),
+            template_names=[t.name for t in inputs.templates],
+            object_names=[o.name for o in inputs.objects],
+        )
+
+    def _dedup(self, samples: InitialSamples, ev: PoseEvaluation, alive: np.ndarray) -> np.ndarray:
+        cfg = self.config
+        if len(alive) == 0:
+            return alive
+        group = samples.object_index[alive].astype(np.int64)
+        if cfg.dedup_group == "object_template":
+            group = group * (int(samples.template_index.max()) + 1) + samples.template_index[alive]
+        out = []
+        for g in np.unique(group):
+            members = alive[group == g]
+            order = np.argsort(ev.energy[members], kind="stable")
+            picked = farthest_point_select(
+                ev.quat[members],
+                ev.pos[members],
+                ev.scale[members],
+                order,
+                max_count=cfg.dedup_max_per_group,
+                min_distance=cfg.dedup_min_distance,
+                w_rot=cfg.dedup_w_rot,
+                w_trans=cfg.dedup_w_trans,
+                w_scale=cfg.dedup_w_scale,
+            )
+            out.append(members[picked])
+        return np.concatenate(out)
+
+
+def make_stage(config: Mapping[str, Any] | None = None) -> WarpAligner:
+    """Stage factory registered as ``align:warp``: ``config`` holds :class:`AlignConfig` fields
+    plus optional ``device`` (default ``"cpu"``) and ``quality_fn`` (a :class:`QualityFn`)."""
+    values = dict(config or {})
+    device = str(values.pop("device", "cpu"))
+    quality_fn = values.pop("quality_fn", None)
+    return WarpAligner(values, device=device, quality_fn=quality_fn)
