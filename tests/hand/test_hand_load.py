@@ -1,0 +1,91 @@
+"""Loading the bundled hands: the MjSpec modifications and the saved MJCF."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from dexonomy_core.hand import HandDescription, LoadedHand, load_hand
+
+EXPECTED = {
+    # name: (root body, hand DoF, actuators, equality constraints)
+    "allegro": ("palm", 16, 16, 0),
+    "shadow": ("rh_palm", 22, 18, 0),
+    "inspire": ("hand_base_link", 12, 6, 6),
+}
+
+SHADOW_JOINTS = (
+    [f"rh_FFJ{i}" for i in (4, 3, 2, 1)]
+    + [f"rh_MFJ{i}" for i in (4, 3, 2, 1)]
+    + [f"rh_RFJ{i}" for i in (4, 3, 2, 1)]
+    + [f"rh_LFJ{i}" for i in (5, 4, 3, 2, 1)]
+    + [f"rh_THJ{i}" for i in (5, 4, 3, 2, 1)]
+)
+
+
+@pytest.fixture(scope="module", params=sorted(EXPECTED))
+def hand(request: pytest.FixtureRequest) -> LoadedHand:
+    return load_hand(request.param)
+
+
+def test_structure(hand: LoadedHand) -> None:
+    root, dof, nu, neq = EXPECTED[hand.name]
+    m = hand.model
+    assert isinstance(hand.description, HandDescription)
+    assert hand.root_body == root
+    assert m.nq == 7 + dof and m.nv == 6 + dof
+    assert len(hand.joint_names) == dof
+    assert m.nu == nu and m.neq == neq
+    # The free joint sits on the root body, which hangs from the world.
+    assert m.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE
+    assert m.body(int(m.jnt_bodyid[0])).name == root
+    assert m.body_parentid[m.body(root).id] == 0
+
+
+def test_free_joint_is_root_frame(hand: LoadedHand) -> None:
+    """qpos[:7] is the world pose (position, quaternion wxyz) of the root body's own frame."""
+    m, d = hand.model, hand.new_data()
+    pos = np.array([0.1, -0.2, 0.3])
+    quat = np.array([0.5, 0.5, -0.5, 0.5])
+    d.qpos[:3], d.qpos[3:7] = pos, quat
+    mujoco.mj_kinematics(m, d)
+    bid = m.body(hand.root_body).id
+    np.testing.assert_allclose(d.xpos[bid], pos, atol=1e-12)
+    np.testing.assert_allclose(d.xquat[bid], quat, atol=1e-12)
+
+
+def test_position_actuator_gains(hand: LoadedHand) -> None:
+    m = hand.model
+    for i in range(m.nu):
+        assert m.actuator_gainprm[i, 0] == pytest.approx(5.0)
+        assert m.actuator_biasprm[i, 1] == pytest.approx(-5.0)
+        assert m.actuator_forcelimited[i]
+        np.testing.assert_allclose(m.actuator_forcerange[i], [-3.0, 3.0])
+
+
+def test_saved_mjcf_reloads_identically(hand: LoadedHand) -> None:
+    m2 = mujoco.MjModel.from_xml_path(str(hand.mjcf_path))
+    m = hand.model
+    assert (m2.nq, m2.nv, m2.nu, m2.nbody, m2.ngeom, m2.neq) == (m.nq, m.nv, m.nu, m.nbody, m.ngeom, m.neq)
+    np.testing.assert_allclose(m2.body_pos, m.body_pos, atol=1e-9)
+    np.testing.assert_allclose(m2.geom_size, m.geom_size, atol=1e-9)
+
+
+def test_pinocchio_reads_saved_mjcf(hand: LoadedHand) -> None:
+    pin = pytest.importorskip("pinocchio")
+    pm = pin.buildModelFromMJCF(str(hand.mjcf_path))
+    assert pm.nq == hand.model.nq and pm.nv == hand.model.nv
+
+
+def test_shadow_joint_order_and_tendons() -> None:
+    hand = load_hand("shadow")
+    assert hand.joint_names == SHADOW_JOINTS
+    m = hand.model
+    assert m.ntendon == 4  # J1 + J2 couplings kept, driven by tendon actuators
+    tendon_acts = [
+        m.actuator(i).name for i in range(m.nu) if m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_TENDON
+    ]
+    assert sorted(tendon_acts) == ["rh_A_FFJ0", "rh_A_LFJ0", "rh_A_MFJ0", "rh_A_RFJ0"]
+    assert "rh_forearm" not in hand.body_names and "rh_wrist" not in hand.body_names
+    assert m.neq == 0  # J1 and J2 are not constrained equal
