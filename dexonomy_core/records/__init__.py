@@ -1,0 +1,58 @@
+"""Typed records that flow between the pipeline stages, with JSON round-trip.
+
+Every record is a frozen dataclass (:class:`Record`): numpy arrays of documented dtype, shape,
+units and frame, read-only after construction; ``to_dict()`` / ``from_dict()`` round-trip
+through plain JSON types and ``json_schema()`` describes them for schema'd sinks.
+
+Data flow (METHOD.md §0)::
+
+    AlignmentRequest --align--> AlignmentBatch (N samples) --kept--> [AlignmentCandidate]
+        --refine--> [RefinedGrasp] --validate--> [Grasp] (+ ValidationResult) --evolve--> [GraspTemplate]
+
+Quaternions are w, x, y, z everywhere; lengths in metres; angles in radians.
+"""
+
+from dexonomy_core.records.alignment import KEPT, AlignmentBatch, AlignmentCandidate, AlignmentRequest
+from dexonomy_core.records.base import Record, RecordError, array, record, records
+from dexonomy_core.records.grasp import (
+    DIRECTIONS,
+    Grasp,
+    HandPose,
+    MeasuredContact,
+    RefinedGrasp,
+    StageVerdict,
+    ValidationResult,
+)
+from dexonomy_core.records.objects import PreparedObject
+from dexonomy_core.records.template import (
+    PALM_GROUP,
+    Contact,
+    ContactGroup,
+    GraspTemplate,
+    required_groups_from_contacts,
+)
+
+__all__ = [
+    "DIRECTIONS",
+    "KEPT",
+    "PALM_GROUP",
+    "AlignmentBatch",
+    "AlignmentCandidate",
+    "AlignmentRequest",
+    "Contact",
+    "ContactGroup",
+    "Grasp",
+    "GraspTemplate",
+    "HandPose",
+    "MeasuredContact",
+    "PreparedObject",
+    "Record",
+    "RecordError",
+    "RefinedGrasp",
+    "StageVerdict",
+    "ValidationResult",
+    "array",
+    "record",
+    "records",
+    "required_groups_from_contacts",
+]
