@@ -207,7 +207,8 @@ class AlignmentResult:
         samples: number of initial samples.
         removed_by: filter name -> number it removed, in filter order.
         skipped_filters: names of filters that did not run (e.g. quality without a solver).
-        timings: phase name -> seconds (``sampling``, ``optimisation``, one per filter, ``total``).
+        timings: phase name -> seconds (``kernel_load``: Warp compile or cache load, not part of
+            ``total``; ``sampling``, ``optimisation``, one per filter, ``total``).
         device: Warp device the run used.
         seed: the run's seed.
         config: the :class:`AlignConfig` as a dict.

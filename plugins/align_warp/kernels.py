@@ -58,6 +58,7 @@ def energy_kernel(
     contact_w: wp.array2d(dtype=float),
     y: wp.array2d(dtype=wp.vec3),
     nf: wp.array2d(dtype=wp.vec3),
+    n_max: int,
     k_p: float,
     k_n: float,
     energy: wp.array(dtype=float),
@@ -66,17 +67,20 @@ def energy_kernel(
 
     Holding the nearest point fixed gives the exact gradient of the closest-point distance
     (Danskin's theorem: d/dx min_y ||x − y||² = 2 (x − y*)), and the face normal is piecewise
-    constant in x; so the differentiable part needs no second mesh query.
+    constant in x; so the differentiable part needs no second mesh query. One thread per sample
+    sums its contacts in a fixed order, so energies and gradients are bitwise reproducible on
+    the GPU too (no cross-thread float atomics).
     """
-    i, j = wp.tid()
+    i = wp.tid()
     tp = tpl_idx[i]
-    w = contact_w[tp, j]
     q, t, s = _pose(params, i)
-    p_o = t + s * wp.quat_rotate(q, y[i, j])
-    n_o = -wp.quat_rotate(q, nf[i, j])  # inward normal
-    dp = hand_p[tp, j] - p_o
-    dn = hand_n[tp, j] - n_o
-    wp.atomic_add(energy, i, w * (k_p * wp.dot(dp, dp) + k_n * wp.dot(dn, dn)))
+    for j in range(n_max):
+        w = contact_w[tp, j]
+        p_o = t + s * wp.quat_rotate(q, y[i, j])
+        n_o = -wp.quat_rotate(q, nf[i, j])  # inward normal
+        dp = hand_p[tp, j] - p_o
+        dn = hand_n[tp, j] - n_o
+        energy[i] += w * (k_p * wp.dot(dp, dp) + k_n * wp.dot(dn, dn))
 
 
 @wp.kernel

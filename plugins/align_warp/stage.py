@@ -140,7 +140,7 @@ class WarpScene:
         with tape:
             wp.launch(
                 kernels.energy_kernel,
-                dim=(self.n, self.m),
+                dim=self.n,
                 inputs=[
                     params,
                     self.tpl_idx,
@@ -149,6 +149,7 @@ class WarpScene:
                     self.contact_w,
                     self.y,
                     self.nf,
+                    self.m,
                     k_p,
                     k_n,
                 ],
@@ -323,6 +324,13 @@ class WarpAligner:
         self.device = device
         self.quality_fn = quality_fn
 
+    def warmup(self, device: str | None = None) -> None:
+        """Compile (or load from the kernel cache) the stage's Warp kernels for ``device``."""
+        import warp as wp
+        from dexonomy_plugins.align_warp import kernels
+
+        wp.load_module(kernels, device=device or self.device)
+
     def _scale_bounds(self, scales: list[float]) -> tuple[float, float]:
         if self.config.scale_bounds is not None:
             return self.config.scale_bounds
@@ -341,6 +349,9 @@ class WarpAligner:
                 f"Warp device {self.device!r} is not available ({exc})", "use --device cpu"
             ) from None
         timings: dict[str, float] = {}
+        t0 = time.perf_counter()
+        self.warmup(dev)
+        timings["kernel_load"] = time.perf_counter() - t0  # compile or cache load; not in "total"
         t_start = time.perf_counter()
 
         samples = sample_initial_poses(inputs)

@@ -1,0 +1,95 @@
+"""Skeleton-penetration filter (Warp ray + winding number) and farthest-point de-duplication."""
+
+from __future__ import annotations
+
+import numpy as np
+from align_shapes import CENTRE, box, box_template
+from dexonomy_plugins.align_warp.arrays import AlignmentInputs, TemplateArrays
+from dexonomy_plugins.align_warp.config import AlignConfig
+from dexonomy_plugins.align_warp.dedup import farthest_point_select
+from dexonomy_plugins.align_warp.rotations import quat_from_axis_angle, quat_normalize
+from dexonomy_plugins.align_warp.stage import WarpScene, pack_params, skeleton_hits
+
+Z90 = quat_from_axis_angle(np.array([0.0, 0.0, 1.0]), np.pi / 2)
+IDENT = np.array([1.0, 0.0, 0.0, 0.0])
+
+
+def _hits(template: TemplateArrays, quats, positions, scales, inside_test: bool = True) -> np.ndarray:
+    obj, _ = box()  # 6 x 4 x 10 cm at scale 1
+    n = len(quats)
+    inputs = AlignmentInputs([template], [obj], [1.0], samples=n)
+    scene = WarpScene(inputs, np.zeros(n, dtype=int), np.zeros(n, dtype=int), "cpu")
+    params = pack_params(np.array(quats), np.array(positions), np.array(scales))
+    cfg = AlignConfig(skeleton_inside_test=inside_test)
+    return skeleton_hits(scene, params, np.arange(n), cfg)
+
+
+def test_skeleton_rejects_a_hand_pushed_through_and_keeps_one_beside() -> None:
+    tpl = box_template()  # finger segments behind each contact + a palm segment x ∈ ±4 cm at z = 0
+    _, s = box()
+    beside = CENTRE  # the exact fit: the box touches the fingertips, the palm is 3 cm below it
+    pushed = CENTRE - np.array([0.0, 0.0, 0.045])  # box pushed 4.5 cm into the palm: the palm crosses it
+    hits = _hits(
+        tpl, [IDENT, Z90, IDENT, Z90], [beside, beside + np.array([0.0, 0.0, 0.02]), pushed, pushed], [s] * 4
+    )
+    assert hits[0] == 0 and hits[1] == 0
+    assert hits[2] >= 1 and hits[3] >= 1
+
+
+def test_segment_fully_inside_needs_the_winding_test() -> None:
+    palm_only = TemplateArrays(
+        "palm_only",
+        points=[[0.0, 0.0, 0.05]],
+        normals=[[0.0, 0.0, 1.0]],
+        segments=[[[-0.01, 0.0, 0.0], [0.01, 0.0, 0.0]]],  # 2 cm, well inside a 6 x 4 x 10 cm box
+    )
+    _, s = box()
+    poses = ([IDENT, IDENT], [np.zeros(3), [0.0, 0.0, 0.06]], [s, s])  # inside / 1 cm above the box
+    assert list(_hits(palm_only, *poses, inside_test=True)) == [1, 0]
+    assert list(_hits(palm_only, *poses, inside_test=False)) == [0, 0]  # a ray alone misses it
+
+
+def _cluster(rng: np.random.Generator, quat: np.ndarray, pos: np.ndarray, n: int):
+    """n near-duplicates of one pose: ≈0.5° rotation and ≤0.5 mm translation jitter."""
+    q = quat_normalize(np.array([quat]) + 0.004 * rng.normal(size=(n, 4)))
+    return q, pos + rng.uniform(-5e-4, 5e-4, (n, 3))
+
+
+def test_dedup_keeps_far_apart_poses_and_drops_near_duplicates() -> None:
+    rng = np.random.default_rng(0)
+    centres = [
+        (IDENT, np.array([0.0, 0.0, 0.08])),
+        (IDENT, np.array([0.05, 0.0, 0.08])),  # 5 cm away
+        (quat_normalize(Z90), np.array([0.0, 0.0, 0.08])),  # turned 90°
+    ]
+    qs, ps, label = [], [], []
+    for k, (q, p) in enumerate(centres):
+        cq, cp = _cluster(rng, q, p, 6)
+        qs.append(cq)
+        ps.append(cp)
+        label += [k] * 6
+    quat, pos, lab = np.concatenate(qs), np.concatenate(ps), np.array(label)
+    scale = np.full(len(quat), 0.06)
+    order = rng.permutation(len(quat))
+    kw = {"w_rot": 1.0, "w_trans": 10.0, "w_scale": 10.0}
+
+    picked = farthest_point_select(quat, pos, scale, order, max_count=None, min_distance=0.1, **kw)
+    assert picked[0] == order[0]
+    assert sorted(lab[picked]) == [0, 1, 2]  # one per cluster, duplicates dropped
+    assert len(farthest_point_select(quat, pos, scale, order, max_count=2, min_distance=0.1, **kw)) == 2
+    # with a threshold below the jitter, nothing is a duplicate any more
+    assert len(farthest_point_select(quat, pos, scale, order, max_count=None, min_distance=1e-6, **kw)) == 18
+
+
+def test_dedup_scale_term() -> None:
+    quat = np.array([IDENT, IDENT])
+    pos = np.zeros((2, 3))
+    scale = np.array([0.05, 0.10])
+    order = np.arange(2)
+    both = farthest_point_select(
+        quat, pos, scale, order, max_count=None, min_distance=0.1, w_rot=1, w_trans=10, w_scale=10
+    )
+    one = farthest_point_select(
+        quat, pos, scale, order, max_count=None, min_distance=0.1, w_rot=1, w_trans=10, w_scale=0
+    )
+    assert list(both) == [0, 1] and list(one) == [0]
