@@ -167,6 +167,35 @@ class Taxonomy:
             "join several with commas; `dexonomy taxonomy` lists them"
         )
 
+    def split_template_stem(self, stem: str) -> tuple[GraspType, str]:
+        """Split a template file name into its grasp type and variant.
+
+        Args:
+            stem: file name without ``.yaml``, laid out ``<slug>[_<variant>]``
+                (``"fingertip_large"``, ``"17_index_finger_extension"``).
+
+        Returns:
+            ``(grasp type, variant)``; the variant is ``""`` when there is none. The slug is the
+            longest registered slug that prefixes the stem, so a variant never changes the type.
+
+        Raises:
+            UnknownGraspTypeError: no registered slug prefixes the stem.
+        """
+        best: GraspType | None = None
+        for t in self.entries:
+            if (stem == t.slug or stem.startswith(t.slug + "_")) and (
+                best is None or len(t.slug) > len(best.slug)
+            ):
+                best = t
+        if best is None:
+            raise UnknownGraspTypeError(
+                "template name",
+                stem,
+                self.valid_ids(),
+                fix="name template files <slug>[_<variant>].yaml after a slug of `dexonomy taxonomy`",
+            )
+        return best, stem[len(best.slug) + 1 :]
+
     def _did_you_mean(self, key: str) -> str | None:
         words: dict[str, str] = {k: t.slug for k, t in self._index.items()}
         # also match the name part of a slug typed with a wrong number, e.g. "16_index_finger_extension"

@@ -144,3 +144,18 @@ def test_default_taxonomy_comes_from_the_plugin_hook() -> None:
     assert default_taxonomy() is tax  # cached while the files are unchanged
     assert [t.slug for t in resolve_grasp_types("17")] == ["17_index_finger_extension"]
     assert issubclass(UnknownGraspTypeError, DexonomyError)
+
+
+def test_template_file_names_split_into_type_and_variant(tax: Taxonomy) -> None:
+    t, variant = tax.split_template_stem("fingertip_large")
+    assert (t.slug, variant) == ("fingertip", "large")
+    t, variant = tax.split_template_stem("17_index_finger_extension")
+    assert (t.number, variant) == (17, "")
+    t, variant = tax.split_template_stem("6_prismatic_4_finger_thin_v2")
+    assert (t.number, variant) == (6, "thin_v2")
+    # "1_large_diameter" must not be taken for a variant of a shorter slug, nor "17_..." for "1_..."
+    assert tax.split_template_stem("1_large_diameter_x")[0].number == 1
+    with pytest.raises(UnknownGraspTypeError, match="template name"):
+        tax.split_template_stem("99_unknown")
+    with pytest.raises(UnknownGraspTypeError):
+        tax.split_template_stem("fingertipx")
