@@ -206,6 +206,9 @@ class HandKinematics:
         root_body: the hand's root body; default: the body with the free joint, else the
             world's only child body. It must be a direct child of ``<worldbody>``.
         model: the compiled MuJoCo model of ``mjcf_path`` if already at hand (saves a compile).
+        sync: take every placement and joint axis from the compiled MuJoCo model
+            (:meth:`sync_placements_from_mujoco`); default: when ``model`` is given, because an
+            in-memory model and its saved MJCF text differ by the text's rounding.
         verify: compare Pinocchio with MuJoCo at one random configuration on construction and
             raise HandDescriptionError on a disagreement above 1e-9 (catches MJCF features the
             Pinocchio parser reads differently).
@@ -223,6 +226,7 @@ class HandKinematics:
         root_body: str | None = None,
         *,
         model: mujoco.MjModel | None = None,
+        sync: bool | None = None,
         verify: bool = True,
     ) -> None:
         import mujoco
@@ -233,6 +237,8 @@ class HandKinematics:
             raise HandDescriptionError(
                 f"MJCF {self.mjcf_path} does not exist", "give the path of an MJCF file"
             )
+        if sync is None:
+            sync = model is not None
         if model is None:
             try:
                 model = mujoco.MjModel.from_xml_path(str(self.mjcf_path))
@@ -248,6 +254,11 @@ class HandKinematics:
             valid = [model.body(b).name for b in range(1, model.nbody)]
             raise UnknownNameError("body", self.root_body, valid)
         self._root_id = root_id
+        if int(model.body_parentid[root_id]) != 0:
+            raise HandDescriptionError(
+                f"{self.mjcf_path}: root body {self.root_body!r} is not a direct child of <worldbody>",
+                "move the root subtree to the world (load_hand does) or name the top body as root",
+            )
 
         # Hand subtree: bodies and joints below the root (MuJoCo order).
         subtree = [b for b in range(model.nbody) if self._in_subtree(b)]
@@ -268,6 +279,12 @@ class HandKinematics:
             raise HandDescriptionError(
                 f"{self.mjcf_path}: joints {bad} are ball/free joints inside the hand",
                 "use hinge or slide joints for the fingers",
+            )
+        on_root = [model.joint(j).name for j in joints if int(model.jnt_bodyid[j]) == root_id]
+        if on_root:
+            raise HandDescriptionError(
+                f"{self.mjcf_path}: the root body {self.root_body!r} has joints {on_root} besides a free joint",
+                "the root (palm) moves only with its free joint: lock those joints or choose the body below",
             )
         self.joint_names: list[str] = [str(model.joint(j).name) for j in joints]
         self._mj_qadr = np.array([model.jnt_qposadr[j] for j in joints], dtype=int)
@@ -312,6 +329,8 @@ class HandKinematics:
         pin.framesForwardKinematics(pm, self.pin_data, pin.neutral(pm))
         T_univ_root = self.pin_data.oMf[self._frame_ids[self.root_body]].homogeneous.copy()
         self._T_root_univ = np.linalg.inv(T_univ_root)
+        if sync:
+            self.sync_placements_from_mujoco()
         if verify:
             self._verify_against_mujoco()
 
@@ -336,6 +355,66 @@ class HandKinematics:
                 return True
             body = int(model.body_parentid[body])
         return False
+
+    def sync_placements_from_mujoco(self) -> None:
+        """Overwrite Pinocchio's body/joint placements and joint axes with the compiled MuJoCo values.
+
+        The MJCF that MuJoCo writes (``MjSpec.to_xml``) rounds numbers to about 6 significant
+        digits, so a model compiled in memory (``LoadedHand.model``) and Pinocchio reading the
+        saved text may differ by ~1e-6 m. Keeping Pinocchio's tree (joints, their order and
+        types, and where each body frame sits on its joint) and taking every number from the
+        compiled model makes the two agree to machine precision.
+        """
+        import pinocchio as pin
+
+        model, pm = self.mj_model, self.pin_model
+        fid_of = self._frame_ids
+        for b in range(self._root_id + 1, model.nbody):
+            if not self._in_subtree(b):
+                continue
+            name = str(model.body(b).name)
+            parent = str(model.body(int(model.body_parentid[b])).name)
+            T_pb_b = pose7_to_matrix(np.concatenate([model.body_pos[b], model.body_quat[b]]))
+            parent_frame = pm.frames[fid_of[parent]]
+            T_pj_pb = parent_frame.placement.homogeneous  # parent body in its joint's frame
+            body_frame = pm.frames[fid_of[name]]
+            T_pj_b = T_pj_pb @ T_pb_b
+            n_jnt = int(model.body_jntnum[b])
+            if n_jnt == 0:
+                body_frame.placement = pin.SE3(T_pj_b)
+                pm.frames[fid_of[name]] = body_frame
+                continue
+            if n_jnt > 1:
+                raise HandDescriptionError(
+                    f"body {name!r} has {n_jnt} joints", "give every finger body at most one joint"
+                )
+            jid = int(body_frame.parentJoint)
+            if int(pm.parents[jid]) != int(parent_frame.parentJoint):
+                raise HandDescriptionError(
+                    f"{self.mjcf_path}: Pinocchio's joint tree differs from MuJoCo's at body {name!r}",
+                    "report this model",
+                )
+            T_J_b = body_frame.placement.homogeneous
+            pm.jointPlacements[jid] = pin.SE3(T_pj_b @ np.linalg.inv(T_J_b))
+            axis = T_J_b[:3, :3] @ model.jnt_axis[int(model.body_jntadr[b])]
+            joint = pm.joints[jid]
+            short = joint.shortname()
+            if short.endswith("Unaligned"):
+                new = (
+                    pin.JointModelRevoluteUnaligned(axis)
+                    if "Revolute" in short
+                    else pin.JointModelPrismaticUnaligned(axis)
+                )
+                new.setIndexes(joint.id, joint.idx_q, joint.idx_v)
+                pm.joints[jid] = pin.JointModel(new)
+            else:
+                expected = np.eye(3)["XYZ".index(short[-1])]
+                if np.abs(axis - expected).max() > 1e-12:
+                    raise HandDescriptionError(
+                        f"{self.mjcf_path}: joint {pm.names[jid]!r} axis {axis} does not match Pinocchio's {short}",
+                        "report this model",
+                    )
+        self.pin_data = pm.createData()
 
     def _verify_against_mujoco(self) -> None:
         import mujoco
