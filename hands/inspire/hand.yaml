@@ -22,14 +22,78 @@ model:
       meshes/collision/right_thumb_proximal.obj: e58d05f48e5a5bb72b14fe16e516e5c6d779da9722d58704765c5ca715bbfa10
       meshes/collision/right_thumb_proximal_base.obj: 058319b2f7fb81b67e34f442171c7672a9b953652e80f263edb4b12968ddb2f5
 root_body: hand_base_link
-palm_normal: [0, 0, -1]
-grasp_centre: [0.0, -0.1, -0.05]
 actuators:
   add: [thumb_proximal_yaw_joint, thumb_proximal_pitch_joint, index_proximal_joint, middle_proximal_joint, ring_proximal_joint, pinky_proximal_joint]
 fingers:
-  - {name: thumb, links: [thumb_tip, thumb_distal, thumb_intermediate, thumb_proximal, thumb_proximal_base], tip_link: thumb_distal}
-  - {name: index, links: [index_tip, index_intermediate, index_proximal], tip_link: index_intermediate}
-  - {name: middle, links: [middle_tip, middle_intermediate, middle_proximal], tip_link: middle_intermediate}
-  - {name: ring, links: [ring_tip, ring_intermediate, ring_proximal], tip_link: ring_intermediate}
-  - {name: little, links: [pinky_tip, pinky_intermediate, pinky_proximal], tip_link: pinky_intermediate}
+  - {name: thumb, links: [thumb_distal, thumb_intermediate, thumb_proximal, thumb_proximal_base], tip_link: thumb_distal}
+  - {name: index, links: [index_intermediate, index_proximal], tip_link: index_intermediate}
+  - {name: middle, links: [middle_intermediate, middle_proximal], tip_link: middle_intermediate}
+  - {name: ring, links: [ring_intermediate, ring_proximal], tip_link: ring_intermediate}
+  - {name: little, links: [pinky_intermediate, pinky_proximal], tip_link: pinky_intermediate}
 palm_links: [hand_base_link]
+
+# --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_* (see README.md)
+# Root frame: out of the palm (outward normal of the palm surface at its centre).
+palm_normal: [-1, 0, 0]
+# Root frame, metres: 3 cm in front of the palm surface centre.
+grasp_centre: [-0.0528, -0.0775, 0]
+# Link frames, metres; on the collision surface, normal pointing out of the hand.
+keypoints:
+  - {name: palm_centre, link: hand_base_link, point: [-0.0228, -0.0775, 0], normal: [-1, 0, 0]}
+  - {name: palm_distal, link: hand_base_link, point: [-0.0161, -0.1023, 0.0032], normal: [-1, 0, 0]}
+  - {name: palm_proximal, link: hand_base_link, point: [-0.0228, -0.0527, -0.0031], normal: [-1, 0, 0]}
+  - {name: palm_radial, link: hand_base_link, point: [-0.0228, -0.0801, -0.0198], normal: [-1, 0, 0]}
+  - {name: palm_ulnar, link: hand_base_link, point: [-0.0228, -0.075, 0.0199], normal: [-1, 0, 0]}
+  - {name: thumb_distal_pad, link: thumb_distal, point: [0.0065, 0.01, -0.0002], normal: [-0.38, 0.563, 0.7339]}
+  - {name: thumb_distal_tip, link: thumb_distal, point: [0.0105, 0.0127, -0.0007], normal: [-0.2727, 0.6261, 0.7305]}
+  - {name: thumb_intermediate_pad, link: thumb_intermediate, point: [0.0033, 0.004, 0.0008], normal: [-0.0191, 0.1173, 0.9929]}
+  - {name: thumb_proximal_pad, link: thumb_proximal, point: [0.0225, 0.0195, 0.0013], normal: [-0.0548, 0.0561, 0.9969]}
+  - {name: thumb_proximal_base_pad, link: thumb_proximal_base, point: [-0.0001, 0.005, -0.0055], normal: [0.2793, 0.9602, 0.0001]}
+  - {name: index_intermediate_pad, link: index_intermediate, point: [-0.0051, 0.0232, -0.005], normal: [-0.9981, -0.0592, -0.0175]}
+  - {name: index_intermediate_tip, link: index_intermediate, point: [-0.0052, 0.0249, -0.005], normal: [-0.9981, -0.0592, -0.0149]}
+  - {name: index_proximal_pad, link: index_proximal, point: [-0.0093, 0.0123, -0.0061], normal: [-0.9882, 0.1533, 0]}
+  - {name: middle_intermediate_pad, link: middle_intermediate, point: [-0.0054, 0.0261, -0.005], normal: [-0.9982, -0.058, 0.0138]}
+  - {name: middle_intermediate_tip, link: middle_intermediate, point: [-0.0055, 0.0282, -0.005], normal: [-0.9982, -0.058, 0.0138]}
+  - {name: middle_proximal_pad, link: middle_proximal, point: [-0.0093, 0.0123, -0.0061], normal: [-0.9882, 0.1533, 0]}
+  - {name: ring_intermediate_pad, link: ring_intermediate, point: [-0.0051, 0.0232, -0.005], normal: [-0.9981, -0.0592, -0.0175]}
+  - {name: ring_intermediate_tip, link: ring_intermediate, point: [-0.0052, 0.0249, -0.005], normal: [-0.9981, -0.0592, -0.0149]}
+  - {name: ring_proximal_pad, link: ring_proximal, point: [-0.0093, 0.0123, -0.0061], normal: [-0.9882, 0.1533, 0]}
+  - {name: pinky_intermediate_pad, link: pinky_intermediate, point: [-0.0042, 0.0188, -0.005], normal: [-0.9995, -0.0321, -0]}
+  - {name: pinky_intermediate_tip, link: pinky_intermediate, point: [-0.0043, 0.0211, -0.005], normal: [-0.9995, -0.0321, -0]}
+  - {name: pinky_proximal_pad, link: pinky_proximal, point: [-0.0093, 0.0123, -0.0061], normal: [-0.9882, 0.1533, 0]}
+# Link frames, metres: each collision geom's long axis, inset by half its inradius;
+# the fingertip links keep only the proximal half.
+skeleton:
+  hand_base_link:
+    - [[0, -0.0067, -0], [0, -0.0205, 0]]
+    - [[-0.0032, -0.038, -0.0236], [-0.0032, -0.038, 0.0236]]
+    - [[-0.0032, -0.0682, -0.0309], [-0.0032, -0.0682, 0.0309]]
+    - [[0, -0.1081, -0.0326], [0, -0.1081, 0.0326]]
+    - [[-0.0056, -0.134, 0.0309], [0.0024, -0.134, 0.0309]]
+    - [[-0.0056, -0.134, 0.0118], [0.0024, -0.134, 0.0118]]
+    - [[-0.0056, -0.134, -0.007], [0.0024, -0.134, -0.007]]
+    - [[-0.0056, -0.134, -0.0262], [0.0024, -0.134, -0.0262]]
+  thumb_distal:
+    - [[-0.0004, -0.0033, -0.0063], [0.0084, 0.0044, -0.0061]]
+  thumb_intermediate:
+    - [[-0.0026, -0.0125, -0.0072], [0.0201, 0.0089, -0.0073]]
+  thumb_proximal:
+    - [[0.0496, 0.0285, -0.0082], [0.0006, 0.0001, -0.0059]]
+  thumb_proximal_base:
+    - [[-0.0098, 0.0052, -0.0038], [0.0039, -0.0026, -0.0104]]
+  index_intermediate:
+    - [[0.0052, -0.0034, -0.005], [0.0019, 0.0195, -0.005]]
+  index_proximal:
+    - [[0.0037, -0.006, -0.0061], [0.0023, 0.0316, -0.006]]
+  middle_intermediate:
+    - [[0.0065, -0.0006, -0.0051], [0.0024, 0.0227, -0.0051]]
+  middle_proximal:
+    - [[0.0037, -0.006, -0.0061], [0.0023, 0.0316, -0.006]]
+  ring_intermediate:
+    - [[0.0052, -0.0034, -0.005], [0.0019, 0.0195, -0.005]]
+  ring_proximal:
+    - [[0.0037, -0.006, -0.0061], [0.0023, 0.0316, -0.006]]
+  pinky_intermediate:
+    - [[0.0051, -0.003, -0.005], [0.0026, 0.0158, -0.005]]
+  pinky_proximal:
+    - [[0.0037, -0.006, -0.0061], [0.0023, 0.0316, -0.006]]
