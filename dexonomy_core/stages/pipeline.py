@@ -6,16 +6,18 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from types import TracebackType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from dexonomy_core.errors import ConfigError, DexonomyError, StageError
-from dexonomy_core.logging.run import RunInfo
-from dexonomy_core.logging.sink import Sink, make_stage_log
 from dexonomy_core.records.alignment import AlignmentBatch
 from dexonomy_core.registries import STAGE_KINDS
 from dexonomy_core.stages.base import Stage, StageResult
+
+if TYPE_CHECKING:  # dexonomy_core.logging imports dexonomy_core.stages.base: no import cycle at run time
+    from dexonomy_core.logging.run import RunInfo
+    from dexonomy_core.logging.sink import Sink
 
 
 class StageSpec(BaseModel):
@@ -232,6 +234,8 @@ class Pipeline:
         :class:`~dexonomy_core.logging.StageLog`, to every sink. An empty output still flows on,
         so every stage logs its (zero) counts.
         """
+        from dexonomy_core.logging.sink import make_stage_log
+
         if self._sink_specs and not self._open:
             self.open()
         out = PipelineResult(epoch=epoch)
