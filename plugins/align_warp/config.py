@@ -51,8 +51,13 @@ class AlignConfig:
         max_energy: optional threshold on the summed energy L (None: not used).
         skeleton_inside_test: also reject skeleton segments fully inside the object (winding number).
         winding_accuracy: Warp fast-winding-number accuracy (2.0 is Warp's default).
-        quality_threshold: grasp-quality filter: keep residual e < this value (units of the QP).
+        quality: run the grasp-quality filter (the batched QP of ``dexonomy_core.quality``
+            unless the stage is given its own ``quality_fn``).
+        quality_threshold: grasp-quality filter: keep residual e < this value (units of the QP:
+            N² with torques divided by ``quality_torque_length``; λ = 1 N total normal force).
         quality_mu: (tangential, torsional) friction coefficients for the quality QP.
+        quality_backend: ``"warp"`` (on the stage's device) or ``"numpy"``.
+        quality_torque_length: metres torques are divided by; None = each object's scale.
         dedup_max_per_group: farthest-point de-duplication keeps at most this many per group
             (None: no count limit).
         dedup_min_distance: ... and stops when the farthest remaining pose is closer than this
@@ -82,8 +87,11 @@ class AlignConfig:
     max_energy: float | None = None
     skeleton_inside_test: bool = True
     winding_accuracy: float = 2.0
+    quality: bool = True
     quality_threshold: float = 0.01
     quality_mu: tuple[float, float] = (0.2, 0.001)
+    quality_backend: str = "warp"
+    quality_torque_length: float | None = None
     dedup_max_per_group: int | None = 10
     dedup_min_distance: float = 0.1
     dedup_w_rot: float = 1.0
@@ -110,6 +118,10 @@ class AlignConfig:
             raise ConfigError(
                 f"align config dedup_group={self.dedup_group!r} is unknown",
                 f"use one of {', '.join(DEDUP_GROUPS)}",
+            )
+        if self.quality_backend not in ("warp", "numpy"):
+            raise ConfigError(
+                f"align config quality_backend={self.quality_backend!r} is unknown", "use warp or numpy"
             )
         if self.dedup_max_per_group is not None and self.dedup_max_per_group < 1:
             raise ConfigError("align config dedup_max_per_group must be >= 1 or None", "give a count or null")

@@ -34,13 +34,19 @@ class QualityFn(Protocol):
         normals: (K, M, 3) float64, unit inward object normals.
         n_contacts: (K,) int, valid rows of ``points`` / ``normals``.
         mu: (tangential, torsional) friction coefficients.
+        scale: (K,) float64, metres: each grasp's object scale (half diagonal).
 
     Returns:
-        (K,) float64 residuals e (paper eq. 5, g = 0).
+        (K,) float64 residuals e (paper eq. 5, g = 0); inf or NaN for an infeasible grasp.
     """
 
     def __call__(
-        self, points: np.ndarray, normals: np.ndarray, n_contacts: np.ndarray, mu: tuple[float, float]
+        self,
+        points: np.ndarray,
+        normals: np.ndarray,
+        n_contacts: np.ndarray,
+        mu: tuple[float, float],
+        scale: np.ndarray,
     ) -> np.ndarray: ...
 
 
@@ -306,8 +312,10 @@ class WarpAligner:
     Args:
         config: an :class:`AlignConfig` or a mapping of its fields.
         device: Warp device (``"cpu"``, ``"cuda"``, ``"cuda:1"``).
-        quality_fn: batched grasp-quality QP (:class:`QualityFn`); None skips the quality
-            filter (reported in ``AlignmentResult.skipped_filters``).
+        quality_fn: batched grasp-quality QP (:class:`QualityFn`); None uses
+            :class:`~dexonomy_plugins.align_warp.quality.CoreQuality` (the core's batched QP) when
+            ``config.quality`` is on; with it off the filter is skipped (reported in
+            ``AlignmentResult.skipped_filters``).
     """
 
     kind = "align"
@@ -323,6 +331,12 @@ class WarpAligner:
         self.config = config if isinstance(config, AlignConfig) else AlignConfig.from_mapping(config)
         self.device = device
         self.quality_fn = quality_fn
+        if quality_fn is None and self.config.quality:
+            from dexonomy_plugins.align_warp.quality import CoreQuality
+
+            self.quality_fn = CoreQuality(
+                self.config.quality_backend, device, torque_length=self.config.quality_torque_length
+            )
 
     def warmup(self, device: str | None = None) -> None:
         """Compile (or load from the kernel cache) the stage's Warp kernels for ``device``."""
@@ -330,6 +344,12 @@ class WarpAligner:
         from dexonomy_plugins.align_warp import kernels
 
         wp.load_module(kernels, device=device or self.device)
+        from dexonomy_plugins.align_warp.quality import CoreQuality
+
+        if isinstance(self.quality_fn, CoreQuality) and self.quality_fn.backend == "warp":
+            from dexonomy_core.quality import wolfe_warp
+
+            wp.load_module(wolfe_warp, device=device or self.device)
 
     def _scale_bounds(self, scales: list[float]) -> tuple[float, float]:
         if self.config.scale_bounds is not None:
@@ -417,6 +437,7 @@ class WarpAligner:
                     ev.normals_obj[alive],
                     scene.n_contacts_np[samples.template_index[alive]],
                     cfg.quality_mu,
+                    ev.scale[alive],
                 ),
                 dtype=np.float64,
             ).reshape(-1)

@@ -52,7 +52,9 @@ def test_best_candidate_matches_the_fingertips(shape: str) -> None:
     assert result.samples == 192
     assert list(result.removed_by) == list(FILTERS)
     assert result.samples - sum(result.removed_by.values()) == result.kept
-    assert result.skipped_filters == ["quality"]
+    # the core's batched QP ran (μ = 0.2 / 0.001): these opposed fingertip grasps are force closure
+    assert result.skipped_filters == []
+    assert np.all(c.quality < 0.01)
 
 
 def test_same_seed_same_result_and_other_seed_differs() -> None:
@@ -68,9 +70,9 @@ def test_same_seed_same_result_and_other_seed_differs() -> None:
 def test_quality_filter_is_pluggable_and_counts_what_it_removes() -> None:
     calls = []
 
-    def quality(points, normals, n_contacts, mu):
+    def quality(points, normals, n_contacts, mu, scale):
         # a stand-in metric: the net of the unit inward normals (0 for an opposed grasp)
-        calls.append((points.shape, tuple(mu)))
+        calls.append((points.shape, tuple(mu), scale))
         mask = np.arange(points.shape[1])[None, :] < n_contacts[:, None]
         net = np.linalg.norm((normals * mask[..., None]).sum(axis=1), axis=1)
         return np.where(np.arange(len(points)) % 2 == 0, net, 1e9)  # reject every other grasp
@@ -80,6 +82,7 @@ def test_quality_filter_is_pluggable_and_counts_what_it_removes() -> None:
     cfg = {"steps": 40, "quality_threshold": 0.5, "dedup_max_per_group": None, "dedup_min_distance": 1e-9}
     res = WarpAligner(cfg, quality_fn=quality).run(inputs)
     assert calls and calls[0][1] == (0.2, 0.001) and calls[0][0][1:] == (4, 3)
+    assert np.allclose(calls[0][2], scale)
     reached = (
         64 - res.removed_by["pose_sanity"] - res.removed_by["contact_match"] - res.removed_by["skeleton"]
     )
@@ -93,8 +96,23 @@ def test_quality_filter_is_pluggable_and_counts_what_it_removes() -> None:
     assert np.all(np.isclose(np.abs(pts), half, atol=1e-4).any(axis=2))
 
 
+def test_quality_filter_rejects_contacts_that_all_push_one_way() -> None:
+    """Four fingertips on one face of the box match it perfectly but cannot hold it."""
+    from dexonomy_plugins.align_warp.arrays import TemplateArrays
+
+    hx = 0.03
+    pts = CENTRE + np.array([[hx, 0.01, 0.02], [hx, -0.01, 0.02], [hx, 0.01, -0.02], [hx, -0.01, -0.02]])
+    one_sided = TemplateArrays("one_face", pts, np.tile([-1.0, 0.0, 0.0], (4, 1)))
+    obj, scale = box()
+    inputs = AlignmentInputs([one_sided, box_template()], [obj], [scale], samples=96, seed=2)
+    res = WarpAligner({"steps": 60, "dedup_max_per_group": None, "dedup_min_distance": 1e-9}).run(inputs)
+    assert res.removed_by["quality"] > 0
+    assert res.kept > 0 and set(res.candidates.template_index) == {1}  # only the opposed grasp survives
+    assert np.all(res.candidates.quality < 0.01)
+
+
 def test_summary_and_files(tmp_path) -> None:
-    res, _, _ = _run("box", samples=32, steps=10)
+    res, _, _ = _run("box", samples=32, steps=10, quality=False)
     paths = res.save(tmp_path / "run")
     import json
 
@@ -112,6 +130,7 @@ def test_summary_and_files(tmp_path) -> None:
         assert key in summary
     assert summary["device"] == "cpu" and summary["samples"] == 32
     assert list(summary["removed_by"]) == list(FILTERS)
+    assert summary["skipped_filters"] == ["quality"] and summary["removed_by"]["quality"] == 0
     back = Candidates.load_npz(paths["candidates"])
     np.testing.assert_array_equal(back.obj_quat, res.candidates.obj_quat)
 
