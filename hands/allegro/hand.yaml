@@ -10,6 +10,9 @@ fingers:
   - {name: ring, links: [rf_tip, rf_distal, rf_medial, rf_proximal, rf_base], tip_link: rf_tip}
   - {name: thumb, links: [th_tip, th_distal, th_medial, th_proximal, th_base], tip_link: th_tip}
 palm_links: [palm]
+# No non-adjacent pair of links overlaps in 400 uniform random joint samples.
+collision:
+  exclude_pairs: []
 
 # --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_* (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).

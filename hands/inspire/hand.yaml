@@ -31,6 +31,11 @@ fingers:
   - {name: ring, links: [ring_intermediate, ring_proximal], tip_link: ring_intermediate}
   - {name: little, links: [pinky_intermediate, pinky_proximal], tip_link: pinky_intermediate}
 palm_links: [hand_base_link]
+# The thumb's proximal link overlaps the palm box in 94 % of uniform random joint samples
+# (and at q = 0): a modelling overlap, not a collision.
+collision:
+  exclude_pairs:
+    - [hand_base_link, thumb_proximal]
 
 # --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_* (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).

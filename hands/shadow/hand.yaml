@@ -12,6 +12,16 @@ fingers:
   - {name: little, links: [rh_lfdistal, rh_lfmiddle, rh_lfproximal, rh_lfknuckle, rh_lfmetacarpal], tip_link: rh_lfdistal}
   - {name: thumb, links: [rh_thdistal, rh_thmiddle, rh_thhub, rh_thproximal, rh_thbase], tip_link: rh_thdistal}
 palm_links: [rh_palm]
+# Grandparent pairs that overlap at the knuckles in 9-12 % of uniform random joint samples, and
+# Menagerie's own thumb exclusion; parent-child pairs are always skipped.
+collision:
+  exclude_pairs:
+    - [rh_palm, rh_ffproximal]
+    - [rh_palm, rh_mfproximal]
+    - [rh_palm, rh_rfproximal]
+    - [rh_palm, rh_lfknuckle]
+    - [rh_lfmetacarpal, rh_lfproximal]
+    - [rh_thproximal, rh_thmiddle]
 
 # --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_* (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).
