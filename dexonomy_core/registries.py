@@ -92,7 +92,7 @@ class HandRegistry(Registry[Path]):
     def __init__(self) -> None:
         super().__init__("hand")
 
-    def add(self, name: str, item: Path | str, *, source: str | None = None) -> None:  # type: ignore[override]
+    def add(self, name: str, item: Path | str, *, source: str | None = None) -> None:
         super().add(name, Path(item), source=source)
 
 
