@@ -26,7 +26,7 @@ import numpy as np
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.quality.wrench import (
     EDGES_PER_CONTACT,
-    check_friction,
+    friction_arrays,
     primitive_wrenches,
     unit_normals,
 )
@@ -73,12 +73,12 @@ def grasp_quality_batched(
     points: np.ndarray,
     normals: np.ndarray,
     centre: np.ndarray | tuple[float, float, float] = (0.0, 0.0, 0.0),
-    mu: tuple[float, float] = (0.2, 0.001),
+    mu: tuple[float, float] | np.ndarray = (0.2, 0.001),
     *,
     mask: np.ndarray | None = None,
     lam: float = 1.0,
     max_normal: float = 1.0,
-    torque_length: float = 1.0,
+    torque_length: float | np.ndarray = 1.0,
     backend: str = "numpy",
     device: str = "cpu",
     tol: float = 1e-13,
@@ -91,11 +91,12 @@ def grasp_quality_batched(
         points: ``(N, m, 3)`` float, contact points, metres, object frame of each grasp.
         normals: ``(N, m, 3)`` float, inward normals, object frame.
         centre: ``(N, 3)`` or ``(3,)`` float, torque reference per grasp, metres, object frame.
-        mu: ``(mu_tangential, mu_torsional)``; dimensionless and metres.
+        mu: ``(2,)`` or ``(N, 2)``: ``(mu_tangential, mu_torsional)``; dimensionless and metres.
         mask: ``(N, m)`` bool, real contacts (default all).
         lam: λ, total normal force, N; must not exceed ``max_normal``.
         max_normal: per-contact normal cap, N (inactive at the optimum when ``lam ≤ max_normal``).
-        torque_length: metres; torques are divided by it (see :mod:`~dexonomy_core.quality.wrench`).
+        torque_length: scalar or ``(N,)``, metres; torques are divided by it (e.g. each
+            object's scale; see :mod:`~dexonomy_core.quality.wrench`).
         backend: ``"numpy"`` or ``"warp"``.
         device: Warp device for ``backend="warp"`` (``"cpu"``, ``"cuda"``, ``"cuda:0"`` …).
         tol: relative Frank–Wolfe gap at which a grasp stops.
@@ -110,15 +111,10 @@ def grasp_quality_batched(
     """
     if backend not in BACKENDS:
         raise ConfigError(f"unknown batched QP backend {backend!r}", f"use one of {', '.join(BACKENDS)}")
-    mu = check_friction(mu)
     if not (0 <= lam <= max_normal):
         raise ConfigError(
             f"lam={lam} exceeds max_normal={max_normal} (or is negative)",
             "the batched solver needs 0 <= lam <= max_normal; use grasp_quality(solver='daqp') otherwise",
-        )
-    if not (np.isfinite(torque_length) and torque_length > 0):
-        raise ConfigError(
-            f"torque_length {torque_length!r} is not a positive length", "pass metres, e.g. 1.0"
         )
     p = np.asarray(points, dtype=np.float64)
     if p.ndim != 3 or p.shape[-1] != 3:
@@ -133,10 +129,12 @@ def grasp_quality_batched(
     if n.shape != p.shape:
         raise ConfigError(f"normals {n.shape} do not match points {p.shape}", "pass (N, m, 3) arrays")
     ctr = np.broadcast_to(np.asarray(centre, dtype=np.float64), (n_grasps, 3))
+    mu_t, mu_r, length = friction_arrays(mu, torque_length, (n_grasps,))
+    mu_b = np.stack([mu_t, mu_r], axis=-1)
     cap = 10 * EDGES_PER_CONTACT * m + 50 if max_iterations is None else int(max_iterations)
 
     if backend == "warp":
-        return _solve_warp(p, n, ctr, keep, mu, lam, torque_length, device, tol, cap)
+        return _solve_warp(p, n, ctr, keep, mu_b, length, lam, device, tol, cap)
 
     start = time.perf_counter()
     error = np.empty(n_grasps)
@@ -148,7 +146,7 @@ def grasp_quality_batched(
 
     for lo in range(0, n_grasps, max(1, chunk)):
         hi = min(n_grasps, lo + max(1, chunk))
-        prim = primitive_wrenches(p[lo:hi], n[lo:hi], ctr[lo:hi], mu, torque_length, keep[lo:hi])
+        prim = primitive_wrenches(p[lo:hi], n[lo:hi], ctr[lo:hi], mu_b[lo:hi], length[lo:hi], keep[lo:hi])
         valid = np.repeat(keep[lo:hi], EDGES_PER_CONTACT, axis=1)
         sol = min_norm_point(
             prim.reshape(hi - lo, m * EDGES_PER_CONTACT, 6), valid, tol=tol, max_iterations=cap
@@ -177,9 +175,9 @@ def _solve_warp(
     n: np.ndarray,
     ctr: np.ndarray,
     keep: np.ndarray,
-    mu: tuple[float, float],
+    mu: np.ndarray,
+    torque_length: np.ndarray,
     lam: float,
-    torque_length: float,
     device: str,
     tol: float,
     cap: int,
@@ -192,8 +190,8 @@ def _solve_warp(
     wp.init()
     n_grasps, m, _ = p.shape
     start = time.perf_counter()
-    arrays = warp_inputs(p, n, ctr, keep, device)
-    out = launch_warp(arrays, mu, lam, torque_length, tol, cap, device, wolfe_warp=wolfe_warp)
+    arrays = warp_inputs(p, n, ctr, keep, mu, torque_length, device)
+    out = launch_warp(arrays, lam, tol, cap, device, wolfe_warp=wolfe_warp)
     weights = out["weights"].numpy()
     error = out["sq_norm"].numpy() * lam**2
     gap = out["gap"].numpy() * lam**2
@@ -216,9 +214,26 @@ def _solve_warp(
 
 
 def warp_inputs(
-    p: np.ndarray, n: np.ndarray, ctr: np.ndarray, keep: np.ndarray, device: str
+    p: np.ndarray,
+    n: np.ndarray,
+    ctr: np.ndarray,
+    keep: np.ndarray,
+    mu: np.ndarray,
+    torque_length: np.ndarray,
+    device: str,
 ) -> dict[str, Any]:
-    """Copy the batch to Warp arrays on ``device`` (float64 points/normals/centres, int32 mask)."""
+    """Copy a batch to Warp arrays on ``device``.
+
+    Args:
+        p: ``(N, m, 3)`` contact points, metres; ``n``: ``(N, m, 3)`` unit inward normals.
+        ctr: ``(N, 3)`` torque reference points, metres.
+        keep: ``(N, m)`` bool validity mask.
+        mu: ``(N, 2)`` friction pairs; ``torque_length``: ``(N,)`` metres.
+        device: Warp device.
+
+    Returns:
+        The kernel's input arrays by name (float64 vectors, int32 mask).
+    """
     import warp as wp
 
     return {
@@ -226,14 +241,17 @@ def warp_inputs(
         "normals": wp.array(np.ascontiguousarray(n), dtype=wp.vec3d, device=device),
         "centre": wp.array(np.ascontiguousarray(ctr), dtype=wp.vec3d, device=device),
         "mask": wp.array(keep.astype(np.int32), dtype=wp.int32, device=device),
+        "mu_t": wp.array(np.ascontiguousarray(mu[:, 0]), dtype=wp.float64, device=device),
+        "mu_r": wp.array(np.ascontiguousarray(mu[:, 1]), dtype=wp.float64, device=device),
+        "inv_length": wp.array(
+            1.0 / np.asarray(torque_length, dtype=np.float64), dtype=wp.float64, device=device
+        ),
     }
 
 
 def launch_warp(
     arrays: dict[str, Any],
-    mu: tuple[float, float],
     lam: float,
-    torque_length: float,
     tol: float,
     cap: int,
     device: str,
@@ -262,9 +280,9 @@ def launch_warp(
             arrays["normals"],
             arrays["centre"],
             arrays["mask"],
-            wp.float64(mu[0]),
-            wp.float64(mu[1]),
-            wp.float64(1.0 / torque_length),
+            arrays["mu_t"],
+            arrays["mu_r"],
+            arrays["inv_length"],
             wp.float64(lam),
             wp.float64(tol),
             int(cap),

@@ -141,9 +141,9 @@ def wolfe_kernel(
     normals: wp.array2d(dtype=wp.vec3d),
     centre: wp.array(dtype=wp.vec3d),
     mask: wp.array2d(dtype=wp.int32),
-    mu_t: wp.float64,
-    mu_r: wp.float64,
-    inv_l: wp.float64,
+    mu_t_arr: wp.array(dtype=wp.float64),
+    mu_r_arr: wp.array(dtype=wp.float64),
+    inv_l_arr: wp.array(dtype=wp.float64),
     lam_total: wp.float64,
     tol: wp.float64,
     max_iter: int,
@@ -155,6 +155,9 @@ def wolfe_kernel(
 ):
     tid = wp.tid()
     m = points.shape[1]
+    mu_t = mu_t_arr[tid]
+    mu_r = mu_r_arr[tid]
+    inv_l = inv_l_arr[tid]
     inf = wp.float64(1e300)
     # Initial point: the primitive of least norm; scale = the largest squared norm.
     best = inf

@@ -112,12 +112,50 @@ def tangent_frames(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return d, c
 
 
+def friction_arrays(
+    mu: tuple[float, float] | np.ndarray, torque_length: float | np.ndarray, batch_shape: tuple[int, ...]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Broadcast friction and torque length to a batch, validating them.
+
+    Args:
+        mu: ``(2,)`` or ``(*batch_shape, 2)``: ``(mu_tangential, mu_torsional)``, ≥ 0.
+        torque_length: scalar or ``batch_shape`` array, metres, > 0.
+        batch_shape: the leading (grasp) dimensions.
+
+    Returns:
+        ``(mu_t, mu_r, torque_length)``, each a float64 array of ``batch_shape``.
+
+    Raises:
+        ConfigError: on negative, non-finite or mis-shaped values.
+    """
+    mu_arr = np.asarray(mu, dtype=np.float64)
+    length = np.asarray(torque_length, dtype=np.float64)
+    try:
+        if mu_arr.ndim == 0 or mu_arr.shape[-1] != 2:
+            raise ValueError("friction needs a last axis of 2")
+        mu_b = np.broadcast_to(mu_arr, (*batch_shape, 2))
+        length_b = np.broadcast_to(length, batch_shape)
+    except ValueError as exc:
+        raise ConfigError(
+            f"friction {mu_arr.shape} / torque_length {length.shape} do not fit batch {batch_shape}",
+            "pass mu as (2,) or (N, 2) and torque_length as a scalar or (N,)",
+        ) from exc
+    if not np.all(np.isfinite(mu_b)) or np.any(mu_b < 0):
+        raise ConfigError(
+            "friction coefficients must be finite and non-negative",
+            "pass mu=(mu_tangential, mu_torsional), e.g. (0.2, 0.001)",
+        )
+    if not np.all(np.isfinite(length_b)) or np.any(length_b <= 0):
+        raise ConfigError("torque_length must be a positive length", "pass metres (1.0 = no normalisation)")
+    return mu_b[..., 0], mu_b[..., 1], length_b
+
+
 def primitive_wrenches(
     points: np.ndarray,
     normals: np.ndarray,
     centre: np.ndarray | tuple[float, float, float] = (0.0, 0.0, 0.0),
-    mu: tuple[float, float] = (0.2, 0.001),
-    torque_length: float = 1.0,
+    mu: tuple[float, float] | np.ndarray = (0.2, 0.001),
+    torque_length: float | np.ndarray = 1.0,
     mask: np.ndarray | None = None,
 ) -> np.ndarray:
     """The 6 primitive wrenches of every contact (see the module table).
@@ -126,8 +164,9 @@ def primitive_wrenches(
         points: ``(..., m, 3)`` float, contact points, metres, object frame.
         normals: ``(..., m, 3)`` float, inward normals, object frame (normalised here).
         centre: ``(..., 3)`` or ``(3,)`` float, the torque reference point, metres, object frame.
-        mu: ``(mu_tangential, mu_torsional)``, dimensionless and metres.
-        torque_length: metres; torque rows are divided by it (1.0 = unnormalised).
+        mu: ``(2,)`` or ``(..., 2)``: ``(mu_tangential, mu_torsional)``, dimensionless and metres.
+        torque_length: scalar or ``(...)``, metres; torque rows are divided by it (1.0 =
+            unnormalised).
         mask: ``(..., m)`` bool, real contacts; masked-out contacts get zero wrenches.
 
     Returns:
@@ -137,12 +176,6 @@ def primitive_wrenches(
     Raises:
         ConfigError: on bad friction, a non-positive torque length or a bad normal.
     """
-    mu_t, mu_r = check_friction(mu)
-    if not (np.isfinite(torque_length) and torque_length > 0):
-        raise ConfigError(
-            f"torque_length {torque_length!r} is not a positive length",
-            "pass a length in metres (1.0 = no normalisation)",
-        )
     p = np.asarray(points, dtype=np.float64)
     n = unit_normals(normals, mask)
     if p.shape != n.shape or p.shape[-1] != 3 or p.ndim < 2:
@@ -150,15 +183,18 @@ def primitive_wrenches(
             f"points {p.shape} and normals {n.shape} do not match",
             "pass (..., m, 3) arrays of the same shape",
         )
+    mu_t, mu_r, length = friction_arrays(mu, torque_length, p.shape[:-2])
+    mu_t = mu_t[..., None, None]
+    mu_r = mu_r[..., None, None]
     d, c = tangent_frames(n)
     r = p - np.asarray(centre, dtype=np.float64)[..., None, :]
     forces = np.stack([n + mu_t * d, n - mu_t * d, n + mu_t * c, n - mu_t * c, n, n], axis=-2)
     torques = np.cross(r[..., None, :], forces)
     torques[..., 4, :] += mu_r * n
     torques[..., 5, :] -= mu_r * n
-    wrenches = np.concatenate([forces, torques / torque_length], axis=-1)
+    wrenches = np.concatenate([forces, torques / length[..., None, None, None]], axis=-1)
     if mask is not None:
-        wrenches = wrenches * np.asarray(mask, dtype=bool)[..., None, None]
+        wrenches = np.where(np.asarray(mask, dtype=bool)[..., None, None], wrenches, 0.0)
     return wrenches
 
 
