@@ -213,6 +213,9 @@ class AlignmentResult:
         seed: the run's seed.
         config: the :class:`AlignConfig` as a dict.
         template_names, object_names: names by index.
+        removed_at: (N,) int8 per initial sample: index into ``FILTERS`` of the filter that
+            removed it, −1 if kept.
+        sample_object_index, sample_template_index: (N,) int per initial sample.
     """
 
     candidates: Candidates
@@ -225,10 +228,43 @@ class AlignmentResult:
     config: dict[str, Any]
     template_names: list[str]
     object_names: list[str]
+    removed_at: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int8))
+    sample_object_index: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    sample_template_index: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
     @property
     def kept(self) -> int:
         return len(self.candidates)
+
+    def pass_rates(self, filters: Sequence[str], by: str | None = None) -> dict[str, dict[str, float]]:
+        """Fraction of the samples that reach each filter and pass it.
+
+        Args:
+            filters: filter names in order (``stage.FILTERS``).
+            by: None for all samples, ``"object"`` or ``"template"`` for one row per name.
+
+        Returns:
+            row name (``"all"`` or the object / template name) -> filter name -> passed / reached
+            (NaN where no sample reached it), plus ``"samples"`` and ``"kept"``.
+        """
+        if by is None:
+            groups = {"all": np.ones(len(self.removed_at), dtype=bool)}
+        else:
+            idx, names = (
+                (self.sample_object_index, self.object_names)
+                if by == "object"
+                else (self.sample_template_index, self.template_names)
+            )
+            groups = {name: idx == k for k, name in enumerate(names)}
+        out: dict[str, dict[str, float]] = {}
+        for name, sel in groups.items():
+            at = self.removed_at[sel]
+            row: dict[str, float] = {"samples": float(sel.sum()), "kept": float((at == -1).sum())}
+            for k, f in enumerate(filters):
+                reached = int(((at == -1) | (at >= k)).sum())
+                row[f] = float((reached - (at == k).sum()) / reached) if reached else float("nan")
+            out[name] = row
+        return out
 
     def summary(self) -> dict[str, Any]:
         """The ``summary.json`` content (issue 4's required keys and a few more)."""

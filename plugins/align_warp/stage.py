@@ -395,9 +395,12 @@ class WarpAligner:
         skipped: list[str] = []
         quality = np.full(len(samples), np.nan)
 
+        removed_at = np.full(len(samples), -1, dtype=np.int8)
+
         def step(name: str, keep_mask: np.ndarray, t_begin: float) -> None:
             nonlocal alive
             removed[name] = int(len(alive) - int(keep_mask.sum()))
+            removed_at[alive[~keep_mask]] = FILTERS.index(name)
             alive = alive[keep_mask]
             timings[name] = time.perf_counter() - t_begin
 
@@ -453,6 +456,7 @@ class WarpAligner:
         t0 = time.perf_counter()
         keep = self._dedup(samples, ev, alive)
         removed["dedup"] = int(len(alive) - len(keep))
+        removed_at[np.setdiff1d(alive, keep)] = FILTERS.index("dedup")
         alive = keep
         timings["dedup"] = time.perf_counter() - t0
         timings["total"] = time.perf_counter() - t_start
@@ -483,6 +487,9 @@ class WarpAligner:
             config=cfg.to_dict(),
             template_names=[t.name for t in inputs.templates],
             object_names=[o.name for o in inputs.objects],
+            removed_at=removed_at,
+            sample_object_index=samples.object_index.astype(np.int64),
+            sample_template_index=samples.template_index.astype(np.int64),
         )
 
     def _dedup(self, samples: InitialSamples, ev: PoseEvaluation, alive: np.ndarray) -> np.ndarray:

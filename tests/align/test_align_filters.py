@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-from align_shapes import CENTRE, box, box_template
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs, TemplateArrays
 from dexonomy_plugins.align_warp.config import AlignConfig
 from dexonomy_plugins.align_warp.dedup import farthest_point_select
 from dexonomy_plugins.align_warp.rotations import quat_from_axis_angle, quat_normalize
 from dexonomy_plugins.align_warp.stage import WarpScene, pack_params, skeleton_hits
+from dexonomy_plugins.align_warp.synthetic import CENTRE, box, box_template
 
 Z90 = quat_from_axis_angle(np.array([0.0, 0.0, 1.0]), np.pi / 2)
 IDENT = np.array([1.0, 0.0, 0.0, 0.0])

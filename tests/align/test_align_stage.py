@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from align_shapes import (
+from dexonomy_plugins.align_warp.arrays import AlignmentInputs, Candidates
+from dexonomy_plugins.align_warp.stage import FILTERS, WarpAligner
+from dexonomy_plugins.align_warp.synthetic import (
     CENTRE,
     box,
     box_template,
@@ -13,8 +15,6 @@ from align_shapes import (
     sphere,
     sphere_template,
 )
-from dexonomy_plugins.align_warp.arrays import AlignmentInputs, Candidates
-from dexonomy_plugins.align_warp.stage import FILTERS, WarpAligner
 
 from dexonomy_core.errors import ConfigError, StageError
 
@@ -52,6 +52,11 @@ def test_best_candidate_matches_the_fingertips(shape: str) -> None:
     assert result.samples == 192
     assert list(result.removed_by) == list(FILTERS)
     assert result.samples - sum(result.removed_by.values()) == result.kept
+    assert np.array_equal(np.flatnonzero(result.removed_at == -1), np.sort(c.sample_index))
+    for k, name in enumerate(FILTERS):
+        assert int((result.removed_at == k).sum()) == result.removed_by[name]
+    rates = result.pass_rates(FILTERS, by="object")[shape]
+    assert rates["kept"] == result.kept and 0 < rates["contact_match"] <= 1
     # the core's batched QP ran (μ = 0.2 / 0.001): these opposed fingertip grasps are force closure
     assert result.skipped_filters == []
     assert np.all(c.quality < 0.01)
