@@ -100,6 +100,7 @@ class ConvexShape:
     pos: np.ndarray
     hull_eq: np.ndarray | None = None
     hull_tri: np.ndarray | None = None
+    hull_volume: float = 0.0
 
     def to_local(self, p_link: np.ndarray) -> np.ndarray:
         return (np.asarray(p_link, float) - self.pos) @ self.rot
@@ -134,6 +135,21 @@ class ConvexShape:
         else:  # plane, hfield, sdf plugins: not part of a hand's convex geometry
             out = np.full(len(p), np.inf)
         return np.asarray(out, dtype=float)
+
+    def volume(self) -> float:
+        """Volume, m^3 (the hull's for meshes)."""
+        s = self.size
+        if self.kind == "sphere":
+            return float(4 / 3 * np.pi * s[0] ** 3)
+        if self.kind == "capsule":
+            return float(np.pi * s[0] ** 2 * 2 * s[1] + 4 / 3 * np.pi * s[0] ** 3)
+        if self.kind == "cylinder":
+            return float(np.pi * s[0] ** 2 * 2 * s[1])
+        if self.kind == "box":
+            return float(8 * s[0] * s[1] * s[2])
+        if self.kind == "ellipsoid":
+            return float(4 / 3 * np.pi * s[0] * s[1] * s[2])
+        return self.hull_volume
 
     def centre_and_axis(self) -> tuple[np.ndarray, np.ndarray]:
         """A central point and the long axis, both in the link frame."""
@@ -209,6 +225,7 @@ def link_geometries(model: Any) -> dict[str, LinkGeometry]:
             hull = ConvexHull(verts)
             shape.hull_eq = hull.equations
             shape.hull_tri = verts[hull.simplices]
+            shape.hull_volume = float(hull.volume)
         out[model.body(int(model.geom_bodyid[g])).name].shapes.append(shape)
     return out
 
@@ -407,3 +424,166 @@ def surface_point(
     t = _march(geom.sdf, inside[None], u, 0.0)
     p = inside + t * u
     return p, geom.gradient(p[None])[0]
+
+
+def _rest_poses(model: Any, qpos: np.ndarray) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    import mujoco
+
+    data = mujoco.MjData(model)
+    data.qpos[:] = qpos
+    mujoco.mj_kinematics(model, data)
+    return {
+        model.body(i).name: (data.xpos[i].copy(), data.xmat[i].reshape(3, 3).copy())
+        for i in range(model.nbody)
+    }
+
+
+def _shapes_centre(geom: LinkGeometry) -> np.ndarray:
+    if not geom.shapes:
+        return np.zeros(3)
+    weights = np.array([s.volume() for s in geom.shapes]) + 1e-12
+    centres = np.array([s.centre_and_axis()[0] for s in geom.shapes])
+    result: np.ndarray = (centres * weights[:, None]).sum(0) / weights.sum()
+    return result
+
+
+def _deepest_on_line(geom: LinkGeometry, centre: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    ts = np.linspace(-0.05, 0.05, 201)
+    values = geom.sdf(centre + ts[:, None] * direction)
+    result: np.ndarray = centre + ts[int(np.argmin(values))] * direction
+    return result
+
+
+def _r(v: np.ndarray, nd: int = 4) -> list[float]:
+    return [float(x) + 0.0 for x in np.round(np.asarray(v, float), nd)]
+
+
+def suggest_geometry(hand: LoadedHand, standoff: float = 0.03) -> dict[str, Any]:
+    """Derive palm_normal, grasp_centre, keypoints and skeleton from the collision geometry.
+
+    Works on a description that has only its model, root, fingers and palm links (onboarding a
+    new hand): the returned dict holds YAML-ready values for the remaining fields.
+
+    Method, at the model's rest configuration (``qpos0``, root at the identity):
+
+    - palm normal: the outward surface normal of the palm where the line through the palm's
+      centre along the fingers' flexion direction leaves it (flexion direction = mean fingertip
+      displacement when the non-thumb fingers go to mid-range, minus its along-finger part);
+    - grasp centre: ``standoff`` metres in front of that palm surface point;
+    - skeleton: :func:`suggest_segments` per link (fingertip links shortened);
+    - keypoints: per finger link, a pad point where a ray from inside the link toward the palm
+      side (for the thumb: toward the grasp centre) leaves it, with the surface normal; on tip
+      links also a tip point (ray at 45° between the finger axis and the pad direction); on the
+      palm, the centre and points 2–2.5 cm distal, proximal, radial and ulnar of it.
+
+    Returns:
+        ``{"palm_normal", "grasp_centre", "keypoints", "skeleton"}`` (root / link frames, metres).
+    """
+    model, desc = hand.model, hand.description
+    geoms = link_geometries(model)
+    rest = _rest_poses(model, model.qpos0)
+    fingers = [f for f in desc.fingers if f.name != "thumb"] or list(desc.fingers)
+    thumbs = [f for f in desc.fingers if f.name == "thumb"]
+
+    def tip_world(poses: dict[str, tuple[np.ndarray, np.ndarray]], link: str) -> np.ndarray:
+        p, rot = poses[link]
+        result: np.ndarray = p + rot @ _shapes_centre(geoms[link])
+        return result
+
+    disp, along = [], []
+    for finger in fingers:
+        q = model.qpos0.copy()
+        for link in finger.links:
+            bid = model.body(link).id
+            for j in range(model.njnt):
+                if model.jnt_bodyid[j] == bid and model.jnt_type[j] in (2, 3):  # slide, hinge
+                    lo, hi = model.jnt_range[j]
+                    q[model.jnt_qposadr[j]] = 0.5 * (lo + hi) if model.jnt_limited[j] else 0.5
+        flexed = _rest_poses(model, q)
+        disp.append(tip_world(flexed, finger.tip_link) - tip_world(rest, finger.tip_link))
+        along.append(tip_world(rest, finger.tip_link) - rest[finger.links[-1]][0])
+    finger_dir = np.mean(along, axis=0)
+    finger_dir /= np.linalg.norm(finger_dir)
+    flex = np.mean(disp, axis=0)
+    flex -= finger_dir * (flex @ finger_dir)
+    flex /= np.linalg.norm(flex)
+
+    palm = geoms[desc.palm_links[0]]
+    p_palm, r_palm = rest[desc.palm_links[0]]
+    centre_link = _shapes_centre(palm)
+    flex_link = r_palm.T @ flex
+    start = _deepest_on_line(palm, centre_link, flex_link)
+    _, normal_link = surface_point(palm, start, flex_link)
+    start = _deepest_on_line(palm, centre_link, normal_link)
+    surf_link, normal_link = surface_point(palm, start, normal_link)
+    normal = r_palm @ normal_link
+    grasp_centre = p_palm + r_palm @ surf_link + standoff * normal
+
+    keypoints: list[dict[str, Any]] = []
+    skeleton: dict[str, list[list[list[float]]]] = {}
+    tips = {f.tip_link for f in desc.fingers}
+    lateral = np.cross(normal, finger_dir)
+    if thumbs:
+        lateral *= np.sign(lateral @ (rest[thumbs[0].links[-1]][0] - (p_palm + r_palm @ start))) or 1.0
+    for link in desc.palm_links:
+        geom = geoms[link]
+        if not geom.shapes:
+            continue
+        skeleton[link] = suggest_segments(geom)
+        p_link, r_link = rest[link]
+        start_world = p_palm + r_palm @ start
+        for tag, offset in (
+            ("centre", 0.0 * finger_dir),
+            ("distal", 0.025 * finger_dir),
+            ("proximal", -0.025 * finger_dir),
+            ("radial", 0.02 * lateral),
+            ("ulnar", -0.02 * lateral),
+        ):
+            inside = r_link.T @ (start_world + offset - p_link)
+            if geom.sdf(inside[None])[0] >= 0:
+                continue
+            point, n_out = surface_point(geom, inside, r_link.T @ normal)
+            prefix = "palm" if len(desc.palm_links) == 1 else link
+            keypoints.append(
+                {"name": f"{prefix}_{tag}", "link": link, "point": _r(point), "normal": _r(n_out)}
+            )
+    for finger in desc.fingers:
+        for link in finger.links:
+            geom = geoms[link]
+            if not geom.shapes or link in skeleton:
+                continue
+            is_tip = link in tips
+            segs = suggest_segments(geom, tip=is_tip)
+            if segs:
+                skeleton[link] = segs
+            full = suggest_segments(geom)
+            if not full:
+                continue
+            a, b = np.asarray(full[0][0]), np.asarray(full[0][1])
+            if np.linalg.norm(a) > np.linalg.norm(b):
+                a, b = b, a
+            axis = b - a
+            axis = axis / (np.linalg.norm(axis) or 1.0)
+            inside = a + (0.6 if is_tip else 0.5) * (b - a)
+            p_link, r_link = rest[link]
+            target = (
+                r_link.T @ (grasp_centre - p_link) - inside if finger.name == "thumb" else r_link.T @ normal
+            )
+            target = target - axis * (target @ axis)
+            if np.linalg.norm(target) < 1e-9:
+                continue
+            target /= np.linalg.norm(target)
+            point, n_out = surface_point(geom, inside, target)
+            keypoints.append({"name": f"{link}_pad", "link": link, "point": _r(point), "normal": _r(n_out)})
+            if is_tip:
+                direction = axis + target
+                point, n_out = surface_point(geom, a + 0.5 * (b - a), direction / np.linalg.norm(direction))
+                keypoints.append(
+                    {"name": f"{link}_tip", "link": link, "point": _r(point), "normal": _r(n_out)}
+                )
+    return {
+        "palm_normal": _r(normal),
+        "grasp_centre": _r(grasp_centre),
+        "keypoints": keypoints,
+        "skeleton": skeleton,
+    }

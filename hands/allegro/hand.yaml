@@ -14,7 +14,7 @@ palm_links: [palm]
 collision:
   exclude_pairs: []
 
-# --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_* (see README.md)
+# --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_geometry (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).
 palm_normal: [1, 0, 0]
 # Root frame, metres: 3 cm in front of the palm surface centre.
@@ -46,8 +46,8 @@ keypoints:
   - {name: rf_base_pad, link: rf_base, point: [0.0098, 0, 0.0082], normal: [1, 0, 0]}
   - {name: th_tip_pad, link: th_tip, point: [0.0048, 0.011, 0.0378], normal: [0.4015, 0.9158, 0]}
   - {name: th_tip_tip, link: th_tip, point: [0.0046, 0.0105, 0.0465], normal: [0.3843, 0.8764, 0.2903]}
-  - {name: th_distal_pad, link: th_distal, point: [0.006, 0.0138, 0.0157], normal: [0, 1, 0]}
-  - {name: th_medial_pad, link: th_medial, point: [0.006, 0.0138, 0.0257], normal: [0, 1, 0]}
+  - {name: th_distal_pad, link: th_distal, point: [0.006, 0.0137, 0.0157], normal: [0, 1, 0]}
+  - {name: th_medial_pad, link: th_medial, point: [0.006, 0.0137, 0.0257], normal: [0, 1, 0]}
   - {name: th_proximal_pad, link: th_proximal, point: [0.0031, 0, 0], normal: [0, 0, -1]}
   - {name: th_base_pad, link: th_base, point: [-0.0129, 0.026, 0.0146], normal: [0, 1, 0]}
 # Link frames, metres: each collision geom's long axis, inset by half its inradius;

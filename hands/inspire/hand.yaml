@@ -37,23 +37,23 @@ collision:
   exclude_pairs:
     - [hand_base_link, thumb_proximal]
 
-# --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_* (see README.md)
+# --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_geometry (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).
 palm_normal: [-1, 0, 0]
 # Root frame, metres: 3 cm in front of the palm surface centre.
-grasp_centre: [-0.0528, -0.0775, 0]
+grasp_centre: [-0.0528, -0.0665, 0]
 # Link frames, metres; on the collision surface, normal pointing out of the hand.
 keypoints:
-  - {name: palm_centre, link: hand_base_link, point: [-0.0228, -0.0775, 0], normal: [-1, 0, 0]}
-  - {name: palm_distal, link: hand_base_link, point: [-0.0161, -0.1023, 0.0032], normal: [-1, 0, 0]}
-  - {name: palm_proximal, link: hand_base_link, point: [-0.0228, -0.0527, -0.0031], normal: [-1, 0, 0]}
-  - {name: palm_radial, link: hand_base_link, point: [-0.0228, -0.0801, -0.0198], normal: [-1, 0, 0]}
-  - {name: palm_ulnar, link: hand_base_link, point: [-0.0228, -0.075, 0.0199], normal: [-1, 0, 0]}
-  - {name: thumb_distal_pad, link: thumb_distal, point: [0.0065, 0.01, -0.0002], normal: [-0.38, 0.563, 0.7339]}
-  - {name: thumb_distal_tip, link: thumb_distal, point: [0.0105, 0.0127, -0.0007], normal: [-0.2727, 0.6261, 0.7305]}
-  - {name: thumb_intermediate_pad, link: thumb_intermediate, point: [0.0033, 0.004, 0.0008], normal: [-0.0191, 0.1173, 0.9929]}
-  - {name: thumb_proximal_pad, link: thumb_proximal, point: [0.0225, 0.0195, 0.0013], normal: [-0.0548, 0.0561, 0.9969]}
-  - {name: thumb_proximal_base_pad, link: thumb_proximal_base, point: [-0.0001, 0.005, -0.0055], normal: [0.2793, 0.9602, 0.0001]}
+  - {name: palm_centre, link: hand_base_link, point: [-0.0228, -0.0665, 0], normal: [-1, 0, 0]}
+  - {name: palm_distal, link: hand_base_link, point: [-0.0161, -0.0913, 0.0032], normal: [-1, 0, 0]}
+  - {name: palm_proximal, link: hand_base_link, point: [-0.0228, -0.0417, -0.0032], normal: [-1, 0, 0]}
+  - {name: palm_radial, link: hand_base_link, point: [-0.0228, -0.069, -0.0198], normal: [-1, 0, 0]}
+  - {name: palm_ulnar, link: hand_base_link, point: [-0.0228, -0.0639, 0.0199], normal: [-1, 0, 0]}
+  - {name: thumb_distal_pad, link: thumb_distal, point: [0.007, 0.0094, 0.0003], normal: [-0.2119, 0.3834, 0.8989]}
+  - {name: thumb_distal_tip, link: thumb_distal, point: [0.0109, 0.0122, -0.0002], normal: [-0.1618, 0.4641, 0.8709]}
+  - {name: thumb_intermediate_pad, link: thumb_intermediate, point: [0.0043, 0.0029, 0.0009], normal: [0.0066, 0.0331, 0.9994]}
+  - {name: thumb_proximal_pad, link: thumb_proximal, point: [0.0235, 0.0177, 0.0014], normal: [-0.0302, 0.0191, 0.9994]}
+  - {name: thumb_proximal_base_pad, link: thumb_proximal_base, point: [-0.0005, 0.0051, -0.0066], normal: [0.2792, 0.9602, 0]}
   - {name: index_intermediate_pad, link: index_intermediate, point: [-0.0051, 0.0232, -0.005], normal: [-0.9981, -0.0592, -0.0175]}
   - {name: index_intermediate_tip, link: index_intermediate, point: [-0.0052, 0.0249, -0.005], normal: [-0.9981, -0.0592, -0.0149]}
   - {name: index_proximal_pad, link: index_proximal, point: [-0.0093, 0.0123, -0.0061], normal: [-0.9882, 0.1533, 0]}
@@ -63,8 +63,8 @@ keypoints:
   - {name: ring_intermediate_pad, link: ring_intermediate, point: [-0.0051, 0.0232, -0.005], normal: [-0.9981, -0.0592, -0.0175]}
   - {name: ring_intermediate_tip, link: ring_intermediate, point: [-0.0052, 0.0249, -0.005], normal: [-0.9981, -0.0592, -0.0149]}
   - {name: ring_proximal_pad, link: ring_proximal, point: [-0.0093, 0.0123, -0.0061], normal: [-0.9882, 0.1533, 0]}
-  - {name: pinky_intermediate_pad, link: pinky_intermediate, point: [-0.0042, 0.0188, -0.005], normal: [-0.9995, -0.0321, -0]}
-  - {name: pinky_intermediate_tip, link: pinky_intermediate, point: [-0.0043, 0.0211, -0.005], normal: [-0.9995, -0.0321, -0]}
+  - {name: pinky_intermediate_pad, link: pinky_intermediate, point: [-0.0042, 0.0188, -0.005], normal: [-0.9995, -0.0321, 0]}
+  - {name: pinky_intermediate_tip, link: pinky_intermediate, point: [-0.0043, 0.0211, -0.005], normal: [-0.9995, -0.0321, 0]}
   - {name: pinky_proximal_pad, link: pinky_proximal, point: [-0.0093, 0.0123, -0.0061], normal: [-0.9882, 0.1533, 0]}
 # Link frames, metres: each collision geom's long axis, inset by half its inradius;
 # the fingertip links keep only the proximal half.

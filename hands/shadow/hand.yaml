@@ -23,7 +23,7 @@ collision:
     - [rh_lfmetacarpal, rh_lfproximal]
     - [rh_thproximal, rh_thmiddle]
 
-# --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_* (see README.md)
+# --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_geometry (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).
 palm_normal: [0, -1, 0]
 # Root frame, metres: 3 cm in front of the palm surface centre.
@@ -35,22 +35,22 @@ keypoints:
   - {name: palm_proximal, link: rh_palm, point: [0.0037, -0.0132, 0.0085], normal: [-0.4618, -0.887, 0]}
   - {name: palm_ulnar, link: rh_palm, point: [-0.0163, -0.012, 0.0335], normal: [0, -1, 0]}
   - {name: rh_ffdistal_pad, link: rh_ffdistal, point: [0.0002, -0.0061, 0.022], normal: [0.0001, -0.9767, 0.2146]}
-  - {name: rh_ffdistal_tip, link: rh_ffdistal, point: [0.0001, -0.0053, 0.0252], normal: [-0, -0.9685, 0.2491]}
+  - {name: rh_ffdistal_tip, link: rh_ffdistal, point: [0.0001, -0.0053, 0.0252], normal: [0, -0.9685, 0.2491]}
   - {name: rh_ffmiddle_pad, link: rh_ffmiddle, point: [0, -0.009, 0.0125], normal: [0, -1, 0]}
   - {name: rh_ffproximal_pad, link: rh_ffproximal, point: [0, -0.009, 0.025], normal: [0, -1, 0]}
   - {name: rh_ffknuckle_pad, link: rh_ffknuckle, point: [0, -0.009, 0], normal: [0, -1, 0]}
   - {name: rh_mfdistal_pad, link: rh_mfdistal, point: [0.0002, -0.0061, 0.022], normal: [0.0001, -0.9767, 0.2146]}
-  - {name: rh_mfdistal_tip, link: rh_mfdistal, point: [0.0001, -0.0053, 0.0252], normal: [-0, -0.9685, 0.2491]}
+  - {name: rh_mfdistal_tip, link: rh_mfdistal, point: [0.0001, -0.0053, 0.0252], normal: [0, -0.9685, 0.2491]}
   - {name: rh_mfmiddle_pad, link: rh_mfmiddle, point: [0, -0.009, 0.0125], normal: [0, -1, 0]}
   - {name: rh_mfproximal_pad, link: rh_mfproximal, point: [0, -0.009, 0.025], normal: [0, -1, 0]}
   - {name: rh_mfknuckle_pad, link: rh_mfknuckle, point: [0, -0.009, 0], normal: [0, -1, 0]}
   - {name: rh_rfdistal_pad, link: rh_rfdistal, point: [0.0002, -0.0061, 0.022], normal: [0.0001, -0.9767, 0.2146]}
-  - {name: rh_rfdistal_tip, link: rh_rfdistal, point: [0.0001, -0.0053, 0.0252], normal: [-0, -0.9685, 0.2491]}
+  - {name: rh_rfdistal_tip, link: rh_rfdistal, point: [0.0001, -0.0053, 0.0252], normal: [0, -0.9685, 0.2491]}
   - {name: rh_rfmiddle_pad, link: rh_rfmiddle, point: [0, -0.009, 0.0125], normal: [0, -1, 0]}
   - {name: rh_rfproximal_pad, link: rh_rfproximal, point: [0, -0.009, 0.025], normal: [0, -1, 0]}
   - {name: rh_rfknuckle_pad, link: rh_rfknuckle, point: [0, -0.009, 0], normal: [0, -1, 0]}
   - {name: rh_lfdistal_pad, link: rh_lfdistal, point: [0.0002, -0.0061, 0.022], normal: [0.0001, -0.9767, 0.2146]}
-  - {name: rh_lfdistal_tip, link: rh_lfdistal, point: [0.0001, -0.0053, 0.0252], normal: [-0, -0.9685, 0.2491]}
+  - {name: rh_lfdistal_tip, link: rh_lfdistal, point: [0.0001, -0.0053, 0.0252], normal: [0, -0.9685, 0.2491]}
   - {name: rh_lfmiddle_pad, link: rh_lfmiddle, point: [0, -0.009, 0.0125], normal: [0, -1, 0]}
   - {name: rh_lfproximal_pad, link: rh_lfproximal, point: [0, -0.009, 0.025], normal: [0, -1, 0]}
   - {name: rh_lfknuckle_pad, link: rh_lfknuckle, point: [0, -0.009, 0], normal: [0, -1, 0]}
