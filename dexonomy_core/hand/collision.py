@@ -463,7 +463,9 @@ class HandCollision:
     Attributes:
         link_names: (L,) link order of every pose argument.
         geoms: link name -> its collision GeomShapes (link frame).
-        self_pairs: link pairs checked by :meth:`self_collision`.
+        self_pairs: link pairs checked by :meth:`self_collision`: every pair of links with
+            collision geoms except bodies welded together (no joint between them), a link and
+            its parent link (as MuJoCo filters them), the MJCF's exclusions and ``exclude_pairs``.
     """
 
     def __init__(
@@ -495,9 +497,7 @@ class HandCollision:
             a, b = (str(x) for x in pair)
             for name in (a, b):
                 if name not in self._index:
-                    raise UnknownNameError(
-                        "link", name, self.link_names, fix=f"fix collision exclude pair {[a, b]}"
-                    )
+                    raise UnknownNameError("link", name, self.link_names)
             excluded.add(frozenset((a, b)))
         # The MJCF's own <contact><exclude body1 body2/> pairs are skipped as MuJoCo skips them.
         for signature in np.asarray(model.exclude_signature, dtype=np.int64):
@@ -505,10 +505,13 @@ class HandCollision:
             excluded.add(frozenset((str(model.body(b1).name), str(model.body(b2).name))))
         with_geoms = [n for n in self.link_names if self.geoms[n]]
         self.self_pairs: list[tuple[str, str]] = []
+        weld = {n: int(model.body_weldid[body_ids[n]]) for n in with_geoms}
+        parent_weld = {n: int(model.body_weldid[int(model.body_parentid[weld[n]])]) for n in with_geoms}
         for i, a in enumerate(with_geoms):
             for b in with_geoms[i + 1 :]:
-                ida, idb = body_ids[a], body_ids[b]
-                if model.body_parentid[ida] == idb or model.body_parentid[idb] == ida:
+                # MuJoCo's rule: bodies welded together (no joint between them) are one link, and
+                # a link never collides with its parent link.
+                if weld[a] == weld[b] or weld[a] == parent_weld[b] or weld[b] == parent_weld[a]:
                     continue
                 if frozenset((a, b)) in excluded:
                     continue
