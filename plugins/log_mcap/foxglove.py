@@ -19,6 +19,7 @@ SCENE_UPDATE = "foxglove.SceneUpdate"
 
 # ---------------------------------------------------------------------- schemas
 
+
 def _num() -> dict[str, Any]:
     return {"type": "number"}
 

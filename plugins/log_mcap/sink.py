@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import IO, Any
 
 import numpy as np
+from dexonomy_plugins.log_mcap import foxglove
 from pydantic import BaseModel, ConfigDict
 
 from dexonomy_core.errors import ConfigError, DexonomyError
@@ -45,7 +46,6 @@ from dexonomy_core.records import (
     RefinedGrasp,
 )
 from dexonomy_core.records.poses import IDENTITY_POSE
-from dexonomy_plugins.log_mcap import foxglove
 
 PROFILE = "dexonomy"
 RUN_METADATA = "dexonomy.run"
@@ -53,9 +53,19 @@ VERSIONS_METADATA = "dexonomy.versions"
 TF_TOPIC = "/tf"
 SCENE_TOPIC = "/scene"
 
-KEPT_RECORD = {"align": AlignmentCandidate, "refine": RefinedGrasp, "validate": Grasp, "evolve": GraspTemplate}
+KEPT_RECORD: dict[str, type[Record]] = {
+    "align": AlignmentCandidate,
+    "refine": RefinedGrasp,
+    "validate": Grasp,
+    "evolve": GraspTemplate,
+}
 """Record class of the items each stage kind keeps."""
-DROPPED_RECORD = {"align": AlignmentCandidate, "refine": RefinedGrasp, "validate": Grasp, "evolve": Grasp}
+DROPPED_RECORD: dict[str, type[Record]] = {
+    "align": AlignmentCandidate,
+    "refine": RefinedGrasp,
+    "validate": Grasp,
+    "evolve": Grasp,
+}
 """Record class a drop of each stage kind may carry."""
 
 
@@ -341,7 +351,10 @@ class McapSink:
                     obj_frame,
                     f"{log.stage}/{item_id}/object",
                     metadata=meta,
-                    spheres=[foxglove.sphere(np.zeros(3), side, foxglove.color(0.8, 0.8, 0.8, 0.4)), *contacts],
+                    spheres=[
+                        foxglove.sphere(np.zeros(3), side, foxglove.color(0.8, 0.8, 0.8, 0.4)),
+                        *contacts,
+                    ],
                 )
             )
             hand_rgba = foxglove.color(0.2, 0.4, 0.9, 0.8) if kept else foxglove.color(0.5, 0.5, 0.5, 0.5)

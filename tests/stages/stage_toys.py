@@ -38,7 +38,10 @@ def make_template(name: str = "tip_wide", n_evo: int = 0) -> GraspTemplate:
         grasp_type="fingertip",
         name=name,
         joints={"j0": 0.1, "j1": -0.2, "j2": 0.3},
-        contacts=(Contact("tip_a", [0.0, 0.0, 0.01], [0.0, 0.0, 1.0]), Contact("tip_b", [0.0, 0.01, 0.0], [0, 1.0, 0])),
+        contacts=(
+            Contact("tip_a", [0.0, 0.0, 0.01], [0.0, 0.0, 1.0]),
+            Contact("tip_b", [0.0, 0.01, 0.0], [0, 1.0, 0]),
+        ),
         required_groups=(ContactGroup("a", ("tip_a",)), ContactGroup("b", ("tip_b",))),
         n_evo=n_evo,
         parent=None if n_evo == 0 else "tip_wide",
@@ -71,7 +74,10 @@ class ToyAligner(BaseStage[AlignmentRequest, AlignmentBatch]):
         n = batch.samples * n_pairs * max(len(batch.templates), 1)
         n = n if batch.templates and batch.objects else 0
         obj = np.repeat(np.arange(len(batch.objects)), n // max(len(batch.objects), 1))
-        scale = np.tile(np.repeat(np.array(batch.scales), batch.samples * max(len(batch.templates), 1)), len(batch.objects))
+        scale = np.tile(
+            np.repeat(np.array(batch.scales), batch.samples * max(len(batch.templates), 1)),
+            len(batch.objects),
+        )
         tmpl = rng.integers(0, max(len(batch.templates), 1), size=n)
         pos = rng.normal(0.0, 0.1, size=(n, 3))
         quat = normalise_quat(rng.normal(size=(n, 4)))
@@ -87,7 +93,10 @@ class ToyAligner(BaseStage[AlignmentRequest, AlignmentBatch]):
             template_names=tuple(t.name for t in batch.templates),
             template_types=tuple(t.grasp_type for t in batch.templates),
             filter_names=("pose", "energy"),
-            filter_reasons=("object behind the palm", f"object centre farther than {self.config.max_distance} m"),
+            filter_reasons=(
+                "object behind the palm",
+                f"object centre farther than {self.config.max_distance} m",
+            ),
             sample_id=np.arange(n),
             object_index=obj,
             template_index=tmpl,
@@ -118,7 +127,9 @@ class ToyRefiner(BaseStage[Sequence[AlignmentCandidate], list[RefinedGrasp]]):
             pose = HandPose(T_world_hand, np.array([0.1, -0.2, 0.3]))
             back = T_world_hand.copy()
             back[2] += self.config.pregrasp_margin
-            contact = MeasuredContact("tip_a", [0, 0, 0.01], [0, 0, 1.0], [0.0, 0.0, -0.5 * c.scale], 0.001, 0.5)
+            contact = MeasuredContact(
+                "tip_a", [0, 0, 0.01], [0, 0, 1.0], [0.0, 0.0, -0.5 * c.scale], 0.001, 0.5
+            )
             ok = c.energy < self.config.max_energy
             refined = RefinedGrasp(
                 id=c.id,
@@ -172,7 +183,15 @@ class ToyValidator(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 StageVerdict("refine", "toy", True),
                 StageVerdict(self.kind, self.name, ok, reason, "" if ok else "displacement"),
             )
-            cand = AlignmentCandidate(r.id, r.hand, r.object_id, r.scale, r.template, r.grasp_type, np.array([0, 0, 0, 1.0, 0, 0, 0]))
+            cand = AlignmentCandidate(
+                r.id,
+                r.hand,
+                r.object_id,
+                r.scale,
+                r.template,
+                r.grasp_type,
+                np.array([0, 0, 0, 1.0, 0, 0, 0]),
+            )
             g = Grasp.from_stages(cand, refined=r, validation=val, verdicts=verdicts, metrics={"cln": 2.0})
             if ok:
                 kept.append(g)
@@ -195,7 +214,13 @@ class ToyEvolver(BaseStage[Sequence[Grasp], list[GraspTemplate]]):
         drops: list[Drop] = []
         for g in batch:
             if g.n_evo + 1 > self.config.max_n_evo:
-                drops.append(Drop(g.id, f"template already evolved {g.n_evo} times (cap {self.config.max_n_evo})", "depth"))
+                drops.append(
+                    Drop(
+                        g.id,
+                        f"template already evolved {g.n_evo} times (cap {self.config.max_n_evo})",
+                        "depth",
+                    )
+                )
                 continue
             assert g.grasp is not None
             kept.append(

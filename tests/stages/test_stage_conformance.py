@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Any
+from typing import Any, ClassVar
 
 import pytest
+from pydantic import ConfigDict
 from stage_toys import (
     ToyAligner,
     ToyEvolver,
@@ -22,7 +23,7 @@ from dexonomy_core.stages.conformance import StageConformance, check_stage
 
 
 class TestToyAligner(StageConformance):
-    config = {"max_distance": 0.12}
+    config: ClassVar[dict[str, Any]] = {"max_distance": 0.12}
 
     def make_stage(self, config):
         return ToyAligner(config)
@@ -32,7 +33,7 @@ class TestToyAligner(StageConformance):
 
 
 class TestToyRefiner(StageConformance):
-    config = {"max_energy": 0.004}
+    config: ClassVar[dict[str, Any]] = {"max_energy": 0.004}
 
     def make_stage(self, config):
         return ToyRefiner(config)
@@ -54,7 +55,7 @@ class TestToyValidator(StageConformance):
 
 
 class TestToyEvolver(StageConformance):
-    config = {"max_n_evo": 1}
+    config: ClassVar[dict[str, Any]] = {"max_n_evo": 1}
 
     def make_stage(self, config):
         return ToyEvolver(config)
@@ -101,7 +102,7 @@ class _Unseeded(ToyAligner):
 
 class _LaxConfig(ToyRefiner):
     class Config(StageConfig):
-        model_config = {"extra": "ignore", "frozen": True}  # type: ignore[assignment]
+        model_config = ConfigDict(extra="ignore", frozen=True)
         max_energy: float = 0.004
         pregrasp_margin: float = 0.02
 
