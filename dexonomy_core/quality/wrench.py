@@ -40,6 +40,14 @@ EDGES_PER_CONTACT = 6
 """Primitive wrenches per contact: 4 pyramid edges and 2 torsional edges."""
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product over the last axis, broadcasting (much faster than ``np.cross`` on small
+    arrays)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
 def check_friction(mu: tuple[float, float] | list[float] | np.ndarray) -> tuple[float, float]:
     """Validate a friction pair.
 
@@ -106,9 +114,9 @@ def tangent_frames(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     axis = np.argmin(np.abs(n), axis=-1)
     helper = np.zeros_like(n)
     np.put_along_axis(helper, axis[..., None], 1.0, axis=-1)
-    d = np.cross(n, helper)
+    d = _cross(n, helper)
     d /= np.linalg.norm(d, axis=-1, keepdims=True)
-    c = np.cross(n, d)
+    c = _cross(n, d)
     return d, c
 
 
@@ -189,7 +197,7 @@ def primitive_wrenches(
     d, c = tangent_frames(n)
     r = p - np.asarray(centre, dtype=np.float64)[..., None, :]
     forces = np.stack([n + mu_t * d, n - mu_t * d, n + mu_t * c, n - mu_t * c, n, n], axis=-2)
-    torques = np.cross(r[..., None, :], forces)
+    torques = _cross(r[..., None, :], forces)
     torques[..., 4, :] += mu_r * n
     torques[..., 5, :] -= mu_r * n
     wrenches = np.concatenate([forces, torques / length[..., None, None, None]], axis=-1)
