@@ -221,8 +221,11 @@ def _model_in(ann: Any) -> Any:
 
 def _validation_error(path: Path, exc: Any) -> HandDescriptionError:
     errors = exc.errors()
-    # A union (model:) reports one error per branch: show the most specific one.
-    errors.sort(key=lambda e: (e["type"] == "union_tag_invalid", -len(e["loc"])))
+    # An unknown key first (usually a misspelling, which also causes a "missing"); a union
+    # (model:) reports one error per branch: show the most specific one.
+    errors.sort(
+        key=lambda e: (e["type"] != "extra_forbidden", e["type"] == "union_tag_invalid", -len(e["loc"]))
+    )
     err = errors[0]
     loc = tuple(err["loc"])
     field_name = _loc_str(loc)
@@ -295,10 +298,17 @@ def build_hand(desc: HandDescription, yaml_path: Path) -> LoadedHand:
     try:
         model = spec.compile()
     except Exception as exc:
+        try:  # blame the file or the modifications: compile the unmodified model
+            mujoco.MjSpec.from_file(str(source)).compile()
+        except Exception as original:
+            raise HandDescriptionError(
+                f"{yaml_path}: field 'model': {source} does not compile in MuJoCo: {_one_line(original)}",
+                "fix the model file or point model at a valid MJCF/URDF",
+            ) from exc
         raise HandDescriptionError(
             f"{yaml_path}: field 'model': {source} does not compile after the description's"
             f" modifications: {_one_line(exc)}",
-            "fix the model file or the description's locked_joints / actuators",
+            "fix the description's root_body / locked_joints / actuators",
         ) from exc
     _check_model_names(model, desc, yaml_path)
     mjcf_path = _save_mjcf(spec, desc, yaml_path, source)
