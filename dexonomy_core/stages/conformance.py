@@ -91,7 +91,9 @@ def check_result(stage: Stage, batch: Any, result: Any) -> None:
         _check_array_result(result)
         return
     ids = _input_ids(batch)
-    assert ids is not None, f"per-item stage {stage.kind}:{stage.name} got a {type(batch).__name__}, not a sequence"
+    assert ids is not None, (
+        f"per-item stage {stage.kind}:{stage.name} got a {type(batch).__name__}, not a sequence"
+    )
     assert result.n_in == len(ids), f"n_in = {result.n_in} but the batch had {len(ids)} items"
     problems = id_accounting_problems(ids, result, one_to_one=stage.kind != "evolve")
     assert not problems, f"stage {stage.kind}:{stage.name}: {'; '.join(problems)}"
@@ -107,7 +109,9 @@ def _check_array_result(result: StageResult[Any]) -> None:
     expected_in = result.n_in
     for f in result.filters:
         assert f.reason.strip(), f"filter {f.name!r} has no reason"
-        assert f.n_in == expected_in, f"filter {f.name!r} says {f.n_in} rows reached it, expected {expected_in}"
+        assert f.n_in == expected_in, (
+            f"filter {f.name!r} says {f.n_in} rows reached it, expected {expected_in}"
+        )
         assert 0 <= f.removed <= f.n_in, f"filter {f.name!r} removed {f.removed} of {f.n_in}"
         expected_in -= f.removed
     if isinstance(result.detail, AlignmentBatch):
@@ -124,15 +128,17 @@ def _outputs_equal(a: Any, b: Any) -> bool:
     return bool(a == b)
 
 
-def check_deterministic(factory: StageFactory, config: Mapping[str, Any], make_input: Callable[[], Any]) -> None:
+def check_deterministic(
+    factory: StageFactory, config: Mapping[str, Any], make_input: Callable[[], Any]
+) -> None:
     """Rule 5: two stages built with the same seed give equal results on equal inputs."""
     seeded = {**config, "seed": int(config.get("seed", 0)) + 7}
     first = factory(seeded).run(make_input())
     second = factory(seeded).run(make_input())
     assert _outputs_equal(first.output, second.output), "same seed and input gave different outputs"
-    assert [(d.id, d.reason, d.filter) for d in first.drops] == [(d.id, d.reason, d.filter) for d in second.drops], (
-        "same seed and input gave different drops"
-    )
+    assert [(d.id, d.reason, d.filter) for d in first.drops] == [
+        (d.id, d.reason, d.filter) for d in second.drops
+    ], "same seed and input gave different drops"
     assert [f.to_dict() for f in first.filters] == [f.to_dict() for f in second.filters], (
         "same seed and input gave different filter counts"
     )
@@ -220,5 +226,7 @@ class StageConformance:
     def test_conformance_empty_batch(self) -> None:
         stage = self._stage()
         if stage.kind == "align":
-            return  # an alignment request is not an item batch
+            import pytest
+
+            pytest.skip("an alignment request is not an item batch")
         check_empty_batch(stage)

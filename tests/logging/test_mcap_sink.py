@@ -20,8 +20,6 @@ from dexonomy_core.records import (
 )
 from dexonomy_core.stages import Drop, StageResult
 
-jsonschema = pytest.importorskip("jsonschema")
-
 
 def alignment_batch(n: int, seed: int = 0) -> AlignmentBatch:
     rng = np.random.default_rng(seed)
@@ -154,6 +152,7 @@ def test_mcap_file_reads_back(tmp_path) -> None:
 def test_every_message_matches_its_schema(tmp_path) -> None:
     from dexonomy_plugins.log_mcap.reader import read_mcap
 
+    jsonschema = pytest.importorskip("jsonschema")
     _, sink, _, _ = write_run(tmp_path, n_align=5000, sample_size=64)
     data = read_mcap(sink.path)
     for topic, msgs in data.messages.items():

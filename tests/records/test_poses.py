@@ -34,7 +34,9 @@ def test_compose_invert_rotate_match_matrices() -> None:
     for i in range(20):
         np.testing.assert_allclose(_matrix(AB[i]), _matrix(A[i]) @ _matrix(B[i]), atol=1e-12)
     np.testing.assert_allclose(pose_multiply(A, pose_inverse(A))[:, :3], 0.0, atol=1e-12)
-    assert np.allclose(quat_angle(pose_multiply(A, pose_inverse(A))[:, 3:], IDENTITY_POSE[3:]), 0.0, atol=1e-6)
+    assert np.allclose(
+        quat_angle(pose_multiply(A, pose_inverse(A))[:, 3:], IDENTITY_POSE[3:]), 0.0, atol=1e-6
+    )
     v = np.random.default_rng(3).normal(size=(20, 3))
     expected = Rotation.from_quat(A[:, [4, 5, 6, 3]]).apply(v)
     np.testing.assert_allclose(quat_rotate(A[:, 3:], v), expected, atol=1e-12)

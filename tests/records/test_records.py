@@ -80,7 +80,11 @@ def make_batch(n: int = 50) -> AlignmentBatch:
         template_names=("fingertip_wide", "fingertip_narrow"),
         template_types=("fingertip", "fingertip"),
         filter_names=("pose", "energy", "penetration"),
-        filter_reasons=("object behind the palm", "a contact farther than 2 cm or 30°", "skeleton inside the object"),
+        filter_reasons=(
+            "object behind the palm",
+            "a contact farther than 2 cm or 30°",
+            "skeleton inside the object",
+        ),
         sample_id=np.arange(100, 100 + n),
         object_index=RNG.integers(0, 2, n),
         template_index=RNG.integers(0, 2, n),
@@ -168,7 +172,9 @@ def test_json_round_trip(make) -> None:
 
 def test_equality_compares_values() -> None:
     g = make_grasp()
-    assert g == make_grasp().replace(T_world_obj=g.T_world_obj, pregrasp=g.pregrasp, grasp=g.grasp, squeeze=g.squeeze)
+    assert g == make_grasp().replace(
+        T_world_obj=g.T_world_obj, pregrasp=g.pregrasp, grasp=g.grasp, squeeze=g.squeeze
+    )
     assert g != g.replace(metrics={"cln": 5.0})
     assert g.validation is not None
     assert g != g.replace(validation=g.validation.replace(displacement=np.zeros(6)))
@@ -260,7 +266,9 @@ def test_grasp_assembly_and_verdicts() -> None:
     cand = AlignmentCandidate("e1:8", "allegro", "mug", 0.08, "t", "fingertip", _pose())
     with pytest.raises(RecordError, match="different attempts"):
         Grasp.from_stages(cand, refined=make_refined())
-    bare = Grasp.from_stages(cand, verdicts=(StageVerdict("refine", "mujoco", False, "no contact", "contact"),))
+    bare = Grasp.from_stages(
+        cand, verdicts=(StageVerdict("refine", "mujoco", False, "no contact", "contact"),)
+    )
     np.testing.assert_allclose(bare.T_world_obj, cand.T_hand_obj)
     assert bare.grasp is None and not bare.success
     with pytest.raises(RecordError, match="without a reason"):

@@ -121,3 +121,32 @@ def test_sinks_by_name_come_from_the_plugin_registry(tmp_path) -> None:
         assert [s.name for s in p.sinks] == ["mcap"]
     assert "mcap" in registries().sinks
     assert list(tmp_path.glob("*.mcap"))
+
+
+def test_stages_and_sinks_registered_by_a_plugin_run_in_a_pipeline(tmp_path) -> None:
+    """A plugin object implementing dexonomy_register_stages / dexonomy_register_sinks, loaded by pluggy."""
+    from dexonomy_core.hookspecs import hookimpl
+    from dexonomy_core.plugins import collect_registries, new_plugin_manager
+
+    sinks: list[MemorySink] = []
+
+    class Plugin:
+        @hookimpl
+        def dexonomy_register_stages(self, registry) -> None:
+            for cls in TOY_STAGES:
+                registry.add(cls.kind, cls.name, cls)
+
+        @hookimpl
+        def dexonomy_register_sinks(self, registry) -> None:
+            registry.add("memory", lambda run: sinks.append(MemorySink(run)) or sinks[-1])
+
+    pm = new_plugin_manager(load_entry_points=False)
+    pm.register(Plugin(), name="toy_plugin")
+    regs = collect_registries(pm)
+    assert regs.stages.entry("refine:toy").source == "toy_plugin"
+    run = RunInfo.create(tmp_path, seed=3)
+    with Pipeline(SPECS[:2], sinks=["memory"], run=run, registries=regs) as pipeline:
+        result = pipeline.run(make_request(30))
+    assert len(sinks) == 1 and sinks[0].run is run and sinks[0].closed
+    assert [log.stage for log in sinks[0].logs] == ["align:toy", "refine:toy"]
+    assert sinks[0].logs[1].n_in == result.results[0].n_out
