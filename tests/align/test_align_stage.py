@@ -161,3 +161,22 @@ def test_registered_as_align_stage() -> None:
     plugin.dexonomy_register_stages(reg)
     stage = reg.get_stage("align", "warp")({"steps": 5, "device": "cpu"})
     assert isinstance(stage, WarpAligner) and stage.config.steps == 5
+
+
+@pytest.mark.gpu
+def test_cuda_runs_the_same_code() -> None:
+    import warp as wp
+
+    if wp.get_cuda_device_count() == 0:
+        pytest.skip("no CUDA device")
+    obj, scale = box()
+    inputs = AlignmentInputs([box_template()], [obj], [scale], samples=192, seed=0)
+    cpu = WarpAligner().run(inputs)
+    gpu = WarpAligner(device="cuda").run(inputs)
+    assert gpu.device.startswith("cuda")
+    best = int(np.argmin(gpu.candidates.energy))
+    assert gpu.candidates.max_contact_dist[best] < 1e-3 and gpu.candidates.max_contact_angle_deg[best] < 5.0
+    assert abs(gpu.kept - cpu.kept) <= 1
+    assert (
+        abs(gpu.removed_by["contact_match"] - cpu.removed_by["contact_match"]) <= 0.02 * inputs.total_samples
+    )

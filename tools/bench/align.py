@@ -28,6 +28,26 @@ from _common import print_table, write_json
 REPO = Path(__file__).resolve().parents[2]
 
 
+def _import_from_checkout() -> None:
+    """Make ``dexonomy_core`` / ``dexonomy_plugins`` importable from the checkout when the
+    project is not installed (a bare GPU machine that has only numpy and a carried warp)."""
+    try:
+        import dexonomy_plugins  # noqa: F401
+    except ImportError:
+        import importlib.util
+
+        sys.path.insert(0, str(REPO))
+        spec = importlib.util.spec_from_file_location(
+            "dexonomy_plugins",
+            REPO / "plugins" / "__init__.py",
+            submodule_search_locations=[str(REPO / "plugins")],
+        )
+        assert spec is not None and spec.loader is not None
+        module = importlib.util.module_from_spec(spec)
+        sys.modules["dexonomy_plugins"] = module
+        spec.loader.exec_module(module)
+
+
 def load_ycb(ycb_dir: Path, faces: int) -> tuple[list, list[float]]:
     """Normalised query surfaces of the YCB scans (all shells, simplified to about ``faces``
     faces) and their real scales (half the AABB diagonal, metres)."""
@@ -82,6 +102,7 @@ def main() -> None:
     ap.add_argument("--save-objects", default=None, help="write the loaded objects to this .npz and go on")
     args = ap.parse_args()
     os.environ.setdefault("WARP_CACHE_PATH", str(Path.home() / ".cache" / "dexonomy-warp-bench"))
+    _import_from_checkout()
 
     from dexonomy_plugins.align_warp import synthetic as syn
     from dexonomy_plugins.align_warp.arrays import AlignmentInputs
