@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -105,3 +107,30 @@ def test_primitive_sdfs_known_values() -> None:
     np.testing.assert_allclose(cylinder.sdf(p), [0.02, 0.02], atol=1e-12)
     moved = ConvexShape("s2", "sphere", np.array([0.01, 0, 0]), eye, np.array([0.0, 0.0, 0.04]))
     assert moved.sdf(np.array([[0.0, 0.0, 0.04]]))[0] == pytest.approx(-0.01)
+
+
+def _cli(args: list[str]) -> int:
+    from dexonomy_core.cli.app import main
+
+    try:
+        main(args)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+    return 0
+
+
+def test_cli_check_passes_and_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    import yaml
+
+    from dexonomy_core.paths import bundled_dir
+
+    assert _cli(["hands", "check", "allegro"]) == 0
+    assert "allegro:" in capsys.readouterr().out
+
+    d = yaml.safe_load((bundled_dir("hands") / "allegro" / "hand.yaml").read_text())
+    d["keypoints"][0]["point"] = [0.05, 0.0, -0.0475]  # 4 cm in front of the palm: not on its surface
+    path = tmp_path / "hand.yaml"
+    path.write_text(yaml.safe_dump(d, sort_keys=False))
+    assert _cli(["hands", "check", str(path)]) == 1
+    out = capsys.readouterr().out
+    assert "FAIL" in out and d["keypoints"][0]["name"] in out and "1 check(s) failed" in out
