@@ -303,82 +303,63 @@ def _object_poses(T_world_obj: np.ndarray | None, batch: int) -> np.ndarray:
     return T
 
 
-def _min_distance(
-    shapes_a: Sequence[tuple[Any, np.ndarray, float]],
-    shapes_b: Sequence[tuple[Any, np.ndarray, float]],
-    cutoff: float | None,
+def _candidates(lower: np.ndarray, cutoff: float | None) -> np.ndarray:
+    """Indices (M, 2) of the pairs whose bounding-sphere lower bound (A, B) is within the cutoff."""
+    if cutoff is None:
+        return np.argwhere(np.ones(lower.shape, dtype=bool))
+    return np.argwhere(lower <= cutoff)
+
+
+def _query_pairs(
+    geoms_a: Sequence[Any],
+    T_a: np.ndarray,
+    geoms_b: Sequence[Any],
+    T_b: np.ndarray,
+    pairs: np.ndarray,
+    out_index: np.ndarray,
+    n_out: int,
     req: Any,
-) -> tuple[float, np.ndarray, np.ndarray]:
-    """Minimum signed distance over shape pairs; each shape is (coal geometry, T_world_geom, radius)."""
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Minimum signed distance per output slot over the given shape pairs.
+
+    Args:
+        geoms_a, geoms_b: coal shapes; T_a (A, 4, 4) and T_b (B, 4, 4) their world poses.
+        pairs: (M, 2) indices (into a, into b) to query.
+        out_index: (M,) the output slot each pair contributes to (minimum taken).
+        n_out: number of output slots.
+
+    Returns:
+        distance (n_out,) (+inf for slots without a pair), witness points on a and b
+        (n_out, 3) each (NaN there).
+    """
     import coal
 
-    best = np.inf
-    pa = np.full(3, np.nan)
-    pb = np.full(3, np.nan)
-    if not shapes_a or not shapes_b:
-        return best, pa, pb
-    if cutoff is not None:
-        ca = np.array([T[:3, 3] for _, T, _ in shapes_a])
-        cb = np.array([T[:3, 3] for _, T, _ in shapes_b])
-        ra = np.array([r for _, _, r in shapes_a])
-        rb = np.array([r for _, _, r in shapes_b])
-        lower = np.linalg.norm(ca[:, None] - cb[None], axis=-1) - ra[:, None] - rb[None]
-        todo = np.argwhere(lower <= cutoff)
-    else:
-        todo = np.argwhere(np.ones((len(shapes_a), len(shapes_b)), dtype=bool))
-    tfs_b: dict[int, Any] = {}
-    for i, j in todo:
-        ga, Ta, _ = shapes_a[i]
-        gb, Tb, _ = shapes_b[j]
-        if j not in tfs_b:
-            tfs_b[j] = _transform(Tb)
+    dist = np.full(n_out, np.inf)
+    pa = np.full((n_out, 3), np.nan)
+    pb = np.full((n_out, 3), np.nan)
+    tf_a: dict[int, Any] = {}
+    tf_b: dict[int, Any] = {}
+    for (i, j), o in zip(pairs.tolist(), np.asarray(out_index).tolist(), strict=True):
+        if i not in tf_a:
+            tf_a[i] = _transform(T_a[i])
+        if j not in tf_b:
+            tf_b[j] = _transform(T_b[j])
         res = coal.DistanceResult()
-        d = coal.distance(ga, _transform(Ta), gb, tfs_b[j], req, res)
-        if d < best:
-            best = float(d)
-            pa = np.array(res.getNearestPoint1())
-            pb = np.array(res.getNearestPoint2())
-    return best, pa, pb
+        d = coal.distance(geoms_a[i], tf_a[i], geoms_b[j], tf_b[j], req, res)
+        if d < dist[o]:
+            dist[o] = d
+            pa[o] = res.getNearestPoint1()
+            pb[o] = res.getNearestPoint2()
+    return dist, pa, pb
 
 
-def _min_distance_obj(
-    shapes_a: Sequence[tuple[Any, np.ndarray, float]],
-    obj: ConvexObject,
-    T_world_obj: np.ndarray,
-    cutoff: float | None,
-    req: Any,
-) -> tuple[float, np.ndarray, np.ndarray]:
-    """Minimum signed distance of hand shapes to every object piece (tight bounding spheres)."""
-    import coal
-
-    best = np.inf
-    pa = np.full(3, np.nan)
-    pb = np.full(3, np.nan)
-    if not shapes_a:
-        return best, pa, pb
-    if cutoff is not None:
-        ca = np.array([T[:3, 3] for _, T, _ in shapes_a])
-        ra = np.array([r for _, _, r in shapes_a])
-        cb = obj.centres @ T_world_obj[:3, :3].T + T_world_obj[:3, 3]
-        lower = np.linalg.norm(ca[:, None] - cb[None], axis=-1) - ra[:, None] - obj.radii[None]
-        todo = np.argwhere(lower <= cutoff)
-    else:
-        todo = np.argwhere(np.ones((len(shapes_a), len(obj)), dtype=bool))
-    if len(todo) == 0:
-        return best, pa, pb
-    tf_obj = _transform(T_world_obj)
-    tfs_a: dict[int, Any] = {}
-    for i, j in todo:
-        ga, Ta, _ = shapes_a[i]
-        if i not in tfs_a:
-            tfs_a[i] = _transform(Ta)
-        res = coal.DistanceResult()
-        d = coal.distance(ga, tfs_a[i], obj.pieces[j], tf_obj, req, res)
-        if d < best:
-            best = float(d)
-            pa = np.array(res.getNearestPoint1())
-            pb = np.array(res.getNearestPoint2())
-    return best, pa, pb
+def _object_lower_bounds(
+    centres: np.ndarray, radii: np.ndarray, obj: ConvexObject, T_world_obj: np.ndarray
+) -> np.ndarray:
+    """(A, P) lower bounds on the distance of shapes (bounding spheres) to each object piece."""
+    piece_centres = obj.centres @ T_world_obj[:3, :3].T + T_world_obj[:3, 3]
+    gap = np.linalg.norm(centres[:, None] - piece_centres[None], axis=-1)
+    return gap - radii[:, None] - obj.radii[None]
 
 
 def _segment_capsule(a: np.ndarray, b: np.ndarray, radius: float) -> tuple[Any, np.ndarray, float]:
@@ -433,10 +414,16 @@ def signed_distance_segments_object(
     dist = np.empty((seg.shape[0], n_seg))
     ph = np.empty((seg.shape[0], n_seg, 3))
     po = np.empty((seg.shape[0], n_seg, 3))
+    out_index = np.arange(n_seg)
     for bi in range(seg.shape[0]):
-        for s in range(n_seg):
-            cap = _segment_capsule(seg[bi, s, 0], seg[bi, s, 1], radii[s])
-            dist[bi, s], ph[bi, s], po[bi, s] = _min_distance_obj([cap], obj, T_obj[bi], cutoff, req)
+        caps = [_segment_capsule(seg[bi, s, 0], seg[bi, s, 1], radii[s]) for s in range(n_seg)]
+        T_caps = np.array([c[1] for c in caps]).reshape(n_seg, 4, 4)
+        lower = _object_lower_bounds(T_caps[:, :3, 3], np.array([c[2] for c in caps]), obj, T_obj[bi])
+        pairs = _candidates(lower, cutoff)
+        T_pieces = np.broadcast_to(T_obj[bi], (len(obj), 4, 4))
+        dist[bi], ph[bi], po[bi] = _query_pairs(
+            [c[0] for c in caps], T_caps, obj.pieces, T_pieces, pairs, out_index[pairs[:, 0]], n_seg, req
+        )
     names = [str(s) for s in range(n_seg)]
     return DistanceResult(
         dist.reshape(*lead, n_seg), ph.reshape(*lead, n_seg, 3), po.reshape(*lead, n_seg, 3), names
@@ -516,6 +503,26 @@ class HandCollision:
                 if frozenset((a, b)) in excluded:
                     continue
                 self.self_pairs.append((a, b))
+        # Flat geom arrays for vectorised bounding-sphere culling.
+        flat = [(self._index[n], g) for n in self.link_names for g in self.geoms[n]]
+        self._geom_link = np.array([li for li, _ in flat], dtype=int)
+        self._geom_shape = [g.geometry for _, g in flat]
+        self._geom_T = np.array([g.T_link_geom for _, g in flat]).reshape(-1, 4, 4)
+        self._geom_radius = np.array([g.radius for _, g in flat], dtype=np.float64)
+        first: dict[int, list[int]] = {}
+        for gi, (li, _) in enumerate(flat):
+            first.setdefault(li, []).append(gi)
+        self._link_geoms = first
+        ga, gb, owner = [], [], []
+        for k, (a, b) in enumerate(self.self_pairs):
+            for i in first[self._index[a]]:
+                for j in first[self._index[b]]:
+                    ga.append(i)
+                    gb.append(j)
+                    owner.append(k)
+        self._pair_ga = np.array(ga, dtype=int)
+        self._pair_gb = np.array(gb, dtype=int)
+        self._pair_owner = np.array(owner, dtype=int)
 
     @classmethod
     def from_loaded_hand(cls, hand: Any, link_names: Sequence[str] | None = None) -> HandCollision:
@@ -531,9 +538,6 @@ class HandCollision:
                 f"{T.shape[1]} link poses for {len(self.link_names)} links; give (..., L, 4, 4) in link_names order"
             )
         return T, lead
-
-    def _world_shapes(self, name: str, T_world_link: np.ndarray) -> list[tuple[Any, np.ndarray, float]]:
-        return [(g.geometry, T_world_link @ g.T_link_geom, g.radius) for g in self.geoms[name]]
 
     def signed_distance_links_object(
         self,
@@ -566,10 +570,18 @@ class HandCollision:
         dist = np.empty((T.shape[0], len(names)))
         ph = np.empty((T.shape[0], len(names), 3))
         po = np.empty((T.shape[0], len(names), 3))
+        sel = [gi for n in names for gi in self._link_geoms.get(self._index[n], [])]
+        slot_of_link = {self._index[n]: k for k, n in enumerate(names)}
+        geoms = [self._geom_shape[gi] for gi in sel]
+        slots = np.array([slot_of_link[int(self._geom_link[gi])] for gi in sel], dtype=int)
         for bi in range(T.shape[0]):
-            for k, n in enumerate(names):
-                shapes = self._world_shapes(n, T[bi, self._index[n]])
-                dist[bi, k], ph[bi, k], po[bi, k] = _min_distance_obj(shapes, obj, T_obj[bi], cutoff, req)
+            T_geoms = T[bi, self._geom_link[sel]] @ self._geom_T[sel]
+            lower = _object_lower_bounds(T_geoms[:, :3, 3], self._geom_radius[sel], obj, T_obj[bi])
+            pairs = _candidates(lower, cutoff)
+            T_pieces = np.broadcast_to(T_obj[bi], (len(obj), 4, 4))
+            dist[bi], ph[bi], po[bi] = _query_pairs(
+                geoms, T_geoms, obj.pieces, T_pieces, pairs, slots[pairs[:, 0]], len(names), req
+            )
         m = len(names)
         return DistanceResult(dist.reshape(*lead, m), ph.reshape(*lead, m, 3), po.reshape(*lead, m, 3), names)
 
@@ -592,18 +604,31 @@ class HandCollision:
         pa = np.empty((T.shape[0], n_pairs, 3))
         pb = np.empty((T.shape[0], n_pairs, 3))
         for bi in range(T.shape[0]):
-            shapes = {n: self._world_shapes(n, T[bi, self._index[n]]) for n in self._pair_links()}
-            for k, (a, b) in enumerate(self.self_pairs):
-                dist[bi, k], pa[bi, k], pb[bi, k] = _min_distance(shapes[a], shapes[b], cutoff, req)
+            T_geoms = T[bi, self._geom_link] @ self._geom_T
+            centres = T_geoms[:, :3, 3]
+            lower = (
+                np.linalg.norm(centres[self._pair_ga] - centres[self._pair_gb], axis=-1)
+                - self._geom_radius[self._pair_ga]
+                - self._geom_radius[self._pair_gb]
+            )
+            todo = np.flatnonzero(lower <= cutoff) if cutoff is not None else np.arange(len(lower))
+            pairs = np.stack([self._pair_ga[todo], self._pair_gb[todo]], axis=1).reshape(-1, 2)
+            dist[bi], pa[bi], pb[bi] = _query_pairs(
+                self._geom_shape,
+                T_geoms,
+                self._geom_shape,
+                T_geoms,
+                pairs,
+                self._pair_owner[todo],
+                n_pairs,
+                req,
+            )
         return SelfCollisionResult(
             list(self.self_pairs),
             dist.reshape(*lead, n_pairs),
             pa.reshape(*lead, n_pairs, 3),
             pb.reshape(*lead, n_pairs, 3),
         )
-
-    def _pair_links(self) -> list[str]:
-        return sorted({n for pair in self.self_pairs for n in pair})
 
     def geom_count(self) -> dict[str, int]:
         """Number of collision geoms per link."""

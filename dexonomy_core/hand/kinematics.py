@@ -498,11 +498,6 @@ class HandKinematics:
             )
         return q
 
-    def _pin_q(self, q_row: np.ndarray) -> np.ndarray:
-        out = np.zeros(self.pin_model.nq)
-        out[self._pin_idx_q] = q_row
-        return out
-
     @staticmethod
     def _check_root(root_pose: np.ndarray, n: int) -> np.ndarray:
         root = np.asarray(root_pose, dtype=np.float64)
@@ -525,16 +520,12 @@ class HandKinematics:
             (N, L, 4, 4) float64 ``T_root_link`` (or ``T_world_link`` when ``root_pose`` is given),
             links in ``link_names`` order.
         """
-        import pinocchio as pin
-
         q = self._check_q(q)
-        pm, pd = self.pin_model, self.pin_data
-        fids = [self._frame_ids[n] for n in self.link_names]
-        out = np.empty((q.shape[0], len(fids), 4, 4))
-        for i, row in enumerate(q):
-            pin.framesForwardKinematics(pm, pd, self._pin_q(row))
-            for k, fid in enumerate(fids):
-                out[i, k] = pd.oMf[fid].homogeneous
+        rot, trans, _ = self._collect(q, [self._frame_ids[n] for n in self.link_names], jacobians=False)
+        out = np.zeros((q.shape[0], self.n_links, 4, 4))
+        out[..., :3, :3] = rot
+        out[..., :3, 3] = trans
+        out[..., 3, 3] = 1.0
         out = self._T_root_univ @ out
         if root_pose is not None:
             out = self._check_root(root_pose, q.shape[0])[:, None] @ out
@@ -570,52 +561,72 @@ class HandKinematics:
         """
         idx, p_link = self._check_points(link_names, p_link)
         q = self._check_q(q)
-        import pinocchio as pin
-
-        pm, pd = self.pin_model, self.pin_data
-        unique = np.unique(idx)
-        out = np.empty((q.shape[0], p_link.shape[0], 3))
-        for i, row in enumerate(q):
-            pin.framesForwardKinematics(pm, pd, self._pin_q(row))
-            for li in unique:
-                sel = idx == li
-                T = pd.oMf[self._frame_ids[self.link_names[li]]]
-                out[i, sel] = p_link[sel] @ T.rotation.T + T.translation
+        unique, inverse = np.unique(idx, return_inverse=True)
+        rot, trans, _ = self._collect(
+            q, [self._frame_ids[self.link_names[u]] for u in unique], jacobians=False
+        )
+        out = np.einsum("nkij,kj->nki", rot[:, inverse], p_link) + trans[:, inverse]
         out = out @ self._T_root_univ[:3, :3].T + self._T_root_univ[:3, 3]
         if root_pose is not None:
             T_world_root = self._check_root(root_pose, q.shape[0])
             out = np.einsum("nij,nkj->nki", T_world_root[:, :3, :3], out) + T_world_root[:, None, :3, 3]
         return out
 
+    def _collect(
+        self, q: np.ndarray, fids: Sequence[int], *, jacobians: bool
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """Run Pinocchio per configuration; return universe-frame data of frames ``fids``.
+
+        Returns rotations (N, U, 3, 3), translations (N, U, 3) and, with ``jacobians``, frame
+        Jacobians (N, U, 6, nv) (LOCAL_WORLD_ALIGNED: origin velocity, angular velocity).
+        The Python loop only calls Pinocchio and copies; all algebra is vectorised by callers.
+        """
+        import pinocchio as pin
+
+        pm, pd = self.pin_model, self.pin_data
+        n_cfg, n_frames = q.shape[0], len(fids)
+        rot = np.empty((n_cfg, n_frames, 3, 3))
+        trans = np.empty((n_cfg, n_frames, 3))
+        jac = np.empty((n_cfg, n_frames, 6, pm.nv)) if jacobians else None
+        q_pin = np.zeros((n_cfg, pm.nq))
+        q_pin[:, self._pin_idx_q] = q
+        rf = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+        for i in range(n_cfg):
+            if jac is None:
+                pin.framesForwardKinematics(pm, pd, q_pin[i])
+            else:
+                pin.computeJointJacobians(pm, pd, q_pin[i])
+                pin.updateFramePlacements(pm, pd)
+            for k, fid in enumerate(fids):
+                placement = pd.oMf[fid]
+                rot[i, k] = placement.rotation
+                trans[i, k] = placement.translation
+                if jac is not None:
+                    jac[i, k] = pin.getFrameJacobian(pm, pd, fid, rf)
+        return rot, trans, jac
+
     def _jacobians(
         self, q: np.ndarray, idx: np.ndarray, p_link: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Root-frame point positions (N,K,3), linear (N,K,3,n) and angular (N,K,3,n) Jacobians."""
-        import pinocchio as pin
-
-        pm, pd = self.pin_model, self.pin_data
-        rf = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
-        n_cfg, n_pts = q.shape[0], p_link.shape[0]
-        pos = np.empty((n_cfg, n_pts, 3))
-        jac_v = np.empty((n_cfg, n_pts, 3, self.n_joints))
-        jac_w = np.empty((n_cfg, n_pts, 3, self.n_joints))
-        unique = np.unique(idx)
-        for i, row in enumerate(q):
-            pin.computeJointJacobians(pm, pd, self._pin_q(row))
-            pin.updateFramePlacements(pm, pd)
-            for li in unique:
-                sel = idx == li
-                fid = self._frame_ids[self.link_names[li]]
-                T = pd.oMf[fid]
-                J = pin.getFrameJacobian(pm, pd, fid, rf)[:, self._pin_idx_v]  # (6, n), origin of the frame
-                r = p_link[sel] @ T.rotation.T  # (k, 3) lever arm, universe axes
-                pos[i, sel] = r + T.translation
-                # v_point = v_origin + omega x r = v_origin - skew(r) omega
-                jac_v[i, sel] = J[None, :3] - skew(r) @ J[None, 3:]
-                jac_w[i, sel] = J[None, 3:]
+        unique, inverse = np.unique(idx, return_inverse=True)
+        rot, trans, jac = self._collect(
+            q, [self._frame_ids[self.link_names[u]] for u in unique], jacobians=True
+        )
+        assert jac is not None
+        jac = jac[:, inverse][..., self._pin_idx_v]  # (N, K, 6, n), MuJoCo joint order
+        r = np.einsum("nkij,kj->nki", rot[:, inverse], p_link)  # lever arms, universe axes
+        pos = r + trans[:, inverse]
+        jv, jw = jac[:, :, :3], jac[:, :, 3:]
+        # v_point = v_origin + omega x r, column by column
+        rx, ry, rz = (r[..., i, None] for i in range(3))
+        jac_v = np.empty_like(jv)
+        jac_v[:, :, 0] = jv[:, :, 0] + jw[:, :, 1] * rz - jw[:, :, 2] * ry
+        jac_v[:, :, 1] = jv[:, :, 1] + jw[:, :, 2] * rx - jw[:, :, 0] * rz
+        jac_v[:, :, 2] = jv[:, :, 2] + jw[:, :, 0] * ry - jw[:, :, 1] * rx
         R = self._T_root_univ[:3, :3]
         pos = pos @ R.T + self._T_root_univ[:3, 3]
-        return pos, R @ jac_v, R @ jac_w
+        return pos, R @ jac_v, R @ jw
 
     def point_jacobians(
         self,
