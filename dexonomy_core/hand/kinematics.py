@@ -15,8 +15,15 @@ Frames and conventions
 * Jacobians with the root DoF use MuJoCo's free-joint velocity convention, so they match
   ``mj_jac`` column for column: ``[v_root (3, world axes), omega_root (3, root axes), qdot (n)]``.
 
-Pinocchio has no batched API: every batched call loops over N in Python (≈3 µs FK, ≈25 µs FK +
-five Jacobians per configuration on these machines).
+Pinocchio has no batched API: every batched call loops over N in Python, calling Pinocchio and
+copying only; the algebra (lever arms, cross products, frame changes) is vectorised afterwards.
+Measured on the 2-core dev machine (loaded): 5 point Jacobians 15-22 µs per configuration,
+5 points 9-14 µs, all link poses 33-57 µs (Shadow / Allegro / Inspire).
+
+Placements: when built with a compiled MuJoCo model (``from_loaded_hand``), Pinocchio's numbers
+are replaced by the compiled model's (:meth:`HandKinematics.sync_placements_from_mujoco`),
+because ``MjSpec.to_xml`` rounds to ~6 digits and the in-memory model differs from its saved
+MJCF by up to ~1e-6 m (Inspire, whose URDF angles become quaternions).
 """
 
 from __future__ import annotations
