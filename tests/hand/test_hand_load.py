@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import mujoco
 import numpy as np
 import pytest
@@ -89,3 +91,22 @@ def test_shadow_joint_order_and_tendons() -> None:
     assert sorted(tendon_acts) == ["rh_A_FFJ0", "rh_A_LFJ0", "rh_A_MFJ0", "rh_A_RFJ0"]
     assert "rh_forearm" not in hand.body_names and "rh_wrist" not in hand.body_names
     assert m.neq == 0  # J1 and J2 are not constrained equal
+
+
+def test_actuator_overrides_from_yaml(tmp_path: Path) -> None:
+    import yaml
+
+    from dexonomy_core.paths import bundled_dir
+
+    d = yaml.safe_load((bundled_dir("hands") / "allegro" / "hand.yaml").read_text())
+    d["actuators"] = {"kp": 2.0, "forcerange": [-1.5, 1.5], "overrides": {"ffa0": {"kp": 7.0}}}
+    path = tmp_path / "hand.yaml"
+    path.write_text(yaml.safe_dump(d, sort_keys=False))
+    m = load_hand(path).model
+    ff0 = m.actuator("ffa0").id
+    assert m.actuator_gainprm[ff0, 0] == pytest.approx(7.0) and m.actuator_biasprm[ff0, 1] == pytest.approx(
+        -7.0
+    )
+    others = [i for i in range(m.nu) if i != ff0]
+    np.testing.assert_allclose(m.actuator_gainprm[others, 0], 2.0)
+    np.testing.assert_allclose(m.actuator_forcerange, np.tile([-1.5, 1.5], (m.nu, 1)))
