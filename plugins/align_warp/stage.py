@@ -518,6 +518,39 @@ class WarpAligner:
         return np.concatenate(out)
 
 
+def filter_reasons(cfg: AlignConfig) -> dict[str, str]:
+    """Each filter's criterion, said as what failed (for reports and logs)."""
+    energy = f", or L > {cfg.max_energy}" if cfg.max_energy is not None else ""
+    return {
+        "pose_sanity": (
+            f"object centre not on the palm side (cos ≤ {cfg.palm_side_min_cos} and "
+            f"≥ {cfg.palm_side_near * 100:g} cm from the palm)"
+        ),
+        "contact_match": (
+            f"a contact farther than {cfg.max_contact_dist * 1000:g} mm or its normal more than "
+            f"{cfg.max_contact_angle_deg:g}° off{energy}"
+        ),
+        "skeleton": "a skeleton segment crosses the object"
+        + (" or lies inside it" if cfg.skeleton_inside_test else ""),
+        "quality": f"grasp-quality residual e ≥ {cfg.quality_threshold:g} (μ = {cfg.quality_mu[0]:g}/{cfg.quality_mu[1]:g})",
+        "dedup": (
+            f"within {cfg.dedup_min_distance:g} of a kept pose, or over {cfg.dedup_max_per_group} per {cfg.dedup_group}"
+        ),
+    }
+
+
+def filter_reports(result: AlignmentResult) -> list[Any]:
+    """The result's per-filter counts as :class:`dexonomy_core.stages.FilterReport` rows, in order."""
+    from dexonomy_core.stages import FilterReport
+
+    reasons = filter_reasons(AlignConfig.from_mapping(result.config))
+    rows, n_in = [], result.samples
+    for name in FILTERS:
+        rows.append(FilterReport(name=name, reason=reasons[name], n_in=n_in, removed=result.removed_by[name]))
+        n_in -= result.removed_by[name]
+    return rows
+
+
 def make_stage(config: Mapping[str, Any] | None = None) -> WarpAligner:
     """Stage factory registered as ``align:warp``: ``config`` holds :class:`AlignConfig` fields
     plus optional ``device`` (default ``"cpu"``) and ``quality_fn`` (a :class:`QualityFn`)."""

@@ -136,6 +136,12 @@ def test_summary_and_files(tmp_path) -> None:
     assert summary["device"] == "cpu" and summary["samples"] == 32
     assert list(summary["removed_by"]) == list(FILTERS)
     assert summary["skipped_filters"] == ["quality"] and summary["removed_by"]["quality"] == 0
+    from dexonomy_plugins.align_warp.stage import filter_reports
+
+    reports = filter_reports(res)
+    assert [r.name for r in reports] == list(FILTERS) and reports[0].n_in == 32
+    assert reports[-1].n_in - reports[-1].removed == res.kept
+    assert "20 mm" in reports[1].reason
     back = Candidates.load_npz(paths["candidates"])
     np.testing.assert_array_equal(back.obj_quat, res.candidates.obj_quat)
 

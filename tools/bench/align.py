@@ -19,6 +19,7 @@ import argparse
 import os
 import sys
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -57,7 +58,7 @@ def load_ycb(ycb_dir: Path, faces: int) -> tuple[list, list[float]]:
 
     objs, scales = [], []
     for d in sorted(p for p in ycb_dir.iterdir() if (p / "textured.obj").is_file()):
-        mesh = trimesh.load(d / "textured.obj", force="mesh", process=True)
+        mesh: Any = trimesh.load(d / "textured.obj", force="mesh", process=True)
         mesh.update_faces(mesh.nondegenerate_faces())
         v, f = np.asarray(mesh.vertices), np.asarray(mesh.faces)
         if len(f) > faces:
@@ -71,7 +72,7 @@ def load_ycb(ycb_dir: Path, faces: int) -> tuple[list, list[float]]:
 
 
 def save_objects(path: Path, objs: list, scales: list[float]) -> None:
-    payload: dict[str, np.ndarray] = {"names": np.array([o.name for o in objs]), "scales": np.array(scales)}
+    payload: dict[str, Any] = {"names": np.array([o.name for o in objs]), "scales": np.array(scales)}
     for k, o in enumerate(objs):
         payload[f"v{k}"] = o.vertices.astype(np.float32)
         payload[f"f{k}"] = o.faces.astype(np.int32)
@@ -161,7 +162,8 @@ def main() -> None:
         rows,
     )
     # pass rates per object (all timed runs pooled)
-    rate_rows, rates_json = [], {}
+    rate_rows: list[list] = []
+    rates_json: dict[str, dict[str, float]] = {}
     for k, obj in enumerate(objs):
         res = [run[k] for run in runs]
         n = sum(x.samples for x in res)
