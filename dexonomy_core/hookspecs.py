@@ -75,7 +75,8 @@ def dexonomy_register_stages(registry: StageRegistry) -> None:
         registry: ``registry.add(kind, name, factory)`` where ``kind`` is one of
             ``registry.kinds`` (``align``, ``refine``, ``validate``, ``evolve``) and
             ``factory(config: Mapping[str, Any]) -> Stage`` builds a configured stage (see
-            :class:`dexonomy_core.stages.Stage`). Import heavy libraries inside the factory.
+            :class:`dexonomy_core.stages.Stage`); a :class:`dexonomy_core.stages.BaseStage`
+            subclass is itself such a factory. Import heavy libraries inside the factory.
 
     Call semantics: every implementation is called once; ``(kind, name)`` pairs are unique.
     Since 0.1.
@@ -88,7 +89,8 @@ def dexonomy_register_sinks(registry: SinkRegistry) -> None:
 
     Args:
         registry: ``registry.add(name, factory)`` where ``factory(run: RunInfo) -> Sink``
-            opens a sink for one run (see :class:`dexonomy_core.logging.Sink`).
+            builds a sink for one run (see :class:`dexonomy_core.logging.Sink`); the pipeline
+            then calls ``open(run)``, ``write_stage(log)`` after every stage, and ``close()``.
 
     Call semantics: every implementation is called once; names are unique. Since 0.1.
     """

@@ -1,0 +1,196 @@
+"""Author the bundled grasp templates by shaping each hand around a virtual object.
+
+Maintenance script (not imported by the package). For every template below it solves
+keypoint IK (mink) to bring pads onto a virtual sphere or cylinder, places each contact at the
+link's closest point to the virtual object's centre (its normal then faces the object exactly),
+checks the result and writes ``taxonomy/templates/<hand>/<name>.yaml``.
+
+    python tools/author_templates.py [--only allegro/fingertip_wide]
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from dexonomy_core.hand import load_hand
+from dexonomy_core.records import Contact, GraspTemplate, required_groups_from_contacts
+from dexonomy_core.templates import check_template, place_contact_on_pad, template_to_yaml
+from dexonomy_core.templates.geometry import link_frames_root
+from dexonomy_core.templates.ik import solve_keypoint_ik
+
+ROOT = Path(__file__).resolve().parent.parent / "taxonomy" / "templates"
+
+
+def _kp_root(hand, q, name):  # type: ignore[no-untyped-def]
+    kp = {k.name: k for k in hand.description.keypoints}[name]
+    R, p = link_frames_root(hand, q)[kp.link]
+    return R @ np.asarray(kp.point) + p
+
+
+def _mid(hand):  # type: ignore[no-untyped-def]
+    m = hand.model
+    return {j: float(np.mean(m.jnt_range[m.joint(j).id])) for j in hand.joint_names}
+
+
+def sphere_template(
+    hand_name: str, grasp_type: str, name: str, keypoints: list[str], centre, radius, notes=""
+):  # type: ignore[no-untyped-def]
+    """Pads on a sphere: each pad's IK target is its mid-range position projected on the sphere."""
+    hand = load_hand(hand_name)
+    c = np.asarray(centre, float)
+    q0 = _mid(hand)
+    targets = {}
+    for k in keypoints:
+        p = _kp_root(hand, q0, k)
+        targets[k] = c + radius * (p - c) / np.linalg.norm(p - c)
+    q, residual = solve_keypoint_ik(hand, targets, q0, iterations=400)
+    towards = {k: c for k in keypoints}
+    return _finish(hand, grasp_type, name, q, keypoints, towards, residual, notes)
+
+
+def cylinder_template(
+    hand_name,
+    grasp_type,
+    name,
+    placements,
+    axis_point,
+    axis_dir,
+    radius,
+    palm_keypoint=None,
+    q_init=None,
+    notes="",
+):  # type: ignore[no-untyped-def]
+    """Links wrapped around a cylinder: ``placements`` maps keypoint -> angle (deg) around the
+    axis, measured from the direction pointing from the axis to the palm."""
+    hand = load_hand(hand_name)
+    a0 = np.asarray(axis_point, float)
+    u = np.asarray(axis_dir, float) / np.linalg.norm(axis_dir)
+    to_palm = -np.asarray(hand.description.palm_normal, float)
+    to_palm -= u * (to_palm @ u)
+    to_palm /= np.linalg.norm(to_palm)
+    side = np.cross(u, to_palm)
+    q0 = dict(_mid(hand), **(q_init or {}))
+    targets, towards = {}, {}
+    for k, angle in placements.items():
+        p = _kp_root(hand, q0, k)
+        along = a0 + u * ((p - a0) @ u)
+        th = np.radians(angle)
+        targets[k] = along + radius * (np.cos(th) * to_palm + np.sin(th) * side)
+        towards[k] = along
+    q, residual = solve_keypoint_ik(hand, targets, q0, iterations=600)
+    keypoints = list(placements)
+    if palm_keypoint:
+        keypoints.append(palm_keypoint)
+        p = _kp_root(hand, q, palm_keypoint)
+        towards[palm_keypoint] = a0 + u * ((p - a0) @ u)
+    return _finish(hand, grasp_type, name, q, keypoints, towards, residual, notes)
+
+
+def _finish(hand, grasp_type, name, q, keypoints, towards, residual, notes):  # type: ignore[no-untyped-def]
+    kp = {k.name: k for k in hand.description.keypoints}
+    contacts = []
+    for k in keypoints:
+        point, normal = place_contact_on_pad(hand, q, kp[k].link, np.asarray(towards[k]))
+        contacts.append(Contact(link=kp[k].link, point=np.asarray(point), normal=np.asarray(normal)))
+    fingers = {f.name: list(f.links) for f in hand.description.fingers}
+    t = GraspTemplate(
+        hand=hand.name,
+        grasp_type=grasp_type,
+        name=name,
+        joints=q,
+        contacts=tuple(contacts),
+        required_groups=required_groups_from_contacts(contacts, fingers, list(hand.description.palm_links)),
+    )
+    print(f"{hand.name}/{name}: IK residual mm", {k: round(v * 1000, 1) for k, v in residual.items()})
+    for r in check_template(hand, t):
+        if not r.ok or r.check.startswith("taxonomy"):
+            print(f"   {'ok ' if r.ok else 'BAD'} {r.check} {r.subject}: {r.detail}")
+    return t, notes
+
+
+ALLEGRO_TIPS = ["ff_tip_pad", "mf_tip_pad", "rf_tip_pad", "th_tip_pad"]
+SHADOW_TIPS = ["rh_ffdistal_pad", "rh_mfdistal_pad", "rh_rfdistal_pad", "rh_lfdistal_pad", "rh_thdistal_pad"]
+
+TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
+    "allegro/fingertip_wide": lambda: sphere_template(
+        "allegro",
+        "fingertip",
+        "fingertip_wide",
+        ALLEGRO_TIPS,
+        (0.10, 0.0, 0.01),
+        0.045,
+        "four fingertip pads on a virtual sphere of radius 4.5 cm",
+    ),
+    "allegro/fingertip_narrow": lambda: sphere_template(
+        "allegro",
+        "fingertip",
+        "fingertip_narrow",
+        ALLEGRO_TIPS,
+        (0.095, 0.0, 0.02),
+        0.03,
+        "four fingertip pads on a virtual sphere of radius 3 cm",
+    ),
+    "shadow/6_prismatic_4_finger": lambda: sphere_template(
+        "shadow",
+        "6_prismatic_4_finger",
+        "6_prismatic_4_finger",
+        SHADOW_TIPS,
+        (0.0, -0.075, 0.11),
+        0.04,
+        "four finger pads opposed by the thumb pad, around a virtual 4 cm-radius object",
+    ),
+    "shadow/1_large_diameter": lambda: cylinder_template(
+        "shadow",
+        "1_large_diameter",
+        "1_large_diameter",
+        {
+            "rh_ffproximal_pad": 35,
+            "rh_ffmiddle_pad": 95,
+            "rh_ffdistal_pad": 150,
+            "rh_mfproximal_pad": 35,
+            "rh_mfmiddle_pad": 95,
+            "rh_mfdistal_pad": 150,
+            "rh_rfproximal_pad": 35,
+            "rh_rfmiddle_pad": 95,
+            "rh_rfdistal_pad": 150,
+            "rh_lfproximal_pad": 35,
+            "rh_lfmiddle_pad": 95,
+            "rh_lfdistal_pad": 150,
+            "rh_thmiddle_pad": -110,
+            "rh_thdistal_pad": -150,
+        },
+        axis_point=(0.0, -0.052, 0.06),
+        axis_dir=(1.0, 0.0, 0.0),
+        radius=0.04,
+        palm_keypoint="palm_centre",
+        q_init={"rh_FFJ4": 0.0, "rh_MFJ4": 0.0, "rh_RFJ4": 0.0, "rh_LFJ4": 0.0, "rh_LFJ5": 0.0},
+        notes="palm, every phalanx of the four fingers and the thumb wrapped round a virtual cylinder of radius 4 cm",
+    ),
+}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--only", default=None)
+    ap.add_argument("--dry-run", action="store_true")
+    args = ap.parse_args()
+    for key, make in TEMPLATES.items():
+        if args.only and key != args.only:
+            continue
+        template, notes = make()
+        out = ROOT / f"{key}.yaml"
+        if not args.dry_run:
+            out.parent.mkdir(parents=True, exist_ok=True)
+            out.write_text(
+                "# Authored by tools/author_templates.py; review with `dexonomy templates check`.\n"
+                + template_to_yaml(template, notes=notes)
+            )
+            print("wrote", out)
+
+
+if __name__ == "__main__":
+    main()
