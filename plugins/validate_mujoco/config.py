@@ -1,0 +1,114 @@
+"""Configuration of the MuJoCo validator (the stage config and the engine's settings in one)."""
+
+from __future__ import annotations
+
+import math
+
+from pydantic import Field, field_validator
+
+from dexonomy_core.sim.scene import FRICTION_PRESETS, friction_preset
+from dexonomy_core.stages.base import StageConfig
+
+
+class MujocoValidateConfig(StageConfig):
+    """Settings of the validation protocol (PROTOCOL.md) and of its speed-ups.
+
+    Protocol (defaults are the paper's and must not change for reported numbers):
+
+    Attributes:
+        friction: ``"normal"`` (0.6 / 0.02), ``"hard"`` (0.3 / 0.002) or a
+            ``[tangential, torsional]`` pair.
+        object_mass: kg; the object's inertia comes from its convex pieces.
+        force_per_kg: N per kg of object mass for the external force (9.8: ≈ 0.98 N at 0.1 kg).
+        duration_s: seconds the force is applied in each of the six directions.
+        max_displacement_m: the object fails if its origin moves this far (metres) from its
+            initial pose at any time while a force acts.
+        max_rotation_deg: the object fails if it rotates this much (degrees) from its
+            initial orientation at any time while a force acts.
+        max_penetration_m: the grasp fails before simulation if the hand penetrates the
+            object deeper than this (metres) at the pre-grasp, grasp or squeeze pose.
+        segment_steps: simulation steps of each trajectory segment (pre-grasp → grasp and
+            grasp → squeeze); the hand root (mocap) and the actuator targets are interpolated
+            every step.
+        settle_steps: steps holding the squeeze targets before the force is applied.
+
+    Speed-ups (none changes a verdict of the full protocol; ``tools/bench/validate.py`` checks it):
+
+    Attributes:
+        stop_on_failure: stop at the first failed direction (the others stay NaN).
+        early_exit: stop a direction early once the object is at rest and the displacement
+            and rotation projected over the remaining time stay within ``rest_safety`` of
+            the limits.
+        rest_min_s: seconds of force before the early exit is considered.
+        rest_window_s: seconds the object must stay at rest before the early exit.
+        rest_linear_speed: m/s below which the object counts as at rest.
+        rest_angular_speed: rad/s below which the object counts as at rest.
+        rest_safety: fraction of the limits the projected motion must stay within.
+        objects_dir: folder of prepared objects (``<objects_dir>/<object_id>/``) for the
+            stage, which reads each RefinedGrasp's object from there.
+        jobs: worker processes for batches (1: in this process).
+    """
+
+    friction: str | tuple[float, float] = "normal"
+    object_mass: float = Field(0.1, gt=0)
+    force_per_kg: float = Field(9.8, ge=0)
+    duration_s: float = Field(2.0, gt=0)
+    max_displacement_m: float = Field(0.05, gt=0)
+    max_rotation_deg: float = Field(15.0, gt=0)
+    max_penetration_m: float = Field(0.01, ge=0)
+    segment_steps: int = Field(50, ge=1)
+    settle_steps: int = Field(0, ge=0)
+
+    stop_on_failure: bool = True
+    early_exit: bool = True
+    rest_min_s: float = Field(0.2, ge=0)
+    rest_window_s: float = Field(0.1, ge=0)
+    rest_linear_speed: float = Field(1e-3, ge=0)
+    rest_angular_speed: float = Field(1e-2, ge=0)
+    rest_safety: float = Field(0.5, gt=0, le=1)
+
+    objects_dir: str | None = None
+    jobs: int = Field(1, ge=1)
+
+    @field_validator("friction")
+    @classmethod
+    def _known_friction(cls, value: str | tuple[float, float]) -> str | tuple[float, float]:
+        friction_preset(value)  # raises ConfigError on a bad value
+        return value
+
+    @property
+    def friction_pair(self) -> tuple[float, float]:
+        """(tangential, torsional) coefficients."""
+        return friction_preset(self.friction)
+
+    @property
+    def friction_name(self) -> str:
+        """The preset name, or ``"mu=<t>/<r>"`` for an explicit pair."""
+        if isinstance(self.friction, str):
+            return self.friction.strip().lower()
+        pair = self.friction_pair
+        for name, preset in FRICTION_PRESETS.items():
+            if preset == pair:
+                return name
+        return f"mu={pair[0]:g}/{pair[1]:g}"
+
+    @property
+    def max_rotation_rad(self) -> float:
+        return math.radians(self.max_rotation_deg)
+
+    def protocol(self) -> dict[str, object]:
+        """The settings that decide verdicts (for run configs and benchmark printouts)."""
+        keep = (
+            "friction",
+            "object_mass",
+            "force_per_kg",
+            "duration_s",
+            "max_displacement_m",
+            "max_rotation_deg",
+            "max_penetration_m",
+            "segment_steps",
+            "settle_steps",
+        )
+        out: dict[str, object] = {k: getattr(self, k) for k in keep}
+        out["friction_pair"] = list(self.friction_pair)
+        return out

@@ -1,0 +1,258 @@
+"""Read and validate grasp files in the DexGraspBench format (PROTOCOL.md "Export").
+
+One file per grasp, ``np.save(path, dict)`` (a pickled dict, loaded with ``allow_pickle``),
+usually under ``<root>/graspdata/<object>/<config>/<i>.npy``, with the keys
+
+=================  ========  ===============================================================
+``obj_path``       str       object folder (``urdf/meshes/convex_piece_<k>.obj``)
+``obj_scale``      float     scale applied to the normalised mesh (metres per unit)
+``obj_pose``       (7,)      object position + quaternion w,x,y,z in the world
+``pregrasp_qpos``  (7 + n,)  hand root pose (the root body's frame, world) then n joints
+``grasp_qpos``     (7 + n,)  same
+``squeeze_qpos``   (7 + n,)  same
+=================  ========  ===============================================================
+
+This reader is written from that table alone, independent of any writer, so that a round trip
+through it catches a wrong root frame or joint order in an exporter. Pickle files run code
+when loaded: validate only files you trust.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
+from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
+from dexonomy_plugins.validate_mujoco.engine import ValidationOutcome
+
+from dexonomy_core.errors import ConfigError, DexonomyError, ObjectError
+
+KEYS = ("obj_path", "obj_scale", "obj_pose", "pregrasp_qpos", "grasp_qpos", "squeeze_qpos")
+"""The keys every DexGraspBench grasp file must have (others are ignored)."""
+
+
+class GraspFileError(DexonomyError):
+    """A DexGraspBench grasp file is unreadable or lacks a key."""
+
+
+@dataclass(frozen=True)
+class DexGraspBenchGrasp:
+    """One grasp read from a DexGraspBench file.
+
+    Attributes:
+        path: the file.
+        obj_path: the object folder (resolved: a file inside the folder is accepted).
+        obj_scale: metres per normalised unit.
+        obj_pose: (7,) float64, object pose in the world (m, quat w,x,y,z).
+        pregrasp_qpos, grasp_qpos, squeeze_qpos: (7 + n,) float64 each.
+    """
+
+    path: Path
+    obj_path: Path
+    obj_scale: float
+    obj_pose: np.ndarray
+    pregrasp_qpos: np.ndarray
+    grasp_qpos: np.ndarray
+    squeeze_qpos: np.ndarray
+
+
+def _object_folder(obj_path: str) -> Path:
+    """The object folder for ``obj_path`` (a folder, or a file somewhere inside one)."""
+    p = Path(obj_path)
+    for cand in [p, *p.parents] if p.suffix else [p]:
+        if (cand / "urdf" / "meshes").is_dir():
+            return cand
+    return p
+
+
+def read_grasp_file(path: str | Path) -> DexGraspBenchGrasp:
+    """Read one DexGraspBench grasp file.
+
+    Raises:
+        GraspFileError: unreadable, not a dict, a key missing, or a vector of the wrong shape.
+    """
+    path = Path(path)
+    try:
+        raw = np.load(path, allow_pickle=True)
+        data = raw.item() if isinstance(raw, np.ndarray) and raw.dtype == object and raw.shape == () else raw
+    except Exception as exc:  # a corrupt file must not stop a batch
+        raise GraspFileError(
+            f"{path}: cannot be read as a DexGraspBench grasp ({exc})", "re-export it"
+        ) from None
+    if not isinstance(data, dict):
+        raise GraspFileError(f"{path}: holds a {type(data).__name__}, not a dict", "save a dict with np.save")
+    missing = [k for k in KEYS if k not in data]
+    if missing:
+        raise GraspFileError(
+            f"{path}: missing keys {missing}", f"a DexGraspBench grasp has {', '.join(KEYS)}"
+        )
+    vecs = {}
+    for key in ("obj_pose", "pregrasp_qpos", "grasp_qpos", "squeeze_qpos"):
+        v = np.asarray(data[key], dtype=np.float64).reshape(-1)
+        if not np.isfinite(v).all():
+            raise GraspFileError(f"{path}: {key} has non-finite values", "re-export it")
+        vecs[key] = v
+    if vecs["obj_pose"].shape != (7,):
+        raise GraspFileError(
+            f"{path}: obj_pose has {vecs['obj_pose'].size} values, expected 7", "position + quat wxyz"
+        )
+    n = {vecs[k].size for k in ("pregrasp_qpos", "grasp_qpos", "squeeze_qpos")}
+    if len(n) != 1 or min(n) < 8:
+        raise GraspFileError(
+            f"{path}: the three hand vectors have lengths {sorted(n)}", "give 7 + n values each"
+        )
+    return DexGraspBenchGrasp(
+        path=path,
+        obj_path=_object_folder(str(data["obj_path"])),
+        obj_scale=float(data["obj_scale"]),
+        **vecs,
+    )
+
+
+def find_grasp_files(paths: str | Path | Iterable[str | Path]) -> list[Path]:
+    """Every ``*.npy`` file under the given files / folders, sorted, without duplicates."""
+    items = [paths] if isinstance(paths, (str, Path)) else list(paths)
+    found: set[Path] = set()
+    for item in items:
+        p = Path(item)
+        if p.is_dir():
+            found.update(x for x in p.rglob("*.npy") if x.is_file())
+        elif p.is_file():
+            found.add(p)
+        else:
+            raise ConfigError(f"{p} does not exist", "pass grasp files or folders that hold them")
+    return sorted(found)
+
+
+@dataclass(frozen=True)
+class FileVerdict:
+    """The validation of one grasp file."""
+
+    path: Path
+    id: str
+    outcome: ValidationOutcome
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"path": str(self.path), "id": self.id, **self.outcome.to_dict()}
+
+
+def validate_dexgraspbench(
+    paths: str | Path | Iterable[str | Path],
+    hand: str,
+    *,
+    friction: str | tuple[float, float] = "normal",
+    jobs: int = 1,
+    config: MujocoValidateConfig | dict[str, Any] | None = None,
+    out_dir: str | Path | None = None,
+    progress: Callable[[int], None] | None = None,
+) -> list[FileVerdict]:
+    """Validate DexGraspBench grasp files with the MuJoCo protocol.
+
+    Args:
+        paths: grasp files and/or folders searched recursively for ``*.npy``.
+        hand: the hand the grasps are for (registered name or hand.yaml path); its joint
+            count must match the files.
+        friction: ``"normal"``, ``"hard"`` or a (tangential, torsional) pair.
+        jobs: worker processes.
+        config: other validator settings (``friction`` and ``jobs`` above override it).
+        out_dir: if given, write ``validation.jsonl`` (one line per file) and
+            ``summary.json`` (counts, success rate, settings) there.
+        progress: called with the number of grasps finished since the last call.
+
+    Returns:
+        One :class:`FileVerdict` per file, sorted by path. Unreadable files fail with
+        ``outcome.filter == "input"`` and the reason; the others are validated.
+    """
+    base = config.model_dump() if isinstance(config, MujocoValidateConfig) else dict(config or {})
+    base.update(friction=friction, jobs=jobs)
+    cfg = MujocoValidateConfig.model_validate(base)
+    files = find_grasp_files(paths)
+    roots = [Path(p) for p in ([paths] if isinstance(paths, (str, Path)) else paths)]
+
+    def grasp_id(path: Path) -> str:
+        for r in roots:
+            if r.is_dir() and path.is_relative_to(r):
+                return path.relative_to(r).with_suffix("").as_posix()
+        return path.with_suffix("").name
+
+    n_joints = _hand_joint_count(hand)
+    verdicts: list[FileVerdict | None] = [None] * len(files)
+    jobs_list: list[ValidationJob] = []
+    where: list[int] = []
+    for i, f in enumerate(files):
+        try:
+            g = read_grasp_file(f)
+            if g.grasp_qpos.size != 7 + n_joints:
+                raise GraspFileError(
+                    f"{f}: hand vectors have {g.grasp_qpos.size} values but {hand} needs {7 + n_joints}",
+                    "pass the hand the grasps were made for (--hand)",
+                )
+            if not (g.obj_path / "urdf" / "meshes").is_dir():
+                raise ObjectError(f"{f}: object folder {g.obj_path} has no urdf/meshes", "prepare the object")
+        except DexonomyError as exc:
+            verdicts[i] = FileVerdict(
+                f, grasp_id(f), ValidationOutcome(success=False, reason=str(exc), filter="input")
+            )
+            continue
+        jobs_list.append(
+            ValidationJob(
+                id=grasp_id(f),
+                hand=hand,
+                object_folder=str(g.obj_path),
+                scale=g.obj_scale,
+                obj_pose=g.obj_pose,
+                pregrasp=g.pregrasp_qpos,
+                grasp=g.grasp_qpos,
+                squeeze=g.squeeze_qpos,
+            )
+        )
+        where.append(i)
+    for i, job, outcome in zip(
+        where, jobs_list, validate_jobs(jobs_list, cfg, progress=progress), strict=True
+    ):
+        verdicts[i] = FileVerdict(files[i], job.id, outcome)
+    result = [v for v in verdicts if v is not None]
+    if out_dir is not None:
+        write_results(result, out_dir, cfg, hand)
+    return result
+
+
+def _hand_joint_count(hand: str) -> int:
+    from dexonomy_core.hand import load_hand
+
+    return int(load_hand(hand).dof)
+
+
+def write_results(
+    verdicts: list[FileVerdict], out_dir: str | Path, config: MujocoValidateConfig, hand: str
+) -> None:
+    """Write ``validation.jsonl`` and ``summary.json`` into ``out_dir``."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = out / "validation.jsonl.tmp"
+    with tmp.open("w") as fh:
+        for v in verdicts:
+            fh.write(json.dumps(v.to_dict(), allow_nan=True) + "\n")
+    tmp.replace(out / "validation.jsonl")
+    n = len(verdicts)
+    ok = sum(v.outcome.success for v in verdicts)
+    by_filter: dict[str, int] = {}
+    for v in verdicts:
+        if not v.outcome.success:
+            by_filter[v.outcome.filter] = by_filter.get(v.outcome.filter, 0) + 1
+    summary = {
+        "hand": hand,
+        "friction": config.friction_name,
+        "grasps": n,
+        "successes": ok,
+        "success_rate": ok / n if n else float("nan"),
+        "failures_by_filter": by_filter,
+        "protocol": config.protocol(),
+        "cpu_seconds": sum(v.outcome.cpu_seconds for v in verdicts),
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True))
