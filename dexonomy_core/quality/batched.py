@@ -11,8 +11,13 @@ Backends:
 * ``"warp"``: a Warp kernel, one thread per grasp, on ``device="cpu"`` or ``"cuda"``
   (:mod:`~dexonomy_core.quality.wolfe_warp`). Only ``warp`` and ``numpy`` are needed.
 
+* ``"auto"`` (default): Warp when it is installed, else NumPy.
+
 Mixed contact counts: pad every grasp to the same m and pass ``mask`` (False = no contact);
 masked contacts take no force, their points and normals may hold anything.
+
+A GPU stage whose contacts already live on the device calls :func:`launch_warp` on Warp arrays
+laid out as :func:`warp_inputs` makes them (no host round trip).
 """
 
 from __future__ import annotations
@@ -31,7 +36,7 @@ from dexonomy_core.quality.wrench import (
     unit_normals,
 )
 
-BACKENDS = ("numpy", "warp")
+BACKENDS = ("auto", "numpy", "warp")
 CONVERGED_GAP = 1e-10
 """A stopped grasp whose certified gap (in e units) is below this counts as converged."""
 
@@ -79,7 +84,7 @@ def grasp_quality_batched(
     lam: float = 1.0,
     max_normal: float = 1.0,
     torque_length: float | np.ndarray = 1.0,
-    backend: str = "numpy",
+    backend: str = "auto",
     device: str = "cpu",
     tol: float = 1e-13,
     max_iterations: int | None = None,
@@ -97,7 +102,8 @@ def grasp_quality_batched(
         max_normal: per-contact normal cap, N (inactive at the optimum when ``lam ≤ max_normal``).
         torque_length: scalar or ``(N,)``, metres; torques are divided by it (e.g. each
             object's scale; see :mod:`~dexonomy_core.quality.wrench`).
-        backend: ``"numpy"`` or ``"warp"``.
+        backend: ``"warp"``, ``"numpy"`` or ``"auto"`` (Warp when it imports, else NumPy; on the
+            CPU the Warp kernel measured 4–7× the NumPy rate, see ``tools/bench/qp.py``).
         device: Warp device for ``backend="warp"`` (``"cpu"``, ``"cuda"``, ``"cuda:0"`` …).
         tol: relative Frank–Wolfe gap at which a grasp stops.
         max_iterations: cap on major iterations per grasp (default ``10 · 6m + 50``).
@@ -133,6 +139,8 @@ def grasp_quality_batched(
     mu_b = np.stack([mu_t, mu_r], axis=-1)
     cap = 10 * EDGES_PER_CONTACT * m + 50 if max_iterations is None else int(max_iterations)
 
+    if backend == "auto":
+        backend = "warp" if _warp_available() else "numpy"
     if backend == "warp":
         return _solve_warp(p, n, ctr, keep, mu_b, length, lam, device, tol, cap)
 
@@ -168,6 +176,12 @@ def grasp_quality_batched(
         device="cpu",
         seconds=time.perf_counter() - start,
     )
+
+
+def _warp_available() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("warp") is not None
 
 
 def _solve_warp(

@@ -85,12 +85,14 @@ def test_unknown_single_solver() -> None:
         grasp_quality(np.zeros((1, 3)), np.array([[0, 0, 1.0]]), solver="osqp")
 
 
-def test_hot_path_imports_only_numpy() -> None:
+@pytest.mark.parametrize(("backend", "allowed"), [("numpy", ()), ("warp", ("warp",))])
+def test_hot_path_imports_only_numpy_and_warp(backend: str, allowed: tuple[str, ...]) -> None:
     code = (
         "import sys, numpy as np\n"
         "from dexonomy_core.quality import grasp_quality_batched\n"
-        "grasp_quality_batched(np.zeros((1, 2, 3)), np.tile([0.0, 0, 1], (1, 2, 1)))\n"
-        "bad = [m for m in ('mujoco', 'pinocchio', 'coal', 'warp', 'trimesh', 'daqp', 'pydantic') if m in sys.modules]\n"
+        f"grasp_quality_batched(np.zeros((1, 2, 3)), np.tile([0.0, 0, 1], (1, 2, 1)), backend={backend!r})\n"
+        "heavy = ('mujoco', 'pinocchio', 'coal', 'warp', 'trimesh', 'daqp', 'pydantic', 'scipy')\n"
+        f"bad = [m for m in heavy if m in sys.modules and m not in {allowed!r}]\n"
         "print(bad); sys.exit(1 if bad else 0)\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)

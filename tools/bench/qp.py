@@ -36,6 +36,7 @@ from _common import print_table, write_json  # noqa: E402
 
 from dexonomy_core.quality import grasp_quality, grasp_quality_batched  # noqa: E402
 from dexonomy_core.quality.batched import launch_warp, warp_inputs  # noqa: E402
+from dexonomy_core.quality.problems import pad, random_problems  # noqa: E402
 from dexonomy_core.quality.qp import _solve_daqp  # noqa: E402
 from dexonomy_core.quality.wrench import primitive_wrenches  # noqa: E402
 
@@ -177,6 +178,53 @@ def _batched_rows(
     return out
 
 
+def conformance(backends: list[str], count: int, seed: int) -> list[dict[str, Any]]:
+    """Each batched backend on ``count`` random problems of 2–20 contacts (mixed counts through
+    the mask, per-grasp friction and torque length) against the DAQP loop: largest |Δe| and the
+    largest constraint violation of the returned forces."""
+    problems = random_problems(count, 2, 20, seed=seed)
+    ref = np.array(
+        [
+            grasp_quality(pr.points, pr.normals, pr.centre, pr.mu, torque_length=pr.torque_length).error
+            for pr in problems
+        ]
+    )
+    batch = pad(problems, m=20)
+    rows = []
+    for backend in backends:
+        if backend == "daqp":
+            continue
+        kind, _, device = backend.partition("-")
+        res = grasp_quality_batched(
+            batch["points"],
+            batch["normals"],
+            batch["centre"],
+            batch["mu"],
+            mask=batch["mask"],
+            torque_length=batch["torque_length"],
+            backend="numpy" if kind == "numpy" else "warp",
+            device=device or "cpu",
+        )
+        x = res.x
+        violation = max(
+            float(np.maximum(-x.min(), 0.0)),
+            float(np.maximum(x.sum(axis=2).max() - 1.0, 0.0)),
+            float(np.maximum(1.0 - x.sum(axis=(1, 2)).min(), 0.0)),
+            float(np.abs(x[~batch["mask"]]).max(initial=0.0)),
+        )
+        rows.append(
+            {
+                "backend": backend,
+                "problems": count,
+                "max_abs_diff_vs_daqp": float(np.max(np.abs(res.error - ref))),
+                "max_violation": violation,
+                "converged": float(res.converged.mean()),
+                "fraction_e_zero": float(np.mean(ref < 1e-8)),
+            }
+        )
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", default="1000,10000,100000")
@@ -185,6 +233,7 @@ def main() -> None:
     parser.add_argument("--daqp-max", type=int, default=10000, help="grasps the DAQP loop is timed on")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--json", default="out/bench/qp.json")
+    parser.add_argument("--check", type=int, default=1000, help="conformance problems (0: skip)")
     args = parser.parse_args()
     payload = run(
         [int(s) for s in args.sizes.split(",")],
@@ -208,6 +257,22 @@ def main() -> None:
     ]
     header = ["m", "N", "backend", "seconds", "problems/s", "timed on", "pass<0.01", "max|Δe| vs daqp"]
     print_table("grasp-quality QP throughput (μ = 0.2/0.001)", header, table)
+    if args.check:
+        payload["conformance"] = conformance(args.backends.split(","), args.check, args.seed + 1)
+        print_table(
+            f"conformance on {args.check} random problems of 2–20 contacts, vs the DAQP loop",
+            ["backend", "max|Δe|", "max violation", "converged", "share e=0"],
+            [
+                [
+                    c["backend"],
+                    c["max_abs_diff_vs_daqp"],
+                    c["max_violation"],
+                    c["converged"],
+                    c["fraction_e_zero"],
+                ]
+                for c in payload["conformance"]
+            ],
+        )
     print(f"wrote {write_json(args.json, payload)}")
 
 
