@@ -76,8 +76,14 @@ class ValidationOutcome:
     seconds: float = 0.0
     cpu_seconds: float = 0.0
 
-    def to_record(self, grasp_id: str, friction: str) -> ValidationResult:
-        """The project's :class:`~dexonomy_core.records.ValidationResult`."""
+    def to_record(self, grasp_id: str, friction: str, *, timing: bool = True) -> ValidationResult:
+        """The project's :class:`~dexonomy_core.records.ValidationResult`.
+
+        Args:
+            grasp_id: the grasp's id.
+            friction: friction setting name.
+            timing: record the wall time (``False``: NaN, so that equal inputs give equal records).
+        """
         pen = self.penetration[np.isfinite(self.penetration)]
         return ValidationResult(
             id=grasp_id,
@@ -88,7 +94,7 @@ class ValidationOutcome:
             friction=friction,
             penetration=float(pen.max()) if pen.size else float("nan"),
             sim_steps=self.steps,
-            seconds=self.seconds,
+            seconds=self.seconds if timing else float("nan"),
         )
 
     def to_dict(self) -> dict[str, Any]:

@@ -99,7 +99,7 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 squeeze=r.squeeze,
                 contacts=r.contacts,
                 verdicts=(verdict,),
-                validation=out.to_record(r.id, friction),
+                validation=out.to_record(r.id, friction, timing=False),  # timings: StageResult.timings
             )
             if out.success:
                 kept.append(grasp)

@@ -1,0 +1,190 @@
+"""Batches over processes, the DexGraspBench reader, and the validate:mujoco stage."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
+from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
+from dexonomy_plugins.validate_mujoco.dexgraspbench import read_grasp_file, validate_dexgraspbench
+from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
+from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
+
+from dexonomy_core.records.grasp import HandPose, RefinedGrasp
+from dexonomy_core.stages.conformance import StageConformance
+
+EDGE = 0.04
+SCALE = EDGE / 2 * math.sqrt(3)  # the normalised cube has an AABB diagonal of 2
+
+
+@pytest.fixture(scope="module")
+def cube_folder(tmp_path_factory):
+    root = tmp_path_factory.mktemp("objects")
+    return write_object_folder(root, "cube", [box_vertices(EDGE) / SCALE])
+
+
+@pytest.fixture(scope="module")
+def grasps(allegro):
+    """A holding grasp, the same with squeeze = grasp, and the cube out of the hand."""
+    g = allegro_box_grasp(allegro, edge=EDGE)
+    away = g["obj_pose"].copy()
+    away[0] += 0.15
+    return {
+        "holds": g,
+        "no_squeeze": {**g, "squeeze": g["grasp"]},
+        "away": {**g, "obj_pose": away},
+    }
+
+
+def write_dexgraspbench(root, folder, grasps):
+    paths = {}
+    for i, (name, g) in enumerate(grasps.items()):
+        path = root / "graspdata" / "cube" / f"scale{round(SCALE * 100):03d}" / f"{i}.npy"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        np.save(
+            path,
+            {
+                "obj_path": str(folder),
+                "obj_scale": SCALE,
+                "obj_pose": g["obj_pose"],
+                "pregrasp_qpos": g["pregrasp"],
+                "grasp_qpos": g["grasp"],
+                "squeeze_qpos": g["squeeze"],
+            },
+        )
+        paths[name] = path
+    return paths
+
+
+def test_dexgraspbench_files_are_judged_like_the_validator(tmp_path, cube_folder, grasps):
+    paths = write_dexgraspbench(tmp_path, cube_folder, grasps)
+    g = read_grasp_file(paths["holds"])
+    assert g.obj_path == cube_folder and g.grasp_qpos.shape == (23,)
+    (tmp_path / "graspdata" / "broken.npy").write_bytes(b"not numpy")
+    out = tmp_path / "out"
+    verdicts = validate_dexgraspbench(tmp_path / "graspdata", "allegro", friction="normal", out_dir=out)
+    by_path = {v.path: v for v in verdicts}
+    assert by_path[paths["holds"]].outcome.success
+    assert not by_path[paths["no_squeeze"]].outcome.success
+    assert by_path[paths["away"]].outcome.filter == "displacement"
+    broken = by_path[tmp_path / "graspdata" / "broken.npy"].outcome
+    assert broken.filter == "input" and "cannot be read" in broken.reason
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["grasps"] == 4 and summary["successes"] == 1 and summary["friction"] == "normal"
+    lines = (out / "validation.jsonl").read_text().splitlines()
+    ids = sorted(json.loads(line)["id"] for line in lines)
+    assert ids[0] == "broken" and ids[1:] == [f"cube/{paths['holds'].parent.name}/{i}" for i in range(3)]
+
+
+def test_wrong_hand_for_the_files_is_an_input_failure(tmp_path, cube_folder, grasps):
+    write_dexgraspbench(tmp_path, cube_folder, {"holds": grasps["holds"]})
+    (verdict,) = validate_dexgraspbench(tmp_path / "graspdata", "shadow")
+    assert verdict.outcome.filter == "input" and "needs 29" in verdict.outcome.reason
+
+
+@pytest.mark.slow
+def test_processes_give_the_same_outcomes_as_one(cube_folder, grasps):
+    jobs = [
+        ValidationJob(
+            name, "allegro", str(cube_folder), SCALE, g["obj_pose"], g["pregrasp"], g["grasp"], g["squeeze"]
+        )
+        for name, g in grasps.items()
+    ] * 2
+    one = validate_jobs(jobs, MujocoValidateConfig(), n_jobs=1)
+    two = validate_jobs(jobs, MujocoValidateConfig(), n_jobs=2)
+    for a, b in zip(one, two, strict=True):
+        assert a.success == b.success and a.reason == b.reason
+        np.testing.assert_array_equal(a.displacement, b.displacement)
+
+
+def refined(gid, g, *, scale=SCALE, object_id="cube"):
+    return RefinedGrasp(
+        id=gid,
+        hand="allegro",
+        object_id=object_id,
+        scale=scale,
+        template="fingertip_test",
+        grasp_type="fingertip",
+        T_world_obj=g["obj_pose"],
+        joint_names=tuple(f"{f}j{i}" for f in ("ff", "mf", "rf", "th") for i in range(4)),
+        pregrasp=HandPose.from_qpos(g["pregrasp"]),
+        grasp=HandPose.from_qpos(g["grasp"]),
+        squeeze=HandPose.from_qpos(g["squeeze"]),
+    )
+
+
+def test_stage_keeps_successes_and_drops_failures_with_records(cube_folder, grasps):
+    import dexonomy_plugins.validate_mujoco as plugin
+
+    from dexonomy_core.plugins import collect_registries, new_plugin_manager
+
+    pm = new_plugin_manager()  # registered by its entry point once pyproject.toml names it
+    if not pm.is_registered(plugin):
+        pm.register(plugin, name="validate_mujoco")
+    factory = collect_registries(pm).stages.get_stage("validate", "mujoco")
+    stage = factory({"objects_dir": str(cube_folder.parent), "friction": "hard"})
+    assert isinstance(stage, MujocoValidateStage)
+    batch = [refined(name, g) for name, g in grasps.items()] + [
+        refined("ghost", grasps["holds"], object_id="nope")
+    ]
+    result = stage.run(batch)
+    assert [g.id for g in result.output] == ["holds"]
+    kept = result.output[0]
+    assert kept.success and kept.validation is not None and kept.validation.friction == "hard"
+    drops = {d.id: d for d in result.drops}
+    assert set(drops) == {"no_squeeze", "away", "ghost"}
+    assert drops["away"].filter == "displacement" and drops["away"].record.validation.reason.startswith(
+        "moved"
+    )
+    assert drops["ghost"].filter == "input" and "no convex pieces" in drops["ghost"].reason
+    assert stage.run([]).n_out == 0
+
+
+def test_stage_reorders_joints_by_name(cube_folder, grasps):
+    g = grasps["holds"]
+    r = refined("holds", g)
+    perm = np.arange(16)[::-1]
+    names = tuple(np.array(r.joint_names)[perm])
+
+    def flip(v):
+        return np.concatenate([v[:7], v[7:][perm]])
+
+    shuffled = refined(
+        "holds",
+        {k: flip(v) if k != "obj_pose" else v for k, v in g.items() if k != "pieces" and k != "closing"},
+    )
+    shuffled = RefinedGrasp.from_dict({**shuffled.to_dict(), "joint_names": list(names)})
+    stage = MujocoValidateStage({"objects_dir": str(cube_folder.parent)})
+    assert stage.run([shuffled]).n_out == 1
+
+
+_WORLD: dict = {}
+
+
+def _conformance_world() -> dict:
+    """A cube object folder and a holding grasp, built once for the conformance suite."""
+    if not _WORLD:
+        import atexit
+        import shutil
+        import tempfile
+        from pathlib import Path
+
+        from dexonomy_core.hand import load_hand
+
+        root = Path(tempfile.mkdtemp(prefix="dexonomy-validate-"))
+        atexit.register(shutil.rmtree, root, True)
+        write_object_folder(root, "cube", [box_vertices(EDGE) / SCALE])
+        _WORLD.update(root=root, grasp=allegro_box_grasp(load_hand("allegro"), edge=EDGE))
+    return _WORLD
+
+
+class TestMujocoValidateConformance(StageConformance):
+    def make_stage(self, config):
+        return MujocoValidateStage({**config, "objects_dir": str(_conformance_world()["root"])})
+
+    def make_input(self):
+        g = _conformance_world()["grasp"]
+        return [refined("holds", g), refined("no_squeeze", {**g, "squeeze": g["grasp"]})]
