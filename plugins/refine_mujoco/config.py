@@ -1,0 +1,105 @@
+"""Configuration of the MuJoCo refinement stage (METHOD.md §4, paper §IV-C)."""
+
+from __future__ import annotations
+
+from pydantic import Field, field_validator
+
+from dexonomy_core.sim.scene import friction_preset
+from dexonomy_core.stages.base import StageConfig
+
+
+class MujocoRefineConfig(StageConfig):
+    """Settings of the simulation-based local refinement.
+
+    Refinement (object fixed, hand refined):
+
+    Attributes:
+        k_normal: N/m, virtual spring along the object normal at each contact's target point,
+            pulling the hand point (fixed in its link) toward the object point (fixed in the
+            world).
+        k_tangent: N/m, the same spring's stiffness across the normal.
+        outer_steps: at most this many quasi-static outer steps (velocities zeroed, actuator
+            targets reset to the current joints, virtual forces recomputed).
+        substeps: MuJoCo steps per outer step (virtual forces recomputed every step).
+        timestep: seconds per MuJoCo step.
+        contact_margin_m: hand–object contact margin while refining: MuJoCo pushes a hand geom
+            away once it is closer than this (gap 0, so the margin is active).
+        contact_solref: ``[timeconst s, dampratio]`` of hand–object contacts while refining
+            (stiffer than MuJoCo's default 0.02 so the 1 mm margin holds under the virtual
+            forces; keep timeconst >= 2 × timestep).
+        contact_solimp: ``[dmin, dmax, width m]`` impedance of the same contacts.
+        recompute_targets: recompute each contact's nearest object point every outer step
+            (False: fixed in the world from the start, as in the paper, so the hand cannot drift).
+        early_stop_m: stop once no contact got closer to its target by more than this during an
+            outer step and nothing penetrates.
+        root_weld_solref: ``[timeconst s, dampratio]`` of the soft weld that holds the hand's
+            free root to a mocap body at its start pose (the root yields a little to the forces).
+        hold_actuators: keep the position actuators on with their targets reset to the current
+            joints every outer step (they damp the motion); False disables actuation.
+        hand_self_collision: let hand links collide with each other in the simulation.
+
+    Filters, in the order they run:
+
+    Attributes:
+        joint_limit_tol: radians (metres for a prismatic joint) a joint may exceed its range;
+            joints within it are clipped into the range, beyond it the attempt is rejected.
+        max_penetration_m: deepest hand–object penetration allowed at the grasp pose.
+        max_self_penetration_m: deepest hand–hand penetration allowed at the grasp pose.
+        contact_distance_m: a link touches the object when its signed distance is below this;
+            every required-contact group needs one touching link.
+        quality_threshold: grasp-quality QP residual (λ = 1 N, caps 1 N per contact, torques
+            divided by the object scale) must be below this.
+        quality_friction: ``(tangential, torsional)`` friction of the quality QP.
+
+    Outputs:
+
+    Attributes:
+        pregrasp_margin_m: the pre-grasp hand keeps at least this clearance from the object
+            (paper: 2 cm).
+        pregrasp_push_m: extra margin MuJoCo pushes with beyond ``pregrasp_margin_m`` (contacts
+            stop pushing at the margin, so this makes the clearance reach it).
+        pregrasp_tolerance_m: clearance may fall short of ``pregrasp_margin_m`` by this.
+        pregrasp_outer_steps: outer steps of the pre-grasp push at most.
+        squeeze_gain: the QP contact forces (λ = 1 N total) are multiplied by this before they
+            are mapped to joint torques (the reference code uses 10).
+        squeeze_steps: MuJoCo steps (contacts off) to let the squeeze targets settle.
+        objects_dir: folder of prepared objects (``<objects_dir>/<object_id>/``) used when the
+            stage was not given the objects themselves.
+        scene_cache: compiled scenes (one per object-scale) kept in memory.
+    """
+
+    k_normal: float = Field(500.0, ge=0)
+    k_tangent: float = Field(100.0, ge=0)
+    outer_steps: int = Field(20, ge=1)
+    substeps: int = Field(10, ge=1)
+    timestep: float = Field(0.002, gt=0)
+    contact_margin_m: float = Field(0.001, ge=0)
+    contact_solref: tuple[float, float] = (0.004, 1.0)
+    contact_solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
+    recompute_targets: bool = False
+    early_stop_m: float = Field(1e-4, ge=0)
+    root_weld_solref: tuple[float, float] = (0.02, 1.0)
+    hold_actuators: bool = True
+    hand_self_collision: bool = True
+
+    joint_limit_tol: float = Field(0.01, ge=0)
+    max_penetration_m: float = Field(1e-4, ge=0)
+    max_self_penetration_m: float = Field(1e-3, ge=0)
+    contact_distance_m: float = Field(0.002, gt=0)
+    quality_threshold: float = Field(1e-3, gt=0)
+    quality_friction: tuple[float, float] = (0.6, 0.02)
+
+    pregrasp_margin_m: float = Field(0.02, ge=0)
+    pregrasp_push_m: float = Field(0.005, ge=0)
+    pregrasp_tolerance_m: float = Field(0.001, ge=0)
+    pregrasp_outer_steps: int = Field(60, ge=1)
+    squeeze_gain: float = Field(10.0, ge=0)
+    squeeze_steps: int = Field(300, ge=1)
+
+    objects_dir: str | None = None
+    scene_cache: int = Field(8, ge=1)
+
+    @field_validator("quality_friction")
+    @classmethod
+    def _friction(cls, value: tuple[float, float]) -> tuple[float, float]:
+        return friction_preset(value)

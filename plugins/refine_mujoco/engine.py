@@ -1,0 +1,768 @@
+"""Simulation-based local refinement of one hand pose in MuJoCo (METHOD.md §4, paper §IV-C).
+
+The object is fixed (a mocap body); the hand starts at the template joints with its root where
+the alignment put it. How one attempt runs:
+
+1. **Targets.** Each template contact ``i`` is a hand point ``p_h`` fixed in its link. Its target
+   ``p_o`` is the nearest point of the object's convex pieces (coal), computed once at the start
+   and then **fixed in the world** (``recompute_targets=False``, the paper's choice: the hand
+   cannot drift along the surface); ``recompute_targets=True`` recomputes it every outer step.
+2. **Virtual forces.** ``f_i = k_n ((p_o - p_h)·n) n + k_t (the rest of p_o - p_h)`` with ``n``
+   the object's outward normal at ``p_o`` (500 N/m and 100 N/m by default), mapped to generalised
+   forces ``τ = Σ J_i^T f_i`` with ``J_i`` the (3, nv) point Jacobian of ``p_h`` on its link
+   (``mj_jac``), written to ``qfrc_applied`` before every step (``mj_step1`` / ``mj_step2``, so
+   the Jacobians are those of the current pose). The root's six free-joint columns take their
+   share too: **the root is free but held** by a soft weld (``root_weld_solref``) to a mocap
+   body at its start pose, so it yields a little to the forces and no more.
+3. **Quasi-static.** ``outer_steps`` (20) × ``substeps`` (10) steps of ``timestep`` (2 ms);
+   before each outer step the velocities are zeroed and the position actuators' targets are set
+   to the current joints (they damp, they do not pull back). Gravity off, frictionless contacts
+   (condim 1), pyramidal cone.
+4. **Margin.** Hand–object contacts have a 1 mm margin with gap 0, so a contact is *active*
+   1 mm before touch: MuJoCo repels the hand before it penetrates and the contact distances end
+   in about [0, 2 mm].
+5. **Early stop** once no contact got closer to its target by more than ``early_stop_m`` (0.1 mm)
+   in an outer step and nothing penetrates.
+
+Filters (in order, each with a one-line reason): joint limits (clipped within ``joint_limit_tol``,
+rejected beyond), hand–object penetration (MuJoCo ``mj_geomDistance`` between every hand
+collision geom and every object piece), hand–hand penetration (coal, the hand's collision
+exclusions), required-contact groups (a link of each within 2 mm), grasp-quality QP below 0.001 at
+μ (0.6, 0.02) over the contacts found.
+
+Outputs:
+
+* **contacts found**: hand–object contacts within ``contact_distance_m`` (MuJoCo's collision
+  routines with a detection-only margin: robust normals even when touching), with the QP's
+  normal force at each.
+* **pre-grasp**: the object's margin is raised to ``pregrasp_margin_m + pregrasp_push_m``
+  (gap 0) and MuJoCo pushes the hand away — fingers open and, since the weld target now follows
+  the root every outer step, the root backs off — until every hand geom is at least
+  ``pregrasp_margin_m`` from the object; the clearance reached is measured with
+  ``mj_geomDistance`` and must be ``>= pregrasp_margin_m - pregrasp_tolerance_m``.
+* **squeeze** (contact-aware, METHOD §4): the QP contact forces (×``squeeze_gain``) on the object
+  become hand joint torques ``τ = Σ J_i^T F_i`` at the hand-side contact points; the actuator
+  forces ``u`` that produce them solve ``Mᵀ u ≈ τ`` in least squares (``M`` = actuator moment
+  matrix, nu × hand dofs: Shadow's tendons and Inspire's couplings have fewer actuators than
+  joints); position targets are ``ctrl = length + u / kp`` (clipped to the control range); the
+  squeeze pose stored is the joint configuration those targets reach with contacts off, root
+  held, after ``squeeze_steps`` quasi-static steps.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import OrderedDict
+from collections.abc import Hashable, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from dexonomy_plugins.refine_mujoco.config import MujocoRefineConfig
+
+from dexonomy_core.errors import ConfigError
+from dexonomy_core.records.grasp import HandPose, MeasuredContact
+from dexonomy_core.records.poses import IDENTITY_POSE, normalise_quat, pose_inverse, quat_rotate
+
+if TYPE_CHECKING:
+    import mujoco
+
+    from dexonomy_core.hand.collision import ConvexObject, HandCollision
+    from dexonomy_core.records.template import GraspTemplate
+    from dexonomy_core.sim.scene import Scene
+
+FILTERS = ("joint_limits", "penetration", "self_penetration", "contact", "quality", "pregrasp")
+"""Filter names in the order they run (``StageVerdict.filter`` / ``Drop.filter``)."""
+
+ROOT_TARGET = "refine_root_target"
+"""Name of the mocap body the hand root is welded to."""
+
+
+@dataclass
+class RefineOutcome:
+    """What the refinement of one attempt produced.
+
+    Attributes:
+        passed: every filter passed and the three poses exist.
+        reason: why it failed, one line (``""`` when it passed).
+        filter: the filter that failed (one of :data:`FILTERS`, ``""`` when it passed).
+        checks: filter name -> passed, for the filters that ran, in order.
+        joint_names: hand joints, MuJoCo order (the order of every ``qpos``).
+        start: the pose refinement started from.
+        grasp: the refined grasp pose (also set for a failed attempt).
+        pregrasp: the pre-grasp pose (None if not reached).
+        squeeze: the squeeze pose (None if not reached).
+        contacts: contacts found at the grasp pose.
+        link_distances: link -> signed distance to the object at the grasp pose, metres
+            (links farther than 5 cm are left out).
+        target_distances: (m,) metres, each template contact's hand point to its target at the end.
+        penetration: deepest hand–object penetration at the grasp pose, metres (>= 0).
+        self_penetration: deepest hand–hand penetration at the grasp pose, metres (>= 0).
+        quality: grasp-quality QP residual at the grasp pose (NaN if not solved).
+        pregrasp_clearance: smallest hand–object distance at the pre-grasp pose, metres (NaN
+            if not computed).
+        squeeze_ctrl: (nu,) actuator targets of the squeeze (None if not computed).
+        steps: MuJoCo steps of the refinement itself.
+        seconds: wall time, s.
+    """
+
+    passed: bool
+    reason: str = ""
+    filter: str = ""
+    checks: dict[str, bool] = field(default_factory=dict)
+    joint_names: tuple[str, ...] = ()
+    start: HandPose | None = None
+    grasp: HandPose | None = None
+    pregrasp: HandPose | None = None
+    squeeze: HandPose | None = None
+    contacts: tuple[MeasuredContact, ...] = ()
+    link_distances: dict[str, float] = field(default_factory=dict)
+    target_distances: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    penetration: float = float("nan")
+    self_penetration: float = float("nan")
+    quality: float = float("nan")
+    pregrasp_clearance: float = float("nan")
+    squeeze_ctrl: np.ndarray | None = None
+    steps: int = 0
+    seconds: float = 0.0
+
+    def metrics(self) -> dict[str, float]:
+        """Scalar metrics (SI units in the names) for records and logs."""
+        out = {
+            "penetration_m": self.penetration,
+            "self_penetration_m": self.self_penetration,
+            "quality": self.quality,
+            "pregrasp_clearance_m": self.pregrasp_clearance,
+            "steps": float(self.steps),
+            "contacts_found": float(len(self.contacts)),
+            "seconds": self.seconds,
+        }
+        if len(self.target_distances):
+            out["max_target_distance_m"] = float(np.max(self.target_distances))
+        for link, d in self.link_distances.items():
+            out[f"link_distance_m/{link}"] = d
+        return out
+
+
+@dataclass
+class _SceneBundle:
+    """A compiled refinement scene with everything per object-scale that the loop needs."""
+
+    scene: Scene
+    data: mujoco.MjData
+    convex: ConvexObject
+    target_mocap: int
+    object_margin: np.ndarray
+    object_gap: np.ndarray
+    geom_link: dict[int, str]
+    body_ids: dict[str, int]
+    root_dofs: np.ndarray
+    limited: np.ndarray
+    ranges: np.ndarray
+
+
+def _pose_matrix(pose: np.ndarray) -> np.ndarray:
+    from dexonomy_core.hand.kinematics import pose7_to_matrix
+
+    return pose7_to_matrix(np.asarray(pose, dtype=np.float64))
+
+
+class Refiner:
+    """Refines hand poses of one hand against objects given as convex pieces.
+
+    Scenes are compiled once per object-scale key and cached (``config.scene_cache``).
+
+    Args:
+        hand: a ``LoadedHand`` (``dexonomy_core.hand.load_hand``).
+        config: a :class:`MujocoRefineConfig` (or a mapping of its values).
+    """
+
+    def __init__(self, hand: Any, config: MujocoRefineConfig | dict[str, Any] | None = None) -> None:
+        self.config: MujocoRefineConfig = (
+            config
+            if isinstance(config, MujocoRefineConfig)
+            else MujocoRefineConfig.model_validate(dict(config or {}))
+        )
+        self.hand = hand
+        self._scenes: OrderedDict[Hashable, _SceneBundle] = OrderedDict()
+        self._collision: HandCollision | None = None
+        desc = hand.description
+        self.fingers = {f.name: tuple(f.links) for f in desc.fingers}
+        self.palm_links = tuple(desc.palm_links)
+
+    # ------------------------------------------------------------------ scenes
+
+    def _spec_with_weld(self) -> mujoco.MjSpec:
+        import mujoco
+
+        spec = self.hand.spec.copy()
+        target = spec.worldbody.add_body(name=ROOT_TARGET)
+        target.mocap = True
+        eq = spec.add_equality()
+        eq.type = mujoco.mjtEq.mjEQ_WELD
+        eq.objtype = mujoco.mjtObj.mjOBJ_BODY
+        eq.name1 = self.hand.root_body
+        eq.name2 = ROOT_TARGET
+        data = np.zeros(len(eq.data))
+        data[6] = 1.0  # relative pose: identity (anchor 0, relpos 0, relquat 1 0 0 0)
+        data[10] = 1.0  # torque scale
+        eq.data = data.tolist()
+        eq.solref = list(self.config.root_weld_solref)
+        return spec
+
+    def scene_for(self, key: Hashable, pieces: Sequence[np.ndarray]) -> _SceneBundle:
+        """The compiled scene of one object-scale (built on first use, then cached).
+
+        Args:
+            key: any hashable naming the object-scale (``(object_id, scale)``).
+            pieces: (V_k, 3) vertices per convex piece, metres, object frame (at scale).
+        """
+        if key in self._scenes:
+            self._scenes.move_to_end(key)
+            return self._scenes[key]
+        import mujoco
+
+        from dexonomy_core.hand.collision import ConvexObject
+        from dexonomy_core.sim.scene import ContactOptions, SolverOptions, build_scene
+
+        cfg = self.config
+        scene = build_scene(
+            self._spec_with_weld(),
+            pieces,
+            root_body=self.hand.root_body,
+            root_mode="free",
+            object_free=False,
+            contact=ContactOptions(
+                friction=cfg.quality_friction,
+                condim=1,
+                margin=cfg.contact_margin_m,
+                gap=0.0,
+                hand_self_collision=cfg.hand_self_collision,
+            ),
+            solver=SolverOptions(
+                timestep=cfg.timestep,
+                integrator="euler",
+                cone="pyramidal",
+                impratio=1.0,
+                noslip_iterations=0,
+                gravity=(0.0, 0.0, 0.0),
+            ),
+        )
+        model = scene.model
+        obj = scene.object_geom_ids
+        model.geom_solref[obj] = cfg.contact_solref
+        model.geom_solimp[obj, :3] = cfg.contact_solimp
+        if not cfg.hold_actuators:
+            model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
+        geom_link = {int(g): model.body(int(model.geom_bodyid[g])).name for g in scene.hand_geom_ids}
+        body_ids = {model.body(b).name: b for b in range(model.nbody)}
+        hand_jnt = [model.joint(n).id for n in scene.joint_names]
+        root_dof0 = int(
+            model.jnt_dofadr[next(j for j in range(model.njnt) if model.jnt_bodyid[j] == scene.root_body_id)]
+        )
+        bundle = _SceneBundle(
+            scene=scene,
+            data=mujoco.MjData(model),
+            convex=ConvexObject.from_pieces(list(pieces)),
+            target_mocap=int(model.body_mocapid[model.body(ROOT_TARGET).id]),
+            object_margin=np.array(model.geom_margin[scene.object_geom_ids]),
+            object_gap=np.array(model.geom_gap[scene.object_geom_ids]),
+            geom_link=geom_link,
+            body_ids=body_ids,
+            root_dofs=np.arange(root_dof0, root_dof0 + 6),
+            limited=np.array([bool(model.jnt_limited[j]) for j in hand_jnt]),
+            ranges=np.array([model.jnt_range[j] for j in hand_jnt], dtype=np.float64),
+        )
+        self._scenes[key] = bundle
+        while len(self._scenes) > cfg.scene_cache:
+            self._scenes.popitem(last=False)
+        return bundle
+
+    @property
+    def collision(self) -> HandCollision:
+        """coal collision geometry of the hand (self-penetration), built on first use."""
+        if self._collision is None:
+            from dexonomy_core.hand.collision import HandCollision
+
+            self._collision = HandCollision.from_loaded_hand(self.hand)
+        return self._collision
+
+    # ------------------------------------------------------------------ state helpers
+
+    @staticmethod
+    def _root_pose(b: _SceneBundle) -> np.ndarray:
+        a = b.scene.root_qpos_adr
+        pose = np.array(b.data.qpos[a : a + 7])
+        pose[3:] = normalise_quat(pose[3:])
+        return pose
+
+    def _hand_pose(self, b: _SceneBundle) -> HandPose:
+        return HandPose(root_pose=self._root_pose(b), qpos=np.array(b.data.qpos[b.scene.hand_qpos_adr]))
+
+    def _hold_root_here(self, b: _SceneBundle) -> None:
+        pose = self._root_pose(b)
+        b.data.mocap_pos[b.target_mocap] = pose[:3]
+        b.data.mocap_quat[b.target_mocap] = pose[3:]
+
+    def _reset_outer(self, b: _SceneBundle) -> None:
+        """Quasi-static outer step start: zero velocities, actuator targets at the current joints."""
+        import mujoco
+
+        m, d = b.scene.model, b.data
+        d.qvel[:] = 0.0
+        d.qacc_warmstart[:] = 0.0
+        if m.nu:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            mujoco.mj_tendon(m, d)
+            mujoco.mj_transmission(m, d)
+            ctrl = np.array(d.actuator_length)
+            limited = m.actuator_ctrllimited.astype(bool)
+            rng = m.actuator_ctrlrange
+            ctrl[limited] = np.clip(ctrl[limited], rng[limited, 0], rng[limited, 1])
+            d.ctrl[:] = ctrl
+
+    def _contact_world(self, b: _SceneBundle, bodies: np.ndarray, p_link: np.ndarray) -> np.ndarray:
+        d = b.data
+        rot = d.xmat[bodies].reshape(-1, 3, 3)
+        return d.xpos[bodies] + np.einsum("kij,kj->ki", rot, p_link)
+
+    def _targets(
+        self, b: _SceneBundle, p_h: np.ndarray, n_h_world: np.ndarray, T_world_obj: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Nearest object points (m, 3) world, outward normals (m, 3), signed distances (m,)."""
+        from dexonomy_core.hand.collision import signed_distance_segments_object
+
+        seg = np.stack([p_h, p_h], axis=1)
+        res = signed_distance_segments_object(seg, 0.0, b.convex, _pose_matrix(T_world_obj))
+        p_o = res.point_object
+        dist = res.distance
+        delta = p_h - p_o
+        norm = np.linalg.norm(delta, axis=1)
+        normal = -n_h_world.copy()
+        ok = norm > 1e-7
+        normal[ok] = delta[ok] / norm[ok, None] * np.sign(dist[ok])[:, None]
+        return p_o, normal, dist
+
+    def _hand_object_min_dist(self, b: _SceneBundle) -> float:
+        """Smallest signed distance over the active hand–object contacts (inf if none)."""
+        d = b.data
+        if d.ncon == 0:
+            return math.inf
+        geom = d.contact.geom[: d.ncon]
+        is_obj = np.isin(geom, b.scene.object_geom_ids)
+        pair = is_obj[:, 0] ^ is_obj[:, 1]
+        if not pair.any():
+            return math.inf
+        return float(d.contact.dist[: d.ncon][pair].min())
+
+    # ------------------------------------------------------------------ measurements
+
+    def link_distances(self, b: _SceneBundle, distmax: float = 0.05) -> dict[str, tuple[float, np.ndarray]]:
+        """Per hand link within ``distmax``: (signed distance m, fromto (6,) world hand→object)."""
+        import mujoco
+
+        m, d = b.scene.model, b.data
+        mujoco.mj_kinematics(m, d)
+        out: dict[str, tuple[float, np.ndarray]] = {}
+        fromto = np.zeros(6)
+        for g in b.scene.hand_geom_ids:
+            link = b.geom_link[int(g)]
+            for o in b.scene.object_geom_ids:
+                dist = mujoco.mj_geomDistance(m, d, int(g), int(o), distmax, fromto)
+                if dist < distmax and (link not in out or dist < out[link][0]):
+                    out[link] = (float(dist), fromto.copy())
+        return out
+
+    def self_penetration(self, b: _SceneBundle) -> tuple[float, str]:
+        """Deepest hand–hand penetration (m, >= 0) and the pair that has it (``""`` if none)."""
+        coll = self.collision
+        d = b.data
+        poses = np.tile(np.eye(4), (len(coll.link_names), 1, 1))
+        for i, name in enumerate(coll.link_names):
+            bid = b.body_ids[name]
+            poses[i, :3, :3] = d.xmat[bid].reshape(3, 3)
+            poses[i, :3, 3] = d.xpos[bid]
+        res = coll.self_collision(poses, cutoff=0.0)
+        if not len(res.pairs):
+            return 0.0, ""
+        k = int(np.argmax(res.depth))
+        depth = float(res.depth[k])
+        return depth, (f"{res.pairs[k][0]}–{res.pairs[k][1]}" if depth > 0 else "")
+
+    def found_contacts(
+        self, b: _SceneBundle, T_world_obj: np.ndarray
+    ) -> list[tuple[str, int, np.ndarray, np.ndarray, np.ndarray, float]]:
+        """Hand–object contacts within ``contact_distance_m`` at the current pose.
+
+        Returns:
+            One ``(link, body id, hand point world (3,), object point world (3,), inward
+            normal world (3,), signed distance m)`` per contact, ordered by link then position.
+        """
+        import mujoco
+
+        m, d = b.scene.model, b.data
+        cd = self.config.contact_distance_m
+        obj = b.scene.object_geom_ids
+        m.geom_margin[obj] = cd
+        m.geom_gap[obj] = cd
+        try:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_collision(m, d)
+            rows = []
+            for k in range(d.ncon):
+                c = d.contact[k]
+                g1, g2 = int(c.geom[0]), int(c.geom[1])
+                o1, o2 = g1 in set(obj.tolist()), g2 in set(obj.tolist())
+                if o1 == o2 or c.dist >= cd:
+                    continue
+                n = np.array(c.frame[:3])  # from geom1 to geom2
+                hand_g = g2 if o1 else g1
+                inward = n if o2 else -n  # hand -> object
+                pos = np.array(c.pos)
+                p_hand = pos - 0.5 * c.dist * inward
+                p_obj = pos + 0.5 * c.dist * inward
+                link = b.geom_link.get(hand_g)
+                if link is None:
+                    continue
+                rows.append((link, b.body_ids[link], p_hand, p_obj, inward, float(c.dist)))
+        finally:
+            m.geom_margin[obj] = b.object_margin
+            m.geom_gap[obj] = b.object_gap
+            mujoco.mj_collision(m, d)
+        rows.sort(key=lambda r: (r[0], tuple(np.round(r[3], 9))))
+        return rows
+
+    # ------------------------------------------------------------------ the refinement
+
+    def refine(
+        self,
+        template: GraspTemplate,
+        T_world_obj: np.ndarray,
+        pieces: Sequence[np.ndarray],
+        *,
+        key: Hashable = None,
+        root_pose: np.ndarray = IDENTITY_POSE,
+        q_start: np.ndarray | None = None,
+        torque_length: float = 1.0,
+    ) -> RefineOutcome:
+        """Refine one attempt.
+
+        Args:
+            template: the template (joints, contacts in link frames, required groups).
+            T_world_obj: (7,) object pose in the world (m, quat w,x,y,z); fixed.
+            pieces: the object's convex pieces, (V_k, 3) metres in the object frame.
+            key: cache key of the object-scale (default: ``id(pieces)``).
+            root_pose: (7,) start pose of the hand root in the world.
+            q_start: (n,) start joints in MuJoCo order (default: the template's joints).
+            torque_length: metres the QP's torques are divided by (the object scale).
+
+        Returns:
+            A :class:`RefineOutcome` (its ``reason`` says why a failed attempt failed).
+        """
+        import mujoco
+
+        t0 = time.perf_counter()
+        cfg = self.config
+        b = self.scene_for(id(pieces) if key is None else key, pieces)
+        scene, m, d = b.scene, b.scene.model, b.data
+        names = scene.joint_names
+        q0 = template.qpos(names) if q_start is None else np.asarray(q_start, dtype=np.float64)
+        T_world_obj = np.asarray(T_world_obj, dtype=np.float64)
+        out = RefineOutcome(passed=False, joint_names=tuple(names))
+
+        mujoco.mj_resetData(m, d)
+        scene.set_object_pose(d, T_world_obj)
+        scene.set_hand(d, np.asarray(root_pose, dtype=np.float64), q0)
+        mujoco.mj_forward(m, d)
+        self._hold_root_here(b)
+        out.start = self._hand_pose(b)
+
+        links, p_link, n_link = template.contact_points()
+        if not links:
+            raise ConfigError(f"template {template.name!r} has no contacts", "annotate at least one contact")
+        missing = [ln for ln in links if ln not in b.body_ids]
+        if missing:
+            raise ConfigError(
+                f"template {template.name!r} has contacts on {missing}, not links of the hand",
+                f"use links of {self.hand.name}",
+            )
+        bodies = np.array([b.body_ids[ln] for ln in links])
+        jacp = np.zeros((3, m.nv))
+
+        def n_h_world() -> np.ndarray:
+            rot = d.xmat[bodies].reshape(-1, 3, 3)
+            return np.einsum("kij,kj->ki", rot, n_link)
+
+        p_h = self._contact_world(b, bodies, p_link)
+        p_o, n_o, _ = self._targets(b, p_h, n_h_world(), T_world_obj)
+        prev = np.linalg.norm(p_o - p_h, axis=1)
+        steps = 0
+        for _outer in range(cfg.outer_steps):
+            if cfg.recompute_targets and _outer:
+                mujoco.mj_kinematics(m, d)
+                p_h = self._contact_world(b, bodies, p_link)
+                p_o, n_o, _ = self._targets(b, p_h, n_h_world(), T_world_obj)
+            self._reset_outer(b)
+            for _ in range(cfg.substeps):
+                mujoco.mj_step1(m, d)
+                p_h = self._contact_world(b, bodies, p_link)
+                e = p_o - p_h
+                en = np.sum(e * n_o, axis=1, keepdims=True) * n_o
+                f = cfg.k_normal * en + cfg.k_tangent * (e - en)
+                qfrc = np.zeros(m.nv)
+                for k in range(len(bodies)):
+                    mujoco.mj_jac(m, d, jacp, None, p_h[k], int(bodies[k]))
+                    qfrc += jacp.T @ f[k]
+                d.qfrc_applied[:] = qfrc
+                mujoco.mj_step2(m, d)
+                steps += 1
+            mujoco.mj_forward(m, d)
+            p_h = self._contact_world(b, bodies, p_link)
+            now = np.linalg.norm(p_o - p_h, axis=1)
+            improved = float(np.max(prev - now))
+            prev = now
+            if improved <= cfg.early_stop_m and self._hand_object_min_dist(b) >= -cfg.max_penetration_m:
+                break
+        d.qfrc_applied[:] = 0.0
+        d.qvel[:] = 0.0
+        out.steps = steps
+        out.target_distances = prev
+
+        # ---- filter: joint limits (clip within tolerance)
+        q = np.array(d.qpos[scene.hand_qpos_adr])
+        lo, hi = b.ranges[:, 0], b.ranges[:, 1]
+        excess = np.where(b.limited, np.maximum(lo - q, q - hi), -np.inf)
+        worst = int(np.argmax(excess)) if len(q) else 0
+        if len(q) and excess[worst] > cfg.joint_limit_tol:
+            out.grasp = self._hand_pose(b)
+            return self._fail(
+                out,
+                "joint_limits",
+                f"joint {names[worst]} is {excess[worst]:.4f} beyond its range (tolerance {cfg.joint_limit_tol:g})",
+                t0,
+            )
+        q = np.where(b.limited, np.clip(q, lo, hi), q)
+        d.qpos[scene.hand_qpos_adr] = q
+        mujoco.mj_forward(m, d)
+        out.checks["joint_limits"] = True
+        out.grasp = self._hand_pose(b)
+
+        # ---- filter: hand-object penetration, then hand-hand
+        dists = self.link_distances(b)
+        out.link_distances = {ln: v[0] for ln, v in sorted(dists.items())}
+        min_link = min(dists.items(), key=lambda kv: kv[1][0]) if dists else None
+        out.penetration = max(0.0, -min_link[1][0]) if min_link else 0.0
+        if out.penetration > cfg.max_penetration_m:
+            assert min_link is not None
+            return self._fail(
+                out,
+                "penetration",
+                f"{min_link[0]} penetrates the object by {out.penetration * 1e3:.2f} mm (limit {cfg.max_penetration_m * 1e3:g} mm)",
+                t0,
+            )
+        out.checks["penetration"] = True
+        depth, pair = self.self_penetration(b)
+        out.self_penetration = depth
+        if depth > cfg.max_self_penetration_m:
+            return self._fail(
+                out,
+                "self_penetration",
+                f"hand links {pair} penetrate each other by {depth * 1e3:.2f} mm (limit {cfg.max_self_penetration_m * 1e3:g} mm)",
+                t0,
+            )
+        out.checks["self_penetration"] = True
+
+        # ---- filter: required-contact groups
+        groups = template.required_groups or self._default_groups(template)
+        for g in groups:
+            best = min((out.link_distances.get(ln, math.inf), ln) for ln in g.links)
+            if not best[0] < cfg.contact_distance_m:
+                far = (
+                    "no link within 5 cm"
+                    if math.isinf(best[0])
+                    else f"nearest link {best[1]} at {best[0] * 1e3:.2f} mm"
+                )
+                return self._fail(
+                    out,
+                    "contact",
+                    f"{g.name} does not touch the object: {far} (limit {cfg.contact_distance_m * 1e3:g} mm)",
+                    t0,
+                )
+        out.checks["contact"] = True
+
+        # ---- filter: grasp quality over the contacts found
+        found = self.found_contacts(b, T_world_obj)
+        T_obj_world = pose_inverse(T_world_obj)
+        quality, forces = self._quality(found, T_obj_world, torque_length)
+        out.quality = quality
+        out.contacts = tuple(self._measured(b, found, T_obj_world, forces))
+        if not quality < cfg.quality_threshold:
+            return self._fail(
+                out,
+                "quality",
+                f"grasp-quality residual {quality:.3g} over {len(found)} contacts is not below {cfg.quality_threshold:g}",
+                t0,
+            )
+        out.checks["quality"] = True
+
+        # ---- outputs: squeeze (from the grasp state), then pre-grasp
+        grasp_qpos = np.array(d.qpos)
+        assert forces is not None
+        out.squeeze, out.squeeze_ctrl = self._squeeze(b, found, forces, T_world_obj)
+        d.qpos[:] = grasp_qpos
+        d.qvel[:] = 0.0
+        mujoco.mj_forward(m, d)
+        out.pregrasp, out.pregrasp_clearance = self._pregrasp(b)
+        need = cfg.pregrasp_margin_m - cfg.pregrasp_tolerance_m
+        if not out.pregrasp_clearance >= need:
+            return self._fail(
+                out,
+                "pregrasp",
+                f"pre-grasp clearance {out.pregrasp_clearance * 1e3:.1f} mm is below {cfg.pregrasp_margin_m * 1e3:g} mm (tolerance {cfg.pregrasp_tolerance_m * 1e3:g} mm)",
+                t0,
+            )
+        out.checks["pregrasp"] = True
+        out.passed = True
+        out.seconds = time.perf_counter() - t0
+        return out
+
+    # ------------------------------------------------------------------ pieces of refine()
+
+    def _default_groups(self, template: GraspTemplate) -> tuple[Any, ...]:
+        from dexonomy_core.records.template import required_groups_from_contacts
+
+        return required_groups_from_contacts(template.contacts, self.fingers, self.palm_links)
+
+    @staticmethod
+    def _fail(out: RefineOutcome, name: str, reason: str, t0: float) -> RefineOutcome:
+        out.checks[name] = False
+        out.filter = name
+        out.reason = reason
+        out.passed = False
+        out.seconds = time.perf_counter() - t0
+        return out
+
+    def _quality(
+        self, found: Sequence[tuple[Any, ...]], T_obj_world: np.ndarray, torque_length: float
+    ) -> tuple[float, np.ndarray | None]:
+        """QP residual and (m, 3) contact forces on the object (object frame), or (inf, None)."""
+        from dexonomy_core.quality import grasp_quality
+
+        if not found:
+            return math.inf, None
+        p_world = np.array([r[3] for r in found])
+        n_world = np.array([r[4] for r in found])
+        p_obj = T_obj_world[:3] + quat_rotate(T_obj_world[3:], p_world)
+        n_obj = quat_rotate(np.broadcast_to(T_obj_world[3:], (len(found), 4)), n_world)
+        res = grasp_quality(p_obj, n_obj, mu=self.config.quality_friction, torque_length=torque_length)
+        if not res.feasible:
+            return math.inf, None
+        return float(res.error), res.force
+
+    def _measured(
+        self,
+        b: _SceneBundle,
+        found: Sequence[tuple[Any, ...]],
+        T_obj_world: np.ndarray,
+        forces: np.ndarray | None,
+    ) -> list[MeasuredContact]:
+        d = b.data
+        out = []
+        for k, (link, body, p_hand, p_obj_w, inward, dist) in enumerate(found):
+            rot = d.xmat[body].reshape(3, 3)
+            p_link = rot.T @ (p_hand - d.xpos[body])
+            n_link = rot.T @ inward
+            p_obj = T_obj_world[:3] + quat_rotate(T_obj_world[3:], p_obj_w)
+            normal_force = (
+                float(np.dot(forces[k], quat_rotate(T_obj_world[3:], inward)))
+                if forces is not None
+                else float("nan")
+            )
+            out.append(
+                MeasuredContact(
+                    link=link,
+                    point_link=p_link,
+                    normal_link=n_link / np.linalg.norm(n_link),
+                    point_obj=p_obj,
+                    distance=dist,
+                    normal_force=normal_force,
+                )
+            )
+        return out
+
+    def _squeeze(
+        self, b: _SceneBundle, found: Sequence[tuple[Any, ...]], forces: np.ndarray, T_world_obj: np.ndarray
+    ) -> tuple[HandPose, np.ndarray]:
+        """The squeeze pose and its (nu,) actuator targets (METHOD.md §4)."""
+        import mujoco
+
+        cfg = self.config
+        scene, m, d = b.scene, b.scene.model, b.data
+        mujoco.mj_forward(m, d)
+        jacp = np.zeros((3, m.nv))
+        tau = np.zeros(m.nv)
+        f_world = quat_rotate(np.broadcast_to(T_world_obj[3:], (len(found), 4)), forces) * cfg.squeeze_gain
+        for k, (_link, body, p_hand, _po, _n, _dist) in enumerate(found):
+            mujoco.mj_jac(m, d, jacp, None, p_hand, int(body))
+            tau += jacp.T @ f_world[k]
+        dofs = scene.hand_dof_adr
+        if m.nu == 0:
+            return self._hand_pose(b), np.zeros(0)
+        moment = np.zeros((m.nu, m.nv))
+        mujoco.mju_sparse2dense(moment, d.actuator_moment, d.moment_rownnz, d.moment_rowadr, d.moment_colind)
+        u, *_ = np.linalg.lstsq(moment[:, dofs].T, tau[dofs], rcond=None)
+        kp = np.array(m.actuator_gainprm[:, 0])
+        kp[kp == 0] = 1.0
+        ctrl = np.array(d.actuator_length) + u / kp
+        limited = m.actuator_ctrllimited.astype(bool)
+        rng = m.actuator_ctrlrange
+        ctrl[limited] = np.clip(ctrl[limited], rng[limited, 0], rng[limited, 1])
+
+        self._hold_root_here(b)
+        saved = m.opt.disableflags
+        m.opt.disableflags = saved | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+        was_act = saved & int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
+        if was_act:
+            m.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
+        try:
+            d.ctrl[:] = ctrl
+            d.qfrc_applied[:] = 0.0
+            for k in range(cfg.squeeze_steps):
+                if k % cfg.substeps == 0:
+                    d.qvel[:] = 0.0
+                mujoco.mj_step(m, d)
+        finally:
+            m.opt.disableflags = saved
+        d.qvel[:] = 0.0
+        mujoco.mj_forward(m, d)
+        return self._hand_pose(b), ctrl
+
+    def _pregrasp(self, b: _SceneBundle) -> tuple[HandPose, float]:
+        """Push the hand back with an enlarged margin; the pose and its clearance (m)."""
+        import mujoco
+
+        cfg = self.config
+        scene, m, d = b.scene, b.scene.model, b.data
+        obj = scene.object_geom_ids
+        push = cfg.pregrasp_margin_m + cfg.pregrasp_push_m
+        m.geom_margin[obj] = push
+        m.geom_gap[obj] = 0.0
+        try:
+            for _ in range(cfg.pregrasp_outer_steps):
+                self._hold_root_here(b)
+                self._reset_outer(b)
+                for _ in range(cfg.substeps):
+                    mujoco.mj_step(m, d)
+                mujoco.mj_forward(m, d)
+                if self._hand_object_min_dist(b) >= cfg.pregrasp_margin_m:
+                    break
+        finally:
+            m.geom_margin[obj] = b.object_margin
+            m.geom_gap[obj] = b.object_gap
+        d.qvel[:] = 0.0
+        mujoco.mj_forward(m, d)
+        dists = self.link_distances(b, distmax=max(0.05, 2 * push))
+        clearance = min((v[0] for v in dists.values()), default=math.inf)
+        return self._hand_pose(b), float(clearance)

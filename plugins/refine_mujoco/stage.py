@@ -1,0 +1,162 @@
+"""The ``refine:mujoco`` stage: alignment candidates in, refined grasps (three poses) out.
+
+A candidate names its hand, template, object and scale, and holds the object pose in the hand
+root frame (``T_hand_obj``). The stage puts the hand root at the world origin (identity), the
+object at ``T_world_obj = T_hand_obj`` (fixed), refines with :class:`~.engine.Refiner` and hands
+on a :class:`~dexonomy_core.records.RefinedGrasp` per candidate that passed; every other
+candidate is a :class:`~dexonomy_core.stages.Drop` with the failed filter, a one-line reason and
+the RefinedGrasp as it stood (its poses and metrics, for the dataset).
+
+Context: the templates and objects the candidates name are given with :meth:`provide` (the
+pipeline's templates, including evolved ones, and its prepared objects); an object not given is
+read from ``config.objects_dir/<object_id>/``. A candidate whose template, object or hand cannot
+be found is dropped (filter ``"input"``), never crashing the batch.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from dexonomy_plugins.refine_mujoco.config import MujocoRefineConfig
+from dexonomy_plugins.refine_mujoco.engine import FILTERS, RefineOutcome, Refiner
+
+from dexonomy_core.errors import DexonomyError
+from dexonomy_core.records.alignment import AlignmentCandidate
+from dexonomy_core.records.grasp import RefinedGrasp
+from dexonomy_core.records.objects import PreparedObject
+from dexonomy_core.records.template import GraspTemplate
+from dexonomy_core.stages.base import BaseStage, Drop, StageConfig, StageResult
+
+
+class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGrasp]]):
+    """Refinement stage on CPU MuJoCo (one process; deterministic: the seed changes nothing).
+
+    Args:
+        config: a :class:`MujocoRefineConfig` or a mapping of its values.
+        templates: templates the candidates may name (more with :meth:`provide`).
+        objects: prepared objects the candidates may name (more with :meth:`provide`).
+    """
+
+    kind = "refine"
+    name = "mujoco"
+    Config = MujocoRefineConfig
+    filters = ("input", *FILTERS)
+
+    def __init__(
+        self,
+        config: Mapping[str, Any] | StageConfig | None = None,
+        *,
+        templates: Iterable[GraspTemplate] = (),
+        objects: Iterable[PreparedObject] = (),
+    ) -> None:
+        super().__init__(config)
+        self._templates: dict[tuple[str, str], GraspTemplate] = {}
+        self._objects: dict[str, PreparedObject] = {}
+        self._refiners: dict[str, Refiner] = {}
+        self._pieces: dict[tuple[str, float], list[np.ndarray]] = {}
+        self.provide(templates=templates, objects=objects)
+
+    def provide(
+        self, *, templates: Iterable[GraspTemplate] = (), objects: Iterable[PreparedObject] = ()
+    ) -> None:
+        """Make templates and prepared objects known to the stage (later ones replace earlier)."""
+        for t in templates:
+            self._templates[(t.hand, t.name)] = t
+        for o in objects:
+            self._objects[o.id] = o
+            for key in [k for k in self._pieces if k[0] == o.id]:
+                del self._pieces[key]
+
+    # ------------------------------------------------------------------ lookups
+
+    def _refiner(self, hand: str) -> Refiner:
+        if hand not in self._refiners:
+            from dexonomy_core.hand import load_hand
+
+            self._refiners[hand] = Refiner(load_hand(hand), self.config)
+        return self._refiners[hand]
+
+    def _object_pieces(self, object_id: str, scale: float) -> list[np.ndarray]:
+        key = (object_id, float(scale))
+        if key not in self._pieces:
+            from dexonomy_core.errors import ObjectError
+            from dexonomy_core.sim.scene import load_convex_pieces
+
+            source: Any = self._objects.get(object_id)
+            if source is None:
+                if self.config.objects_dir is None:
+                    raise ObjectError(
+                        f"object {object_id!r} was not given to the stage",
+                        "pass it with provide(objects=...) or set objects_dir",
+                    )
+                source = Path(self.config.objects_dir) / object_id
+            self._pieces[key] = load_convex_pieces(source, scale)
+        return self._pieces[key]
+
+    # ------------------------------------------------------------------ running
+
+    def refine_candidate(self, c: AlignmentCandidate) -> tuple[RefineOutcome, GraspTemplate]:
+        """Refine one candidate (raises DexonomyError on bad input)."""
+        from dexonomy_core.errors import ConfigError
+
+        template = self._templates.get((c.hand, c.template))
+        if template is None:
+            known = sorted(n for h, n in self._templates if h == c.hand)
+            raise ConfigError(
+                f"template {c.template!r} of hand {c.hand!r} was not given to the stage",
+                f"pass it with provide(templates=...); known: {', '.join(known) or 'none'}",
+            )
+        pieces = self._object_pieces(c.object_id, c.scale)
+        outcome = self._refiner(c.hand).refine(
+            template,
+            np.asarray(c.T_hand_obj),
+            pieces,
+            key=(c.object_id, float(c.scale)),
+            torque_length=float(c.scale),
+        )
+        return outcome, template
+
+    def run(self, batch: Sequence[AlignmentCandidate]) -> StageResult[list[RefinedGrasp]]:
+        kept: list[RefinedGrasp] = []
+        drops: list[Drop] = []
+        t0 = time.perf_counter()
+        for c in batch:
+            try:
+                outcome, _template = self.refine_candidate(c)
+            except DexonomyError as exc:
+                drops.append(Drop(c.id, f"input: {exc}", "input"))
+                continue
+            record = to_record(c, outcome)
+            if outcome.passed:
+                kept.append(record)
+            else:
+                drops.append(Drop(c.id, outcome.reason, outcome.filter, record))
+        return StageResult.from_items(
+            self.kind, self.name, batch, kept, drops, timings={"refine": time.perf_counter() - t0}
+        )
+
+
+def to_record(c: AlignmentCandidate, outcome: RefineOutcome) -> RefinedGrasp:
+    """The RefinedGrasp of one candidate's refinement outcome."""
+    return RefinedGrasp(
+        id=c.id,
+        hand=c.hand,
+        object_id=c.object_id,
+        scale=c.scale,
+        template=c.template,
+        grasp_type=c.grasp_type,
+        T_world_obj=np.asarray(c.T_hand_obj),
+        joint_names=outcome.joint_names,
+        pregrasp=outcome.pregrasp,
+        grasp=outcome.grasp,
+        squeeze=outcome.squeeze,
+        contacts=outcome.contacts,
+        quality=outcome.quality,
+        checks=outcome.checks,
+        reason=outcome.reason,
+        steps=outcome.steps,
+    )
