@@ -357,6 +357,25 @@ class WarpAligner:
         lo, hi = min(scales), max(scales)
         return (lo * 0.8, hi * 1.25) if lo == hi else (lo, hi)
 
+    def run_request(self, request: Any, hand: Any = None, seed: int = 0) -> Any:
+        """The framework's stage interface: an :class:`~dexonomy_core.records.AlignmentRequest`
+        in, a :class:`~dexonomy_core.stages.StageResult` over the full
+        :class:`~dexonomy_core.records.AlignmentBatch` (its ``output`` holds the kept rows,
+        ``detail`` every row with the filter that removed it), and the plain-array
+        :class:`AlignmentResult`."""
+        from dexonomy_plugins.align_warp.request import batch_from_result, inputs_from_request
+
+        from dexonomy_core.stages import StageResult
+
+        if hand is None:
+            from dexonomy_core.hand import load_hand
+
+            hand = load_hand(request.hand)
+        result = self.run(inputs_from_request(request, hand, seed))
+        batch = batch_from_result(request, result)
+        stage_result = StageResult.from_alignment(self.kind, self.name, batch, timings=result.timings)
+        return stage_result, result
+
     def run(self, inputs: AlignmentInputs) -> AlignmentResult:
         """Sample, optimise and filter; see :class:`AlignmentResult`."""
         import warp as wp
