@@ -210,7 +210,7 @@ class GraspValidator:
         return steps + self.config.settle_steps
 
     def _direction(
-        self, k: int, p0: np.ndarray, q0: np.ndarray, *, early: bool
+        self, k: int, p0: np.ndarray, q0: np.ndarray, *, early: bool, stop_exceeded: bool = True
     ) -> tuple[float, float, float, bool, int, bool]:
         """Apply force ``k`` from the current state; returns (max disp, max rot, final disp,
         early exit, steps, stable)."""
@@ -252,7 +252,7 @@ class GraspValidator:
                 worst_dot = dot
             if d2 != d2:  # NaN: the simulation blew up
                 return math.nan, math.nan, math.nan, False, i, False
-            if d2 > max_d2 or dot < cos_half:
+            if stop_exceeded and (d2 > max_d2 or dot < cos_half):
                 if d.warning[bad_qacc].number > warned:  # MuJoCo reset the state after a divergence
                     return math.nan, math.nan, math.nan, False, i, False
                 return self._finish(worst_d2, worst_dot, d2, False, i)
@@ -273,6 +273,8 @@ class GraspValidator:
                             return self._finish(worst_d2, worst_dot, d2, True, i)
                 else:
                     rest_since = -1
+        if d.warning[bad_qacc].number > warned:
+            return math.nan, math.nan, math.nan, False, total, False
         return self._finish(worst_d2, worst_dot, d2, False, total)
 
     def _finish(
@@ -298,8 +300,9 @@ class GraspValidator:
             obj_pose: (7,) object pose in the world (m, quat w,x,y,z).
             pregrasp_qpos, grasp_qpos, squeeze_qpos: (7 + n,) each: the hand root pose in the
                 world (the root body's frame, m + quat w,x,y,z) then the n joints in MuJoCo order.
-            naive: the plain reference: re-simulate the trajectory for every direction, no
-                early exit, no stop on failure (same verdicts, slower; for benchmarks and tests).
+            naive: the plain reference: re-simulate the trajectory for every direction and
+                simulate every direction for the full duration (no early exit of any kind);
+                same verdicts, slower; for benchmarks and tests.
 
         Returns:
             The :class:`ValidationOutcome`.
@@ -350,7 +353,7 @@ class GraspValidator:
             else:
                 mujoco.mj_setState(self.model, d, self._state, self._state_kind)
             disp, rot, final, early, n, stable = self._direction(
-                k, p0, q0, early=cfg.early_exit and not naive
+                k, p0, q0, early=cfg.early_exit and not naive, stop_exceeded=not naive
             )
             steps += n
             out.displacement[k], out.rotation[k], out.final_displacement[k], out.early_exit[k] = (

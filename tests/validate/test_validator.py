@@ -107,9 +107,12 @@ def test_same_result_twice_and_fast_path_matches_naive(validators, grasp):
     for squeeze in (grasp["squeeze"], grasp["grasp"]):
         fast = run(exact, grasp, squeeze=squeeze)
         naive = exact.validate(grasp["obj_pose"], grasp["pregrasp"], grasp["grasp"], squeeze, naive=True)
-        np.testing.assert_array_equal(fast.displacement, naive.displacement)
-        np.testing.assert_array_equal(fast.rotation, naive.rotation)
-        assert fast.success == naive.success and fast.reason == naive.reason
+        assert fast.success == naive.success and fast.failed_direction == naive.failed_direction
+        done = np.isfinite(fast.displacement)  # naive runs every direction for the full 2 s
+        k = int(done.sum()) - (0 if fast.success else 1)  # directions that ran to the end
+        np.testing.assert_array_equal(fast.displacement[:k], naive.displacement[:k])
+        np.testing.assert_array_equal(fast.rotation[:k], naive.rotation[:k])
+        assert np.all(fast.displacement[done] <= naive.displacement[done])
         early = run(v, grasp, squeeze=squeeze)
         assert early.success == naive.success and early.filter == naive.filter
         assert early.steps <= naive.steps
