@@ -41,6 +41,9 @@ class MujocoRefineConfig(StageConfig):
     Filters, in the order they run:
 
     Attributes:
+        max_start_penetration_m: an attempt whose hand starts deeper than this inside the
+            object is rejected at once (filter ``penetration``): refinement fixes shallow
+            penetration only (the alignment's skeleton filter removes severe ones).
         joint_limit_tol: radians (metres for a prismatic joint) a joint may exceed its range;
             joints within it are clipped into the range, beyond it the attempt is rejected.
         max_penetration_m: deepest hand–object penetration allowed at the grasp pose.
@@ -82,6 +85,7 @@ class MujocoRefineConfig(StageConfig):
     hold_actuators: bool = True
     hand_self_collision: bool = True
 
+    max_start_penetration_m: float = Field(0.01, ge=0)
     joint_limit_tol: float = Field(0.01, ge=0)
     max_penetration_m: float = Field(1e-4, ge=0)
     max_self_penetration_m: float = Field(1e-3, ge=0)

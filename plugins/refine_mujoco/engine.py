@@ -97,6 +97,7 @@ class RefineOutcome:
         link_distances: link -> signed distance to the object at the grasp pose, metres
             (links farther than 5 cm are left out).
         target_distances: (m,) metres, each template contact's hand point to its target at the end.
+        start_penetration: deepest hand–object penetration at the start pose, metres (>= 0).
         penetration: deepest hand–object penetration at the grasp pose, metres (>= 0).
         self_penetration: deepest hand–hand penetration at the grasp pose, metres (>= 0).
         quality: grasp-quality QP residual at the grasp pose (NaN if not solved).
@@ -119,6 +120,7 @@ class RefineOutcome:
     contacts: tuple[MeasuredContact, ...] = ()
     link_distances: dict[str, float] = field(default_factory=dict)
     target_distances: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    start_penetration: float = float("nan")
     penetration: float = float("nan")
     self_penetration: float = float("nan")
     quality: float = float("nan")
@@ -130,6 +132,7 @@ class RefineOutcome:
     def metrics(self) -> dict[str, float]:
         """Scalar metrics (SI units in the names) for records and logs."""
         out = {
+            "start_penetration_m": self.start_penetration,
             "penetration_m": self.penetration,
             "self_penetration_m": self.self_penetration,
             "quality": self.quality,
@@ -138,6 +141,8 @@ class RefineOutcome:
             "contacts_found": float(len(self.contacts)),
             "seconds": self.seconds,
         }
+        if self.start is not None and self.grasp is not None:
+            out["root_shift_m"] = float(np.linalg.norm(self.grasp.root_pose[:3] - self.start.root_pose[:3]))
         if len(self.target_distances):
             out["max_target_distance_m"] = float(np.max(self.target_distances))
         for link, d in self.link_distances.items():
@@ -478,6 +483,19 @@ class Refiner:
         mujoco.mj_forward(m, d)
         self._hold_root_here(b)
         out.start = self._hand_pose(b)
+        start = self.link_distances(b)
+        if start:
+            link, (dist, _) = min(start.items(), key=lambda kv: kv[1][0])
+            out.start_penetration = max(0.0, -dist)
+            if out.start_penetration > cfg.max_start_penetration_m:
+                out.grasp = out.start
+                return self._fail(
+                    out,
+                    "penetration",
+                    f"{link} starts {out.start_penetration * 1e3:.1f} mm inside the object (limit "
+                    f"{cfg.max_start_penetration_m * 1e3:g} mm: refinement fixes shallow penetration only)",
+                    t0,
+                )
 
         links, p_link, n_link = template.contact_points()
         if not links:

@@ -39,6 +39,8 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
         config: a :class:`MujocoRefineConfig` or a mapping of its values.
         templates: templates the candidates may name (more with :meth:`provide`).
         objects: prepared objects the candidates may name (more with :meth:`provide`).
+        pieces: object id -> convex pieces in the normalised object frame ((V_k, 3) arrays,
+            scaled by each candidate's scale), for objects without a folder (primitives).
     """
 
     kind = "refine"
@@ -52,24 +54,34 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
         *,
         templates: Iterable[GraspTemplate] = (),
         objects: Iterable[PreparedObject] = (),
+        pieces: Mapping[str, Sequence[np.ndarray]] | None = None,
     ) -> None:
         super().__init__(config)
         self._templates: dict[tuple[str, str], GraspTemplate] = {}
         self._objects: dict[str, PreparedObject] = {}
         self._refiners: dict[str, Refiner] = {}
         self._pieces: dict[tuple[str, float], list[np.ndarray]] = {}
-        self.provide(templates=templates, objects=objects)
+        self._raw_pieces: dict[str, list[np.ndarray]] = {}
+        self.provide(templates=templates, objects=objects, pieces=pieces)
 
     def provide(
-        self, *, templates: Iterable[GraspTemplate] = (), objects: Iterable[PreparedObject] = ()
+        self,
+        *,
+        templates: Iterable[GraspTemplate] = (),
+        objects: Iterable[PreparedObject] = (),
+        pieces: Mapping[str, Sequence[np.ndarray]] | None = None,
     ) -> None:
-        """Make templates and prepared objects known to the stage (later ones replace earlier)."""
+        """Make templates, prepared objects or raw pieces known (later ones replace earlier)."""
         for t in templates:
             self._templates[(t.hand, t.name)] = t
+        objects = list(objects)
+        changed = {o.id for o in objects} | set(pieces or {})
         for o in objects:
             self._objects[o.id] = o
-            for key in [k for k in self._pieces if k[0] == o.id]:
-                del self._pieces[key]
+        for oid, arrays in (pieces or {}).items():
+            self._raw_pieces[oid] = [np.asarray(a, dtype=np.float64).reshape(-1, 3) for a in arrays]
+        for key in [k for k in self._pieces if k[0] in changed]:
+            del self._pieces[key]
 
     # ------------------------------------------------------------------ lookups
 
@@ -86,6 +98,9 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
             from dexonomy_core.errors import ObjectError
             from dexonomy_core.sim.scene import load_convex_pieces
 
+            if object_id in self._raw_pieces:
+                self._pieces[key] = [p * float(scale) for p in self._raw_pieces[object_id]]
+                return self._pieces[key]
             source: Any = self._objects.get(object_id)
             if source is None:
                 if self.config.objects_dir is None:

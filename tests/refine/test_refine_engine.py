@@ -1,0 +1,146 @@
+"""Refinement of real hands (Allegro, Shadow) against primitives in MuJoCo."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+from dexonomy_plugins.refine_mujoco.cases import make_case
+from dexonomy_plugins.refine_mujoco.engine import FILTERS, Refiner
+
+
+def _refine(refiner: Refiner, case: Any) -> Any:
+    return refiner.refine(
+        case.template, case.T_world_obj, case.pieces, key=case.object_id, torque_length=case.scale
+    )
+
+
+def _link_distances(hand: Any, pose: Any, case: Any) -> dict[str, float]:
+    """Independent measurement with coal: signed distance of every link to the object."""
+    import mujoco
+
+    from dexonomy_core.hand.collision import ConvexObject, HandCollision
+    from dexonomy_core.hand.kinematics import pose7_to_matrix
+
+    m = hand.model
+    d = mujoco.MjData(m)
+    d.qpos[:7] = pose.root_pose
+    for name, value in zip(hand.joint_names, pose.qpos, strict=True):
+        d.qpos[m.joint(name).qposadr[0]] = value
+    mujoco.mj_kinematics(m, d)
+    hc = HandCollision.from_loaded_hand(hand)
+    poses = np.tile(np.eye(4), (len(hc.link_names), 1, 1))
+    for i, n in enumerate(hc.link_names):
+        b = m.body(n).id
+        poses[i, :3, :3] = d.xmat[b].reshape(3, 3)
+        poses[i, :3, 3] = d.xpos[b]
+    res = hc.signed_distance_links_object(
+        poses, ConvexObject.from_pieces(case.pieces), pose7_to_matrix(case.T_world_obj)
+    )
+    return dict(zip(res.names, res.distance.tolist(), strict=True))
+
+
+def test_allegro_sphere_contacts_close_and_no_penetration(allegro: Any, allegro_refiner: Refiner) -> None:
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.003)
+    before = _link_distances(allegro, _refine(allegro_refiner, case).start, case)
+    out = _refine(allegro_refiner, case)
+    assert out.passed, out.reason
+    assert list(out.checks) == list(FILTERS) and all(out.checks.values())
+    after = _link_distances(allegro, out.grasp, case)
+    for group in case.template.required_groups:
+        assert min(after[ln] for ln in group.links) < 0.002, group.name
+    # The contacts started farther than the 2 mm tolerance: refinement moved them in.
+    assert max(min(before[ln] for ln in g.links) for g in case.template.required_groups) > 0.002
+    assert min(after.values()) >= -1e-4
+    assert out.penetration <= 1e-4 and out.self_penetration <= 1e-3
+    assert out.quality < 1e-3
+    assert out.contacts and all(c.distance < 0.002 for c in out.contacts)
+    assert {c.link for c in out.contacts} <= set(allegro.body_names)
+
+
+def test_allegro_box_pinch_reaches_contact(allegro: Any, allegro_refiner: Refiner) -> None:
+    case = make_case("allegro_pinch_box", allegro, gap_m=0.003)
+    out = _refine(allegro_refiner, case)
+    assert out.checks["penetration"] and out.checks["contact"], out.reason
+    after = _link_distances(allegro, out.grasp, case)
+    assert min(after[ln] for ln in ("ff_tip", "ff_distal")) < 0.002
+    assert min(after[ln] for ln in ("th_tip", "th_distal")) < 0.002
+    assert min(after.values()) >= -1e-4
+    # Two fingertips on two box faces are not force closure at μ 0.6 here: the QP says so.
+    assert out.filter == "quality" and "grasp-quality residual" in out.reason
+
+
+def test_hand_started_inside_object_is_rejected(allegro: Any, allegro_refiner: Refiner) -> None:
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=-0.03)
+    out = _refine(allegro_refiner, case)
+    assert not out.passed
+    assert out.filter == "penetration"
+    assert "inside the object" in out.reason and "mm" in out.reason
+    assert out.start_penetration > 0.01
+
+
+def test_shallow_start_penetration_is_resolved(allegro: Any, allegro_refiner: Refiner) -> None:
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=-0.006)
+    out = _refine(allegro_refiner, case)
+    assert out.start_penetration > 0.002
+    assert out.checks.get("penetration"), out.reason
+    assert min(_link_distances(allegro, out.grasp, case).values()) >= -1e-4
+
+
+@pytest.mark.parametrize("margin", [0.02, 0.03])
+def test_pregrasp_clearance_and_squeeze_closes(allegro: Any, margin: float) -> None:
+    tol = 0.001
+    refiner = Refiner(allegro, {"pregrasp_margin_m": margin, "pregrasp_tolerance_m": tol})
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.003)
+    out = _refine(refiner, case)
+    assert out.passed, out.reason
+    pre = _link_distances(allegro, out.pregrasp, case)
+    assert min(pre.values()) >= margin - tol
+    assert out.pregrasp_clearance >= margin - tol
+    # Squeeze: every link carrying QP force moves toward (into) the object; others stay.
+    grasp = _link_distances(allegro, out.grasp, case)
+    squeeze = _link_distances(allegro, out.squeeze, case)
+    loaded = {c.link for c in out.contacts if c.normal_force > 0.05}
+    assert loaded
+    for link in loaded:
+        assert squeeze[link] < grasp[link] - 1e-3, link
+    assert not np.allclose(out.squeeze.qpos, out.grasp.qpos)
+
+
+def test_same_input_same_result(allegro: Any) -> None:
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.004)
+    a = _refine(Refiner(allegro, {"seed": 3}), case)
+    b = _refine(Refiner(allegro, {"seed": 3}), case)
+    assert a.reason == b.reason and a.steps == b.steps
+    for pa, pb in ((a.grasp, b.grasp), (a.pregrasp, b.pregrasp), (a.squeeze, b.squeeze)):
+        assert pa == pb
+    assert a.contacts == b.contacts
+
+
+def test_shadow_tendon_hand(shadow: Any) -> None:
+    import mujoco
+
+    # The tripod on a 2 cm sphere is borderline force closure (residual ≈ 0.002): judge the
+    # mechanics here, not the threshold.
+    refiner = Refiner(shadow, {"quality_threshold": 0.01})
+    case = make_case("shadow_tripod_sphere", shadow, gap_m=0.003)
+    out = _refine(refiner, case)
+    assert out.passed, out.reason
+    after = _link_distances(shadow, out.grasp, case)
+    for group in case.template.required_groups:
+        assert min(after[ln] for ln in group.links) < 0.002, group.name
+    assert min(after.values()) >= -1e-4
+    # Squeeze targets went through the 18 x 22 actuator moment matrix (tendons J1+J2) and the
+    # stored squeeze pose is where those targets settle: its actuator lengths are the targets.
+    scene = refiner.scene_for(case.object_id, case.pieces).scene
+    assert out.squeeze_ctrl is not None and out.squeeze_ctrl.shape == (scene.model.nu,) == (18,)
+    lengths = scene.actuator_targets(out.squeeze.qpos)
+    m = scene.model
+    lo, hi = m.actuator_ctrlrange[:, 0], m.actuator_ctrlrange[:, 1]
+    free = (out.squeeze_ctrl > lo + 1e-6) & (out.squeeze_ctrl < hi - 1e-6)
+    assert np.abs(lengths[free] - out.squeeze_ctrl[free]).max() < 0.02
+    tendon_acts = np.flatnonzero(m.actuator_trntype == mujoco.mjtTrn.mjTRN_TENDON)
+    assert len(tendon_acts) == 4
+    moved = np.abs(out.squeeze.qpos - out.grasp.qpos)
+    assert moved.max() > 0.01
