@@ -148,7 +148,13 @@ def validate_jobs(
 
     results: list[ValidationOutcome | None] = [None] * len(jobs)
     chunks = _chunks(jobs, n_workers)
-    ctx = multiprocessing.get_context("spawn")  # safe beside threads (Warp, BLAS) in the parent
+    # forkserver: workers fork from a clean server that has imported MuJoCo and this module
+    # once (cheap to start, and safe beside threads such as Warp's in the parent); spawn where
+    # it is unavailable.
+    methods = multiprocessing.get_all_start_methods()
+    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+    if ctx.get_start_method() == "forkserver":
+        ctx.set_forkserver_preload(["mujoco", "dexonomy_plugins.validate_mujoco.batch", "dexonomy_core.hand"])
     with ProcessPoolExecutor(
         max_workers=min(n_workers, len(chunks)),
         mp_context=ctx,

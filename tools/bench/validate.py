@@ -18,7 +18,8 @@ Rows (every one validates the same grasps with the same protocol):
 * ``exact``: one scene per (hand, object, scale), the shared trajectory simulated once and its
   state restored per direction, stop at the first failed direction; no steady-state exit.
 * ``fast``: ``exact`` plus the steady-state early exit (the default configuration).
-* ``fast --jobs N``: ``fast`` over N worker processes (wall time includes starting them).
+* ``fast --jobs N``: ``fast`` over N worker processes (wall time includes starting them; CPU
+  time is what the workers spend validating, without their start-up).
 
 Verdicts of every row are compared with ``naive``; the early exit is only acceptable if they
 all agree.
@@ -205,7 +206,10 @@ def run_parallel(jobs: list[Any], friction: str, n_jobs: int) -> tuple[list[Any]
     out = validate_jobs(jobs, cfg, n_jobs=n_jobs)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime) + (time.process_time() - c0)
+    # Workers fork from a forkserver, so their CPU time is not in RUSAGE_CHILDREN of this
+    # process: count what they report per grasp (validation only, without their start-up).
+    children = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    cpu = max(children, sum(o.cpu_seconds for o in out)) + (time.process_time() - c0)
     return out, wall, cpu
 
 
