@@ -207,6 +207,7 @@ class DatasetWriter:
             UnitKey.from_list(k) for s in self._manifest["shards"] for k in s["units"]
         }
         self._pending: list[UnitPayload] = []
+        self._hand_state = {"hand": self._manifest["hand"], "joint_names": self._manifest["joint_names"]}
         self._pending_keys: set[UnitKey] = set()
         self._pending_since: float | None = None
         self._closed = False
@@ -278,21 +279,22 @@ class DatasetWriter:
 
     @staticmethod
     def _note_hand(manifest: dict[str, Any], cols: Mapping[str, np.ndarray]) -> None:
+        """Set ``hand`` / ``joint_names`` of ``manifest`` from a shard; raise if they disagree."""
         names = [str(s) for s in cols["joint_names"]]
         hands = sorted({str(h) for h in cols["hand"]})
+        if names and manifest["joint_names"] not in (None, names):
+            raise DatasetError(
+                f"records name joints {names[:3]}... but the dataset holds {manifest['joint_names'][:3]}...",
+                "write one hand per run folder",
+            )
+        if hands and (len(hands) > 1 or manifest["hand"] not in (None, hands[0])):
+            raise DatasetError(
+                f"records of hands {hands} in a dataset of {manifest['hand']}",
+                "write one hand per run folder",
+            )
         if names:
-            if manifest["joint_names"] not in (None, names):
-                raise DatasetError(
-                    f"records name joints {names[:3]}... but the dataset holds {manifest['joint_names'][:3]}...",
-                    "write one hand per run folder",
-                )
             manifest["joint_names"] = names
         if hands:
-            if len(hands) > 1 or manifest["hand"] not in (None, hands[0]):
-                raise DatasetError(
-                    f"records of hands {hands} in a dataset of {manifest['hand']}",
-                    "write one hand per run folder",
-                )
             manifest["hand"] = hands[0]
 
     def _write_manifest(self, manifest: dict[str, Any]) -> None:
@@ -364,7 +366,8 @@ class DatasetWriter:
                 f"unit {key.to_list()} is already in the dataset", "skip units in writer.done_keys on resume"
             )
         payload = UnitPayload(key, tuple(grasps), dict(stats or {}), tuple(templates))
-        encode_units([payload])  # validate now, so a bad unit never poisons a later shard
+        # validate now, so that a bad unit never poisons a later shard
+        self._note_hand(self._hand_state, encode_units([payload]))
         self._pending.append(payload)
         self._pending_keys.add(key)
         if self._pending_since is None:
