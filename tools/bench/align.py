@@ -88,6 +88,43 @@ def load_objects(path: Path) -> tuple[list, list[float]]:
         return objs, [float(s) for s in data["scales"]]
 
 
+def real_templates(spec: str) -> list:
+    """``HAND:NAME_OR_TYPE`` -> the hand's templates as alignment arrays (needs mujoco)."""
+    from dexonomy_plugins.align_warp.request import template_arrays
+
+    from dexonomy_core.hand import load_hand
+    from dexonomy_core.templates import TemplateLibrary
+
+    hand_name, _, which = spec.partition(":")
+    hand = load_hand(hand_name)
+    return [template_arrays(hand, t) for t in TemplateLibrary(hand).resolve(which or "all")]
+
+
+def save_templates(path: Path, templates: list) -> None:
+    payload: dict[str, Any] = {"names": np.array([t.name for t in templates])}
+    for k, t in enumerate(templates):
+        payload[f"p{k}"], payload[f"n{k}"], payload[f"s{k}"] = t.points, t.normals, t.segments
+        payload[f"pn{k}"], payload[f"po{k}"] = t.palm_normal, t.palm_origin
+    np.savez_compressed(path, **payload)
+
+
+def load_templates(path: Path) -> list:
+    from dexonomy_plugins.align_warp.arrays import TemplateArrays
+
+    with np.load(path) as data:
+        return [
+            TemplateArrays(
+                str(n),
+                data[f"p{k}"],
+                data[f"n{k}"],
+                data[f"s{k}"],
+                palm_normal=data[f"pn{k}"],
+                palm_origin=data[f"po{k}"],
+            )
+            for k, n in enumerate(data["names"])
+        ]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--samples", type=int, default=10000)
@@ -101,6 +138,17 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", default="out/bench/align.json")
     ap.add_argument("--save-objects", default=None, help="write the loaded objects to this .npz and go on")
+    ap.add_argument(
+        "--templates",
+        default="synthetic",
+        help="synthetic | HAND:TEMPLATE_OR_TYPE (real templates, needs the hand model) | FILE.npz",
+    )
+    ap.add_argument("--save-templates", default=None, help="write the template arrays to this .npz and go on")
+    ap.add_argument(
+        "--one-call",
+        action="store_true",
+        help="one stage call over every object (the paper's batched setting) instead of one per object",
+    )
     args = ap.parse_args()
     os.environ.setdefault("WARP_CACHE_PATH", str(Path.home() / ".cache" / "dexonomy-warp-bench"))
     _import_from_checkout()
@@ -118,13 +166,25 @@ def main() -> None:
         objs, scales = load_objects(Path(args.objects))
     if args.save_objects:
         save_objects(Path(args.save_objects), objs, scales)
-    templates = [syn.sphere_template(), syn.box_template(), syn.cylinder_template()]
+    if args.templates == "synthetic":
+        templates = [syn.sphere_template(), syn.box_template(), syn.cylinder_template()]
+    elif args.templates.endswith(".npz"):
+        templates = load_templates(Path(args.templates))
+    else:
+        templates = real_templates(args.templates)
+    if args.save_templates:
+        save_templates(Path(args.save_templates), templates)
     per_object = max(1, args.samples // len(objs))
     stage = WarpAligner({"steps": args.steps, "quality_backend": args.quality_backend}, device=args.device)
 
     def run_all(seed: int):
         """One stage call per object (its own scale), like the CLI's per object-scale runs."""
         results = []
+        if args.one_call:
+            inputs = AlignmentInputs(
+                templates, objs, [float(np.median(scales))], samples=per_object, seed=seed
+            )
+            return [stage.run(inputs)]
         for obj, s in zip(objs, scales, strict=True):
             inputs = AlignmentInputs(templates, [obj], [s], samples=per_object, seed=seed)
             results.append(stage.run(inputs))
@@ -164,7 +224,7 @@ def main() -> None:
     # pass rates per object (all timed runs pooled)
     rate_rows: list[list] = []
     rates_json: dict[str, dict[str, float]] = {}
-    for k, obj in enumerate(objs):
+    for k, obj in enumerate(objs if not args.one_call else []):
         res = [run[k] for run in runs]
         n = sum(x.samples for x in res)
         reached = n
@@ -187,6 +247,9 @@ def main() -> None:
             "bench": "align",
             "device": warm[0].device,
             "objects": args.objects,
+            "templates": args.templates,
+            "template_names": [t.name for t in templates],
+            "one_call": args.one_call,
             "object_names": [o.name for o in objs],
             "scales_m": scales,
             "samples_per_run": per_object * len(objs),

@@ -1,0 +1,155 @@
+"""``dexonomy synth`` (the whole pipeline) and ``dexonomy demo`` (a bundled default run)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+
+def register(app: typer.Typer) -> None:
+    app.command("synth")(synth_command)
+    app.command("demo")(demo_command)
+
+
+def print_summary(summary: dict, title: str) -> None:
+    """The closing table: per-stage counts and timings, then the metrics."""
+    from rich.console import Console
+    from rich.table import Table
+
+    console = Console()
+    stages = Table(title=title)
+    for col in ("stage", "in", "out", "seconds"):
+        stages.add_column(col)
+    for stage, counts in (summary.get("stage_counts") or {}).items():
+        secs = (summary.get("seconds_by_stage") or {}).get(stage)
+        stages.add_row(
+            stage, str(counts.get("in")), str(counts.get("out")), f"{secs:.2f}" if secs is not None else "-"
+        )
+    console.print(stages)
+    table = Table(title="metrics (contact metrics over successful grasps)")
+    table.add_column("metric")
+    table.add_column("value")
+    for key in (
+        "attempts_requested", "attempts", "successes", "gsr", "gsr_requested", "osr", "cln_mean",
+        "cdc_median_mm", "cdc_mean_mm", "pd_max_mm", "pd_mean_mm", "spd_max_mm", "diversity",
+        "attempts_per_second", "validated_per_second", "peak_rss_mb",
+    ):  # fmt: skip
+        value = summary.get(key)
+        table.add_row(key, f"{value:.4g}" if isinstance(value, float) else str(value))
+    console.print(table)
+    per_type = summary.get("per_type") or {}
+    if len(per_type) > 1:
+        pt = Table(title="per type")
+        for col in ("type", "attempts", "successes", "gsr", "osr", "cln_mean"):
+            pt.add_column(col)
+        for slug, row in per_type.items():
+            pt.add_row(
+                slug,
+                *(
+                    f"{row.get(k):.3g}" if isinstance(row.get(k), float) else str(row.get(k))
+                    for k in ("attempts", "successes", "gsr", "osr", "cln_mean")
+                ),
+            )
+        console.print(pt)
+
+
+def _progress():
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    return Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        transient=True,
+    )
+
+
+def run_synthesis(config_values: dict) -> dict:
+    from dexonomy_core.synth import load_config, synthesize
+
+    config = load_config(config_values)
+    with _progress() as bar:
+        task = bar.add_task("synthesising", total=None)
+
+        def report(what: str, done: int, total: int) -> None:
+            bar.update(task, description=what, completed=done - 1, total=total)
+
+        summary = synthesize(config, progress=report)
+    return summary
+
+
+def synth_command(
+    hand: str = typer.Option(..., "--hand", help="Hand name (`dexonomy hands list`)."),
+    grasp_type: str = typer.Option(
+        ...,
+        "--type",
+        help="Grasp-type id: number, slug, name, fingertip, power|intermediate|precision|all, or a comma list.",
+    ),
+    objects: Path = typer.Option(
+        ..., "--objects", help="Folder of prepared objects (`dexonomy objects prepare`)."
+    ),
+    out: Path = typer.Option(
+        ..., "--out", help="Run folder (created; an existing run with the same parameters is resumed)."
+    ),
+    scales: str = typer.Option(
+        "0.05,0.08,0.11,0.14,0.17,0.20", "--scales", help="Object scales, metres (half the diagonal)."
+    ),
+    attempts: int = typer.Option(
+        20, "--attempts", min=1, help="Alignment candidates per object-scale over the whole run."
+    ),
+    epochs: int = typer.Option(
+        1, "--epochs", min=1, help="Split the attempts over epochs; templates evolve in between."
+    ),
+    friction: str = typer.Option("normal", "--friction", help="normal (0.6/0.02) or hard (0.3/0.002)."),
+    seed: int = typer.Option(0, "--seed"),
+    jobs: Optional[int] = typer.Option(None, "--jobs", min=1, help="Validation processes (default: cores)."),  # noqa: UP045
+    device: str = typer.Option("cpu", "--device", help="Alignment device: cpu or cuda."),
+    samples: int | None = typer.Option(
+        None, "--samples", min=1, help="Alignment samples per object-scale and epoch."
+    ),
+    only: Optional[str] = typer.Option(None, "--only", help="Comma-separated object ids."),  # noqa: UP045
+    no_evolve: bool = typer.Option(False, "--no-evolve", help="Do not grow the template library."),
+    log: str = typer.Option("mcap", "--log", help="Comma-separated sinks ('' for none)."),
+) -> None:
+    """Synthesise grasps of the given types: align, refine, validate, evolve; resumable."""
+    from dexonomy_core.cli.align import parse_scales
+
+    values = {
+        "hand": hand, "types": grasp_type, "objects_dir": str(objects), "out": str(out),
+        "scales": parse_scales(scales), "attempts": attempts, "epochs": epochs, "friction": friction,
+        "seed": seed, "device": device, "samples": samples, "evolve": not no_evolve,
+        "objects": [x.strip() for x in only.split(",")] if only else None,
+        "sinks": [s for s in log.split(",") if s.strip()],
+    }  # fmt: skip
+    if jobs is not None:
+        values["jobs"] = jobs
+    summary = run_synthesis(values)
+    print_summary(summary, f"dexonomy synth {hand} {grasp_type} -> {out}")
+
+
+def demo_command(
+    out: Path = typer.Option(Path("runs/demo"), "--out", help="Run folder."),
+    attempts: int = typer.Option(4, "--attempts", min=1),
+    jobs: Optional[int] = typer.Option(None, "--jobs", min=1),  # noqa: UP045
+) -> None:
+    """A real synthesis on a bundled default: objects made here (box, cylinder, sphere, mug),
+    Allegro fingertip grasps, a few attempts, two epochs — a few minutes on 2 cores."""
+    from rich.console import Console
+
+    from dexonomy_core.demo import make_demo_objects
+
+    console = Console()
+    objects_dir = out / "objects"
+    console.print(f"preparing the demo objects in {objects_dir} ...")
+    make_demo_objects(objects_dir)
+    values = {
+        "hand": "allegro", "types": "fingertip", "objects_dir": str(objects_dir), "out": str(out / "run"),
+        "scales": [0.04, 0.06], "attempts": attempts, "epochs": 2, "seed": 0,
+    }  # fmt: skip
+    if jobs is not None:
+        values["jobs"] = jobs
+    summary = run_synthesis(values)
+    print_summary(summary, f"dexonomy demo -> {out / 'run'}")

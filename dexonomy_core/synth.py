@@ -1,0 +1,349 @@
+"""The synthesis loop: align → refine → validate → evolve, per object-scale unit and epoch.
+
+Python API (mirrors ``dexonomy synth``)::
+
+    from dexonomy_core.synth import SynthConfig, synthesize
+    summary = synthesize(SynthConfig(hand="allegro", types="fingertip", objects_dir="objs",
+                                     out="runs/demo", attempts=4, epochs=2))
+
+Units of work are ``(object, scale, epoch)``; each is committed to the run's dataset
+(:mod:`dexonomy_core.dataset`) when finished, so a killed run, started again with the same
+command, skips every finished unit and loses nothing (``RUN_DIR/config.json`` must match).
+The stages are looked up by name in the plugin registries: the core knows none of them.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import os
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from dexonomy_core.errors import ConfigError
+
+DEFAULT_SCALES = (0.05, 0.08, 0.11, 0.14, 0.17, 0.20)
+
+
+class SynthConfig(BaseModel):
+    """Every parameter of a synthesis run (written to ``RUN_DIR/config.json``).
+
+    Attributes:
+        hand: hand name.
+        types: grasp-type ids for the one resolver (``"fingertip"``, ``"17"``, ``"power"``...).
+        objects_dir: folder of prepared objects.
+        out: the run folder.
+        objects: only these object ids (default: all in ``objects_dir``).
+        scales: object scales, metres per normalised unit (half the object diagonal).
+        attempts: alignment candidates asked for per object-scale over the whole run.
+        epochs: the attempts are split over this many epochs; templates evolve in between.
+        samples: initial alignment samples per object-scale and epoch (default 64 x attempts
+            per epoch, at least 256).
+        friction: validation friction preset, ``normal`` (0.6/0.02) or ``hard`` (0.3/0.002).
+        seed: root seed (every unit derives its own).
+        jobs: worker processes of the validation.
+        device: Warp device of the alignment (``cpu`` or ``cuda``).
+        evolve: grow the template library from validated grasps between units.
+        max_n_evo: only templates with n_evo <= this are sampled and evolved further.
+        aligner, refiner, validator, evolver: registered stage names.
+        align, refine, validate, evolve_config: extra config of each stage.
+        sinks: registered sinks the stage outputs go to.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    hand: str
+    types: str
+    objects_dir: str
+    out: str
+    objects: list[str] | None = None
+    scales: list[float] = Field(default_factory=lambda: list(DEFAULT_SCALES))
+    attempts: int = Field(20, ge=1)
+    epochs: int = Field(1, ge=1)
+    samples: int | None = Field(None, ge=1)
+    friction: Literal["normal", "hard"] = "normal"
+    seed: int = 0
+    jobs: int = Field(default_factory=lambda: max(1, os.cpu_count() or 1), ge=1)
+    device: str = "cpu"
+    evolve: bool = True
+    max_n_evo: int = Field(2, ge=0)
+    aligner: str = "warp"
+    refiner: str = "mujoco"
+    validator: str = "mujoco"
+    evolver: str = "contacts"
+    align: dict[str, Any] = Field(default_factory=dict)
+    refine: dict[str, Any] = Field(default_factory=dict)
+    validate_: dict[str, Any] = Field(default_factory=dict, alias="validate")
+    evolve_config: dict[str, Any] = Field(default_factory=dict)
+    sinks: list[str] = Field(default_factory=lambda: ["mcap"])
+
+    @field_validator("scales")
+    @classmethod
+    def _scales(cls, v: list[float]) -> list[float]:
+        if not v or not all(math.isfinite(s) and s > 0 for s in v):
+            raise ValueError("every scale must be a positive number of metres")
+        return [float(s) for s in v]
+
+    def repeatable(self) -> dict[str, Any]:
+        """The fields that define the run's results (a resumed run must match them)."""
+        data = self.model_dump(by_alias=True)
+        for volatile in ("jobs", "sinks"):
+            data.pop(volatile, None)
+        return data
+
+    def attempts_in_epoch(self, epoch: int) -> int:
+        base, extra = divmod(self.attempts, self.epochs)
+        return base + (1 if epoch < extra else 0)
+
+
+def load_config(values: dict[str, Any]) -> SynthConfig:
+    try:
+        return SynthConfig.model_validate(values)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = ".".join(str(x) for x in err["loc"])
+        raise ConfigError(f"synth config: {loc}: {err['msg']}", "see `dexonomy synth --help`") from None
+
+
+def _unit_seed(seed: int, *parts: Any) -> int:
+    import hashlib
+
+    digest = hashlib.sha256(json.dumps([seed, *parts]).encode()).digest()
+    return int.from_bytes(digest[:4], "little")
+
+
+def _versions() -> dict[str, str]:
+    from importlib import metadata
+
+    out = {}
+    for dist in ("dexonomy", "mujoco", "warp-lang", "pin", "coal", "numpy", "trimesh", "coacd"):
+        with contextlib.suppress(metadata.PackageNotFoundError):
+            out[dist] = metadata.version(dist)
+    return out
+
+
+ProgressFn = Callable[[str, int, int], None]
+
+
+def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[str, Any]:
+    """Run (or resume) a synthesis and return its summary (also written to ``summary.json``).
+
+    Raises:
+        ConfigError: a bad parameter, or ``out`` holds a run with a different configuration.
+    """
+    from dexonomy_core.cli.align import load_objects
+    from dexonomy_core.dataset import DatasetWriter, load_run, summarise_run, write_summary
+    from dexonomy_core.dataset.schema import UnitKey
+    from dexonomy_core.grasp_metrics import GraspMetricsEvaluator
+    from dexonomy_core.hand import load_hand
+    from dexonomy_core.logging import RunInfo, make_stage_log
+    from dexonomy_core.plugins import registries
+    from dexonomy_core.records import AlignmentRequest, StageVerdict
+    from dexonomy_core.sim.scene import load_convex_pieces
+    from dexonomy_core.taxonomy import resolve_grasp_types
+    from dexonomy_core.templates import TemplateLibrary
+
+    started = time.perf_counter()
+    out = Path(config.out)
+    out.mkdir(parents=True, exist_ok=True)
+    config_path = out / "config.json"
+    record = {"synth": config.repeatable(), "versions": _versions()}
+    if config_path.exists():
+        previous = json.loads(config_path.read_text()).get("synth")
+        if previous != config.repeatable():
+            changed = sorted(
+                k
+                for k in config.repeatable()
+                if previous is None or previous.get(k) != config.repeatable()[k]
+            )
+            raise ConfigError(
+                f"{out} holds a run with another configuration (differs in: {', '.join(changed)})",
+                "use a new --out, or repeat the run with the same parameters to resume it",
+            )
+    else:
+        tmp = config_path.with_suffix(".json.tmp")
+        tmp.write_text(json.dumps(record, indent=2))
+        os.replace(tmp, config_path)
+
+    hand = load_hand(config.hand)
+    types = resolve_grasp_types(config.types)
+    slugs = [t.slug for t in types]
+    library = TemplateLibrary(hand)
+    annotated = library.of_types(slugs)
+    if not annotated:
+        raise ConfigError(
+            f"hand {hand.name} has no template of {', '.join(slugs)}",
+            "author one with `dexonomy templates new`, or pick a type `dexonomy templates list` shows",
+        )
+    objects = load_objects(Path(config.objects_dir), ",".join(config.objects) if config.objects else None)
+    regs = registries()
+
+    per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))
+    align_cfg = {"device": config.device, "dedup_max_per_group": per_epoch, **config.align}
+    aligner = regs.stages.get_stage("align", config.aligner)(align_cfg)
+    refiner = regs.stages.get_stage("refine", config.refiner)(
+        {"objects_dir": str(Path(config.objects_dir).resolve()), **config.refine}
+    )
+    validator = regs.stages.get_stage("validate", config.validator)(
+        {
+            "objects_dir": str(Path(config.objects_dir).resolve()),
+            "friction": config.friction,
+            "jobs": config.jobs,
+            **config.validate_,
+        }
+    )
+    evolver = None
+    if config.evolve and f"evolve:{config.evolver}" in regs.stages:
+        evolver = regs.stages.get_stage("evolve", config.evolver)(dict(config.evolve_config))
+
+    meta = {
+        "hand": hand.name,
+        "type": {"given": config.types, "slugs": slugs},
+        "friction": config.friction,
+        "seed": config.seed,
+        "versions": record["versions"],
+        "attempts_per_object_scale": config.attempts,
+        "object_scales": len(objects) * len(config.scales),
+        "attempts_requested": len(objects) * len(config.scales) * config.attempts,
+        "attempts_requested_by_type": {s: len(objects) * len(config.scales) * config.attempts for s in slugs},
+    }
+    writer = DatasetWriter(out, meta=meta, flush_units=1)
+    # a resumed run gets back the templates it evolved
+    if writer.done_keys:
+        for t in load_run(out).templates():
+            if t.name not in library.names():
+                library.add(t)
+    refiner.provide(templates=list(library), objects=objects)
+    evaluator = GraspMetricsEvaluator(hand)
+    run = RunInfo(run_id=out.name, run_dir=out, seed=config.seed, config=record)
+    sinks = [regs.sinks.get(name)(run) for name in config.sinks]
+    for sink in sinks:
+        sink.open(run)
+
+    units = [(e, o, s) for e in range(config.epochs) for o in objects for s in config.scales]
+    done = 0
+    try:
+        for epoch, obj, scale in units:
+            key = UnitKey(obj.id, scale, epoch)
+            done += 1
+            if writer.is_done(key):
+                continue
+            if progress:
+                progress(f"epoch {epoch} {obj.id} @ {scale:g} m", done, len(units))
+            wanted = config.attempts_in_epoch(epoch)
+            if wanted == 0:
+                writer.add_unit(key, [], stats={})
+                continue
+            eligible = tuple(library.of_types(slugs, max_n_evo=config.max_n_evo))
+            request = AlignmentRequest(
+                batch_id=f"e{epoch}:{obj.id}:{scale:g}",
+                hand=hand.name,
+                templates=eligible,
+                objects=(obj,),
+                scales=(scale,),
+                samples=config.samples or max(256, 64 * wanted),
+            )
+            seconds: dict[str, float] = {}
+            t0 = time.perf_counter()
+            align_result, _raw = aligner.run_request(
+                request, hand, seed=_unit_seed(config.seed, obj.id, scale, epoch)
+            )
+            seconds["align"] = time.perf_counter() - t0
+            candidates = align_result.output.candidates()[:wanted]
+            t0 = time.perf_counter()
+            refine_result = refiner.run(candidates)
+            seconds["refine"] = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            validate_result = validator.run(refine_result.output)
+            seconds["validate"] = time.perf_counter() - t0
+            for sink in sinks:
+                for stage_result in (align_result, refine_result, validate_result):
+                    sink.write_stage(
+                        make_stage_log(stage_result, epoch=epoch, sample_size=run.log_sample_size)
+                    )
+
+            pieces = load_convex_pieces(Path(obj.folder), scale)
+            cobj = evaluator.object((obj.id, scale), pieces)
+            refined_by_id = {r.id: r for r in refine_result.output}
+            refine_drops = {d.id: d for d in refine_result.drops}
+            validated = {g.id: g for g in validate_result.output}
+            validate_drops = {d.id: d for d in validate_result.drops}
+            n_evo = {t.name: t.n_evo for t in library}
+            grasps = []
+            align_ok = StageVerdict("align", config.aligner, True, "")
+            for c in candidates:
+                if c.id in refine_drops:
+                    d = refine_drops[c.id]
+                    verdicts = (align_ok, StageVerdict("refine", config.refiner, False, d.reason, d.filter))
+                    from dexonomy_core.records import Grasp
+
+                    g = Grasp.from_stages(
+                        c, n_evo=n_evo.get(c.template, 0), refined=d.record, verdicts=verdicts
+                    )
+                else:
+                    refine_ok = StageVerdict("refine", config.refiner, True, "")
+                    g = validated.get(c.id) or validate_drops[c.id].record
+                    g = g.replace(verdicts=(align_ok, refine_ok, *g.verdicts), n_evo=n_evo.get(c.template, 0))
+                    if g.grasp is not None:
+                        g = g.replace(
+                            metrics=evaluator.evaluate(
+                                np.asarray(g.grasp.root_pose),
+                                np.asarray(g.grasp.qpos),
+                                np.asarray(g.T_world_obj),
+                                cobj,
+                            )
+                        )
+                grasps.append(g)
+            _ = refined_by_id
+
+            new_templates: list[Any] = []
+            successes = [g for g in grasps if g.success]
+            if evolver is not None and successes:
+                t0 = time.perf_counter()
+                parents = {t.name: t for t in library}
+                evolve_in = [
+                    g
+                    for g in successes
+                    if parents.get(g.template) is not None and parents[g.template].n_evo < config.max_n_evo
+                ]
+                if evolve_in:
+                    evolve_result = _run_evolver(evolver, evolve_in, parents, hand)
+                    for t in evolve_result:
+                        if t.name not in library.names():
+                            library.add(t)
+                            new_templates.append(t)
+                    if new_templates:
+                        refiner.provide(templates=new_templates)
+                seconds["evolve"] = time.perf_counter() - t0
+            stats = {
+                "stage_counts": {
+                    "align": {"in": align_result.n_in, "out": len(candidates)},
+                    "refine": {"in": refine_result.n_in, "out": len(refine_result.output)},
+                    "validate": {"in": validate_result.n_in, "out": len(validate_result.output)},
+                },
+                "seconds_by_stage": seconds,
+            }
+            writer.add_unit(key, grasps, stats=stats, templates=new_templates)
+    finally:
+        writer.close()
+        for sink in sinks:
+            sink.close()
+
+    summary = summarise_run(out)
+    summary["seconds_total"] = time.perf_counter() - started
+    write_summary(out, summary)
+    return summary
+
+
+def _run_evolver(evolver: Any, grasps: Sequence[Any], parents: dict[str, Any], hand: Any) -> list[Any]:
+    """Call the evolve stage with the context it needs (parents by name, the hand)."""
+    if hasattr(evolver, "provide"):
+        evolver.provide(templates=list(parents.values()))
+    result = evolver.run(list(grasps))
+    return list(result.output)
