@@ -48,6 +48,9 @@ class PrepareParams:
         volume_tol: relative volume shortfall (remesh vs winding number) that triggers a refinement.
         simplify_volume_tol: relative volume change allowed by decimation.
         max_dropped_fraction: volume fraction of loose parts that may be dropped; more is refused.
+        invented_distance: a query-surface point farther than this from the source is "invented"
+            (a cap over a hole).
+        max_invented_fraction: more invented surface than this is refused (an open sheet).
         volume_samples: Monte Carlo points for the winding-number volume.
         quality_samples: surface samples for the recorded fidelity.
         max_source_faces: larger sources are decimated to this many faces first (recorded).
@@ -65,6 +68,8 @@ class PrepareParams:
     volume_tol: float = 0.03
     simplify_volume_tol: float = 0.02
     max_dropped_fraction: float = 0.05
+    invented_distance: float = 0.05
+    max_invented_fraction: float = 0.25
     volume_samples: int = 50_000
     quality_samples: int = 20_000
     max_source_faces: int = 1_500_000

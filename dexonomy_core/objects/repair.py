@@ -122,8 +122,9 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
 
     # Merge coincident vertices (relative tolerance 1e-9 of the diagonal).
     quantum = 1e-9 * diagonal
+    used, remap = np.unique(faces, return_inverse=True)  # drop unreferenced (and non-finite) vertices
+    vertices, faces = vertices[used], remap.reshape(-1, 3)
     keys = np.round((vertices - lo) / quantum).astype(np.int64)
-    keys[~finite_vertex] = np.iinfo(np.int64).min  # never referenced any more
     _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
     inverse = inverse.reshape(-1)
     n_merged = len(vertices) - len(first)

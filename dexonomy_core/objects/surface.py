@@ -50,7 +50,8 @@ class QuerySurface:
         volume_winding_se: its standard error.
         dropped_volume_fraction: volume of the marching-cubes components dropped (fragments).
         quality: ``dist_median`` / ``dist_p95`` (from surface samples to the source soup,
-            normalised units) and ``volume_ratio`` (volume / volume_winding).
+            normalised units), ``volume_ratio`` (volume / volume_winding) and
+            ``invented_fraction`` (share of samples farther than ``invented_distance``: hole caps).
         repairs: what the remesh changed that a person should know.
         timings: seconds per step.
     """
@@ -244,7 +245,8 @@ def build_query_surface(
         The query surface and how it was made.
 
     Raises:
-        ObjectError: the soup encloses no volume, or it is several bodies of similar size.
+        ObjectError: the soup encloses no volume, is too open (too much of the closed surface would
+            be invented), or is several bodies of similar size.
     """
     from skimage.measure import marching_cubes
 
@@ -279,7 +281,8 @@ def build_query_surface(
                 f"{name}: the remesh found no solid at grid step {h:.4g}", "give a solid object"
             )
         cv, cf, c_volume, dropped, n_components = _largest_component(mc_v, mc_f)
-        short = c_volume < (1.0 - params.volume_tol) * volume_w - 3.0 * volume_se
+        total = c_volume / max(1.0 - dropped, 1e-9)  # every component
+        short = total < (1.0 - params.volume_tol) * volume_w - 3.0 * volume_se
         if not short or h <= params.grid_h_min * 1.0001 or attempt == params.max_refinements:
             break
         h = max(h * 0.6, params.grid_h_min)
@@ -296,6 +299,12 @@ def build_query_surface(
         raise ObjectError(
             f"{name}: the mesh is {n_components} separate bodies; the largest holds only {1 - dropped:.0%} of the volume",
             "prepare each body as its own file, or join them into one solid",
+        )
+    if c_volume / max(1.0 - dropped, 1e-9) < 0.5 * volume_w:
+        raise ObjectError(
+            f"{name}: the surface does not bound a solid (the remesh keeps {c_volume / max(1.0 - dropped, 1e-9) / volume_w:.0%} of the "
+            "winding-number volume): an open sheet or a surface with very large holes",
+            "give a closed or nearly closed surface",
         )
     if n_components > 1:
         repairs.append(
@@ -370,7 +379,14 @@ def build_query_surface(
         "dist_median": float(np.median(dist)),
         "dist_p95": float(np.percentile(dist, 95)),
         "volume_ratio": float(volume / volume_w),
+        "invented_fraction": float((dist > params.invented_distance).mean()),
     }
+    if quality["invented_fraction"] > params.max_invented_fraction:
+        raise ObjectError(
+            f"{name}: the surface is too open: {quality['invented_fraction']:.0%} of the closed surface lies farther "
+            f"than {params.invented_distance} (normalised) from the source, i.e. it had to be invented",
+            "close the large holes of the mesh, or give a solid object",
+        )
     timings["quality"] = time.perf_counter() - t0
     return QuerySurface(
         vertices=qv,
