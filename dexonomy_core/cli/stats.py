@@ -1,0 +1,105 @@
+"""``dexonomy stats RUN_DIR``: the run's metrics, counts and timings as a table.
+
+Computed from the run's dataset (``dexonomy_core.dataset.summarise_run``), so it works on a run
+that is still going or was killed; ``--write`` (re)writes ``RUN_DIR/summary.json``, ``--json``
+prints the JSON instead of the table.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import typer
+
+
+def register(app: typer.Typer) -> None:
+    """Attach ``stats`` to the root app."""
+    app.command("stats")(stats_command)
+
+
+def _fmt(value: Any, kind: str = "") -> str:
+    if value is None:
+        return "-"
+    if kind == "%":
+        return f"{100 * value:.2f} %"
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return str(value)
+
+
+def render_summary(summary: dict[str, Any]) -> Any:
+    """A rich renderable (metrics table, per-type table, per-stage table) of a summary."""
+    from rich.console import Group
+    from rich.table import Table
+
+    t = summary.get("type") or {}
+    head = Table(
+        title=f"{summary.get('hand')} · {t.get('id')} · friction {summary.get('friction')} · seed {summary.get('seed')}"
+    )
+    head.add_column("metric")
+    head.add_column("value", justify="right")
+    rows = [
+        ("attempts requested", _fmt(summary["attempts_requested"])),
+        ("attempts (handed on by alignment)", _fmt(summary["attempts"])),
+        ("successes", _fmt(summary["successes"])),
+        ("GSR", _fmt(summary["gsr"], "%")),
+        ("GSR per request", _fmt(summary["gsr_requested"], "%")),
+        ("OSR", _fmt(summary["osr"], "%")),
+        ("CLN mean (successes)", _fmt(summary["cln_mean"])),
+        ("CDC median / mean mm", f"{_fmt(summary['cdc_median_mm'])} / {_fmt(summary['cdc_mean_mm'])}"),
+        ("PD max / mean mm", f"{_fmt(summary['pd_max_mm'])} / {_fmt(summary['pd_mean_mm'])}"),
+        ("SPD max mm", _fmt(summary["spd_max_mm"])),
+        ("D (diversity)", _fmt(summary["diversity"], "%")),
+        ("attempts / s (validation excluded)", _fmt(summary["attempts_per_second"])),
+        ("validated / s", _fmt(summary["validated_per_second"])),
+        ("peak RSS MB", _fmt(summary["peak_rss_mb"])),
+    ]
+    for name, value in rows:
+        head.add_row(name, value)
+    parts: list[Any] = [head]
+    if summary.get("per_type"):
+        pt = Table(title="per type")
+        for col in ("type", "attempts", "successes", "GSR", "GSR/request", "OSR", "CLN"):
+            pt.add_column(col, justify="left" if col == "type" else "right")
+        for slug, v in summary["per_type"].items():
+            pt.add_row(
+                slug,
+                str(v["attempts"]),
+                str(v["successes"]),
+                _fmt(v["gsr"], "%"),
+                _fmt(v["gsr_requested"], "%"),
+                _fmt(v["osr"], "%"),
+                _fmt(v["cln_mean"]),
+            )
+        parts.append(pt)
+    stages = sorted(set(summary.get("stage_counts", {})) | set(summary.get("seconds_by_stage", {})))
+    if stages:
+        st = Table(title="stages")
+        for col in ("stage", "in", "out", "seconds"):
+            st.add_column(col, justify="left" if col == "stage" else "right")
+        for s in stages:
+            c = summary["stage_counts"].get(s, {})
+            st.add_row(s, _fmt(c.get("in")), _fmt(c.get("out")), _fmt(summary["seconds_by_stage"].get(s)))
+        parts.append(st)
+    return Group(*parts)
+
+
+def stats_command(
+    run_dir: Path = typer.Argument(..., help="A run folder (written by `dexonomy synth --out`)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON instead of tables."),
+    write: bool = typer.Option(False, "--write", help="Also (re)write RUN_DIR/summary.json."),
+) -> None:
+    """The run's metrics (GSR, OSR, CLN, CDC, PD, SPD, D), per-type and per-stage tables."""
+    from dexonomy_core.dataset import summarise_run, write_summary
+
+    summary = summarise_run(run_dir)
+    if write:
+        write_summary(run_dir, summary)
+    if as_json:
+        typer.echo(json.dumps(summary, indent=2, allow_nan=False))
+        return
+    from rich.console import Console
+
+    Console().print(render_summary(summary))
