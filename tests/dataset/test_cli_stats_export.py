@@ -94,5 +94,5 @@ def test_export_command(tmp_path: Path) -> None:
     ]
     # the factory's default joints (j0..j15) are not Allegro's: refused, naming the problem
     run = _run(tmp_path)
-    res = CliRunner().invoke(_app(), [*args[:2], str(run), *args[3:5], str(tmp_path / "y"), *args[5:]])
+    res = CliRunner().invoke(_app(), [*args[:2], str(run), "--out", str(tmp_path / "y"), *args[5:]])
     assert res.exit_code != 0 and "MuJoCo joints" in str(res.exception)
