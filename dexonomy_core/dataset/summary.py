@@ -219,7 +219,7 @@ def summarise_run(
     if isinstance(type_meta, Mapping):
         slugs_meta = [str(s) for s in type_meta.get("slugs", [])]
     type_out: dict[str, Any] = (
-        {"id": type_meta.get("id"), "slugs": slugs_meta}
+        {"id": type_meta.get("id", type_meta.get("given")), "slugs": slugs_meta}
         if isinstance(type_meta, Mapping)
         else {"id": type_meta, "slugs": sorted(set(grasp_type.tolist()))}
     )

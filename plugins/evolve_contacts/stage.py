@@ -220,6 +220,10 @@ class ContactEvolver(BaseStage[Sequence[Grasp], list[GraspTemplate]]):
         self._library = _Library(templates)
         return self
 
+    def provide(self, *, templates: Any) -> None:
+        """Same as :meth:`bind` (the keyword form the ``synth`` loop uses for its stages)."""
+        self.bind(templates)
+
     def run(self, batch: Sequence[Grasp]) -> StageResult[list[GraspTemplate]]:
         cfg: EvolveContactsConfig = self.config
         t0 = time.perf_counter()

@@ -208,3 +208,11 @@ class TestContactEvolverConformance(StageConformance):
             ),
             validated("bad", wide, hand.joint_names, [], success=False),
         ]
+
+
+def test_provide_is_bind_for_the_synth_loop(allegro, library) -> None:
+    stage = make_stage({})
+    stage.provide(templates=list(library))
+    wide = library.get("fingertip_wide")
+    (child,) = stage.run([validated("p", wide, allegro.joint_names, [])]).output
+    assert child.parent == "fingertip_wide" and child.n_evo == 1
