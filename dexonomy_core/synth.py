@@ -138,7 +138,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
         ConfigError: a bad parameter, or ``out`` holds a run with a different configuration.
     """
     from dexonomy_core.cli.align import load_objects
-    from dexonomy_core.dataset import DatasetWriter, load_run, summarise_run, write_summary
+    from dexonomy_core.dataset import DatasetWriter, load_run, peak_rss_mb, summarise_run, write_summary
     from dexonomy_core.dataset.schema import UnitKey
     from dexonomy_core.grasp_metrics import GraspMetricsEvaluator
     from dexonomy_core.hand import load_hand
@@ -212,6 +212,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
         "object_scales": len(objects) * len(config.scales),
         "attempts_requested": len(objects) * len(config.scales) * config.attempts,
         "attempts_requested_by_type": {s: len(objects) * len(config.scales) * config.attempts for s in slugs},
+        "objects_dir": str(Path(config.objects_dir).resolve()),
     }
     writer = DatasetWriter(out, meta=meta, flush_units=1)
     # a resumed run gets back the templates it evolved
@@ -328,6 +329,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
                     "validate": {"in": validate_result.n_in, "out": len(validate_result.output)},
                 },
                 "seconds_by_stage": seconds,
+                "peak_rss_mb": peak_rss_mb(),
             }
             writer.add_unit(key, grasps, stats=stats, templates=new_templates)
     finally:

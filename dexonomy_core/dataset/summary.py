@@ -96,7 +96,7 @@ def _as_dataset(
     if isinstance(run, (str, os.PathLike)):
         run = load_run(run)
     if isinstance(run, RunDataset):
-        tried = {u.key.object_scale for u in run.units}
+        tried = {(o, round(float(s), 6)) for o, s in (u.key.object_scale for u in run.units)}
         return run, run.columns, [u.stats for u in run.units], run.meta, tried
     grasps = list(run)
     keyed = [UnitPayload(UnitKey(g.object_id, g.object_scale), (g,)) for g in grasps]
@@ -105,7 +105,7 @@ def _as_dataset(
         raise DatasetError(
             "no records to summarise", "pass a run folder or a non-empty list of Grasp records"
         )
-    tried = {(g.object_id, round(float(g.object_scale), 9)) for g in grasps}
+    tried = {(g.object_id, round(float(g.object_scale), 6)) for g in grasps}
     return None, cols, [], {}, tried
 
 
@@ -134,7 +134,7 @@ def summarise_run(
     success = np.asarray(cols["success"], dtype=bool)
     grasp_type = np.asarray(cols["grasp_type"]).astype(str)
     objects = list(
-        zip(np.asarray(cols["object_id"]).astype(str), np.round(cols["object_scale"], 9), strict=True)
+        zip(np.asarray(cols["object_id"]).astype(str), np.round(cols["object_scale"], 6), strict=True)
     )
     tried |= {(o, float(s)) for o, s in objects}
 

@@ -73,7 +73,17 @@ def batch_from_result(request: AlignmentRequest, result: AlignmentResult) -> Ali
     pose[idx, :3] = c.obj_pos
     pose[idx, 3:] = c.obj_quat
     energy[idx] = c.energy
-    scale[idx] = c.scale
+    # the kernels work in float32: snap a scale that was not optimised back to the requested one
+    requested = np.asarray(request.scales, float)
+    cand_scale = np.asarray(c.scale, float)
+    nearest = (
+        requested[np.abs(cand_scale[:, None] - requested[None, :]).argmin(axis=1)]
+        if len(cand_scale)
+        else cand_scale
+    )
+    scale[idx] = np.where(
+        np.abs(nearest - cand_scale) <= 1e-6 * np.maximum(nearest, 1e-9), nearest, cand_scale
+    )
     extra["max_contact_distance_m"][idx] = c.max_contact_dist
     extra["max_contact_angle_deg"][idx] = c.max_contact_angle_deg
     extra["quality"][idx] = c.quality

@@ -31,6 +31,14 @@ def dexonomy_register_stages(registry: StageRegistry) -> None:
     registry.add("validate", "mujoco", _stage_factory)
 
 
+@hookimpl
+def dexonomy_register_commands(app: Any) -> None:
+    """Add ``dexonomy validate`` (re-judge a run or DexGraspBench files)."""
+    from dexonomy_plugins.validate_mujoco.cli import validate_command
+
+    app.command("validate")(validate_command)
+
+
 def validate_dexgraspbench(*args: Any, **kwargs: Any) -> Any:
     """Validate DexGraspBench-format grasp files; see :func:`.dexgraspbench.validate_dexgraspbench`."""
     from dexonomy_plugins.validate_mujoco.dexgraspbench import validate_dexgraspbench as impl
@@ -38,4 +46,4 @@ def validate_dexgraspbench(*args: Any, **kwargs: Any) -> Any:
     return impl(*args, **kwargs)
 
 
-__all__ = ["dexonomy_register_stages", "validate_dexgraspbench"]
+__all__ = ["dexonomy_register_commands", "dexonomy_register_stages", "validate_dexgraspbench"]

@@ -1,0 +1,112 @@
+"""``dexonomy validate``: re-judge grasps with the MuJoCo validator.
+
+GRASPS is a run folder of ours (``dexonomy synth``; every attempt that has its three poses is
+validated again, e.g. at another friction) or a folder / files in the DexGraspBench format
+(``graspdata/<object>/<scale>/<i>.npy``, e.g. from BODex, DexGraspNet or the reference code).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+
+def validate_command(
+    grasps: list[Path] = typer.Argument(..., help="A run folder, or DexGraspBench .npy files / folders."),
+    out: Path = typer.Option(..., "--out", help="Output folder: validation.jsonl and summary.json."),
+    hand: str | None = typer.Option(
+        None, "--hand", help="The hand (DexGraspBench files; a run knows its own)."
+    ),
+    friction: str = typer.Option("normal", "--friction", help="normal (0.6/0.02) or hard (0.3/0.002)."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+) -> None:
+    """Validate grasps under the six-force protocol (PROTOCOL.md) and write the verdicts."""
+    import json
+
+    from rich.console import Console
+
+    from dexonomy_core.errors import ConfigError
+
+    console = Console()
+    if len(grasps) == 1 and (grasps[0] / "dataset" / "manifest.json").is_file():
+        verdicts = validate_run(grasps[0], out, friction=friction, jobs=jobs)
+    else:
+        if not hand:
+            raise ConfigError("DexGraspBench files do not say which hand they are for", "pass --hand NAME")
+        from dexonomy_plugins.validate_mujoco.dexgraspbench import validate_dexgraspbench
+
+        verdicts = [
+            v.outcome.success
+            for v in validate_dexgraspbench(grasps, hand, friction=friction, jobs=jobs, out_dir=out)
+        ]
+    n, ok = len(verdicts), sum(bool(v) for v in verdicts)
+    console.print(
+        f"validated {n} grasps at {friction} friction: {ok} succeeded ({(ok / n if n else 0):.1%}); wrote {out}"
+    )
+    summary = out / "summary.json"
+    if summary.is_file():
+        console.print_json(
+            json.dumps(
+                {k: v for k, v in json.loads(summary.read_text()).items() if not isinstance(v, (dict, list))}
+            )
+        )
+
+
+def validate_run(run_dir: Path, out: Path, *, friction: str, jobs: int) -> list[bool]:
+    """Validate every attempt of a run that has its three poses; write validation.jsonl."""
+    import json
+    import os
+
+    import numpy as np
+    from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
+    from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
+
+    from dexonomy_core.dataset import load_run
+    from dexonomy_core.errors import ConfigError
+
+    config = json.loads((run_dir / "config.json").read_text()) if (run_dir / "config.json").is_file() else {}
+    objects_dir = (config.get("synth") or {}).get("objects_dir")
+    if not objects_dir:
+        raise ConfigError(
+            f"{run_dir}/config.json does not name the objects folder", "re-run the synthesis or export it"
+        )
+    ds = load_run(run_dir)
+    jobs_list = []
+    for g in ds.grasps():
+        if g.pregrasp is None or g.grasp is None or g.squeeze is None:
+            continue
+        jobs_list.append(
+            ValidationJob(
+                id=g.id,
+                hand=g.hand,
+                object_folder=str(Path(objects_dir) / g.object_id),
+                scale=float(g.object_scale),
+                obj_pose=np.asarray(g.T_world_obj),
+                pregrasp=np.concatenate([g.pregrasp.root_pose, g.pregrasp.qpos]),
+                grasp=np.concatenate([g.grasp.root_pose, g.grasp.qpos]),
+                squeeze=np.concatenate([g.squeeze.root_pose, g.squeeze.qpos]),
+            )
+        )
+    cfg = MujocoValidateConfig(friction=friction, jobs=jobs)
+    outcomes = validate_jobs(jobs_list, cfg)
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = out / "validation.jsonl.tmp"
+    with tmp.open("w") as fh:
+        for job, o in zip(jobs_list, outcomes, strict=True):
+            fh.write(json.dumps({"id": job.id, **o.to_dict()}, allow_nan=True) + "\n")
+    os.replace(tmp, out / "validation.jsonl")
+    ok = [o.success for o in outcomes]
+    (out / "summary.json").write_text(
+        json.dumps(
+            {
+                "run": str(run_dir),
+                "friction": friction,
+                "validated": len(ok),
+                "successes": int(sum(ok)),
+                "success_rate": (sum(ok) / len(ok)) if ok else None,
+            },
+            indent=2,
+        )
+    )
+    return ok
