@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Literal
 
 from pydantic import Field, field_validator
 
@@ -26,7 +27,11 @@ class MujocoValidateConfig(StageConfig):
         max_rotation_deg: the object fails if it rotates this much (degrees) from its
             initial orientation at any time while a force acts.
         max_penetration_m: the grasp fails before simulation if the hand penetrates the
-            object deeper than this (metres) at the pre-grasp, grasp or squeeze pose.
+            object deeper than this (metres) at one of ``penetration_poses``.
+        penetration_poses: the poses checked for penetration. The squeeze pose is a control
+            target beyond contact (the fingers stop on the object), so by default only the
+            pre-grasp and grasp poses are checked, as DexGraspBench checks its start pose;
+            add ``"squeeze"`` for the stricter reading. All three depths are recorded.
         segment_steps: simulation steps of each trajectory segment (pre-grasp → grasp and
             grasp → squeeze); the hand root (mocap) and the actuator targets are interpolated
             every step.
@@ -56,6 +61,7 @@ class MujocoValidateConfig(StageConfig):
     max_displacement_m: float = Field(0.05, gt=0)
     max_rotation_deg: float = Field(15.0, gt=0)
     max_penetration_m: float = Field(0.01, ge=0)
+    penetration_poses: tuple[Literal["pregrasp", "grasp", "squeeze"], ...] = ("pregrasp", "grasp")
     segment_steps: int = Field(50, ge=1)
     settle_steps: int = Field(0, ge=0)
 
@@ -106,6 +112,7 @@ class MujocoValidateConfig(StageConfig):
             "max_displacement_m",
             "max_rotation_deg",
             "max_penetration_m",
+            "penetration_poses",
             "segment_steps",
             "settle_steps",
         )

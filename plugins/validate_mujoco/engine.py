@@ -326,7 +326,8 @@ class GraspValidator:
         ]
         out = ValidationOutcome(success=True)
         out.penetration = self.penetrations(obj_pose, poses)
-        worst = int(np.argmax(out.penetration))
+        checked = np.array([label in cfg.penetration_poses for label in POSES])
+        worst = int(np.argmax(np.where(checked, out.penetration, -np.inf)))
         if out.penetration[worst] > cfg.max_penetration_m:
             out.success = False
             out.filter = "penetration"
