@@ -97,3 +97,19 @@ def test_hot_path_imports_only_numpy_and_warp(backend: str, allowed: tuple[str, 
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=False)
     assert out.returncode == 0, out.stdout + out.stderr
+
+
+@pytest.mark.gpu
+def test_warp_cuda_matches_numpy() -> None:
+    wp = pytest.importorskip("warp")
+    wp.config.quiet = True
+    wp.init()
+    if not wp.is_cuda_available():
+        pytest.skip("no CUDA device")
+    batch = pad(random_problems(500, 2, 20, seed=22), m=20)
+    kw = {"mask": batch["mask"], "torque_length": batch["torque_length"]}
+    args = (batch["points"], batch["normals"], batch["centre"], batch["mu"])
+    a = grasp_quality_batched(*args, backend="numpy", **kw)
+    b = grasp_quality_batched(*args, backend="warp", device="cuda", **kw)
+    np.testing.assert_allclose(a.error, b.error, atol=1e-9)
+    assert b.converged.all()
