@@ -1,0 +1,105 @@
+"""`dexonomy synth` end to end on real hands, real MuJoCo and prepared meshes: outputs, summary
+keys, resume after kill -9, configuration guard."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from dexonomy_core.dataset import SUMMARY_KEYS, load_run
+from dexonomy_core.errors import ConfigError
+from dexonomy_core.synth import SynthConfig, synthesize
+
+BASE = dict(hand="allegro", types="fingertip", scales=[0.04], attempts=4, epochs=2, jobs=1, seed=3)
+
+
+def _ids(run: Path) -> list[str]:
+    return sorted(str(i) for i in load_run(run).columns["id"])
+
+
+def test_synth_end_to_end(tmp_path: Path, demo_objects: Path) -> None:
+    out = tmp_path / "run"
+    summary = synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), out=str(out)))
+    for key in SUMMARY_KEYS:
+        assert key in summary, key
+    assert summary["attempts_requested"] == 2 * 1 * 4
+    assert 0 < summary["attempts"] <= 8
+    assert summary["successes"] >= 1, "a fingertip grasp of a sphere or a cylinder must validate"
+    assert 0 <= summary["gsr"] <= 1 and summary["pd_max_mm"] == 0.0
+    assert set(summary["stage_counts"]) >= {"align", "refine", "validate"}
+    assert json.loads((out / "summary.json").read_text())["successes"] == summary["successes"]
+    config = json.loads((out / "config.json").read_text())
+    assert config["synth"]["hand"] == "allegro" and "mujoco" in config["versions"]
+    ds = load_run(out)
+    assert len(ds.columns["id"]) == summary["attempts"]
+    for g in ds.grasps():
+        assert g.verdicts[0].stage == "align"
+        if not g.success:
+            assert any(not v.passed and v.reason for v in g.verdicts), "every failure carries a reason"
+    assert list(out.glob("*.mcap")), "the MCAP sink writes one file per run"
+
+
+def test_resume_after_kill_loses_and_duplicates_nothing(tmp_path: Path, demo_objects: Path) -> None:
+    reference = tmp_path / "reference"
+    synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), out=str(reference), sinks=[]))
+    killed = tmp_path / "killed"
+    cmd = [
+        sys.executable, "-m", "dexonomy_core", "synth", "--hand", "allegro", "--type", "fingertip",
+        "--objects", str(demo_objects), "--scales", "0.04", "--attempts", "4", "--epochs", "2",
+        "--jobs", "1", "--seed", "3", "--log", "", "--out", str(killed),
+    ]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=os.environ.copy())
+    manifest = killed / "dataset" / "manifest.json"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if manifest.is_file() and json.loads(manifest.read_text()).get("shards"):
+            break
+        if proc.poll() is not None:
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    partial = len(load_run(killed).columns["id"]) if manifest.is_file() else 0
+    again = subprocess.run(cmd, capture_output=True, text=True, env=os.environ.copy())
+    assert again.returncode == 0, again.stderr
+    assert _ids(killed) == _ids(reference), f"resumed after {partial} records"
+    a = {g.id: g.success for g in load_run(killed).grasps()}
+    b = {g.id: g.success for g in load_run(reference).grasps()}
+    assert a == b, "a resumed run reproduces the uninterrupted one"
+
+
+def test_a_different_configuration_is_refused(tmp_path: Path, demo_objects: Path) -> None:
+    out = tmp_path / "run"
+    synthesize(
+        SynthConfig(
+            **{**BASE, "attempts": 1, "epochs": 1}, objects_dir=str(demo_objects), out=str(out), sinks=[]
+        )
+    )
+    with pytest.raises(ConfigError, match="another configuration.*attempts"):
+        synthesize(
+            SynthConfig(
+                **{**BASE, "attempts": 2, "epochs": 1}, objects_dir=str(demo_objects), out=str(out), sinks=[]
+            )
+        )
+
+
+def test_unknown_type_and_missing_templates_say_what_to_do(tmp_path: Path, demo_objects: Path) -> None:
+    from dexonomy_core.errors import DexonomyError
+
+    with pytest.raises(DexonomyError, match="did you mean"):
+        synthesize(
+            SynthConfig(
+                **{**BASE, "types": "fingertipp"}, objects_dir=str(demo_objects), out=str(tmp_path / "a")
+            )
+        )
+    with pytest.raises(ConfigError, match="no template of 2_small_diameter"):
+        synthesize(
+            SynthConfig(**{**BASE, "types": "2"}, objects_dir=str(demo_objects), out=str(tmp_path / "b"))
+        )
