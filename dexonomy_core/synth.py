@@ -43,8 +43,8 @@ class SynthConfig(BaseModel):
         scales: object scales, metres per normalised unit (half the object diagonal).
         attempts: alignment candidates asked for per object-scale over the whole run.
         epochs: the attempts are split over this many epochs; templates evolve in between.
-        samples: initial alignment samples per object-scale and epoch (default 64 x attempts
-            per epoch, at least 256).
+        samples: initial alignment samples per object-scale and epoch (default 256 x the
+            attempts of the epoch, between 1024 and 8192; the paper draws ~8k per object).
         friction: validation friction preset, ``normal`` (0.6/0.02) or ``hard`` (0.3/0.002).
         seed: root seed (every unit derives its own).
         jobs: worker processes of the validation.
@@ -248,7 +248,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
                 templates=eligible,
                 objects=(obj,),
                 scales=(scale,),
-                samples=config.samples or max(256, 64 * wanted),
+                samples=config.samples or min(8192, max(1024, 256 * wanted)),
             )
             seconds: dict[str, float] = {}
             t0 = time.perf_counter()

@@ -134,6 +134,15 @@ TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
         0.03,
         "four fingertip pads on a virtual sphere of radius 3 cm",
     ),
+    "allegro/fingertip_large": lambda: sphere_template(
+        "allegro",
+        "fingertip",
+        "fingertip_large",
+        ALLEGRO_TIPS,
+        (0.105, 0.0, 0.005),
+        0.055,
+        "four fingertip pads on a virtual sphere of radius 5.5 cm (larger objects)",
+    ),
     "shadow/6_prismatic_4_finger": lambda: sphere_template(
         "shadow",
         "6_prismatic_4_finger",

@@ -49,6 +49,7 @@ class AlignConfig:
         max_contact_dist: contact-match filter: every contact within this distance, metres.
         max_contact_angle_deg: ... and its normal within this angle of the object's inward normal.
         max_energy: optional threshold on the summed energy L (None: not used).
+        skeleton_filter: run the skeleton-penetration filter (off only for ablations).
         skeleton_inside_test: also reject skeleton segments fully inside the object (winding number).
         winding_accuracy: Warp fast-winding-number accuracy (2.0 is Warp's default).
         quality: run the grasp-quality filter (the batched QP of ``dexonomy_core.quality``
@@ -85,6 +86,7 @@ class AlignConfig:
     max_contact_dist: float = 0.02
     max_contact_angle_deg: float = 30.0
     max_energy: float | None = None
+    skeleton_filter: bool = True
     skeleton_inside_test: bool = True
     winding_accuracy: float = 2.0
     quality: bool = True

@@ -442,8 +442,12 @@ class WarpAligner:
 
         # 3. skeleton penetration (segment crossing + fully inside)
         t0 = time.perf_counter()
-        hits = skeleton_hits(scene, params, alive, cfg)
-        _sync(dev)
+        if cfg.skeleton_filter:
+            hits = skeleton_hits(scene, params, alive, cfg)
+            _sync(dev)
+        else:
+            skipped.append("skeleton")
+            hits = np.zeros(len(alive), dtype=np.int64)
         step("skeleton", hits == 0, t0)
 
         # 4. grasp quality (batched QP)

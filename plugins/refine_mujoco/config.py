@@ -63,6 +63,8 @@ class MujocoRefineConfig(StageConfig):
             stop pushing at the margin, so this makes the clearance reach it).
         pregrasp_tolerance_m: clearance may fall short of ``pregrasp_margin_m`` by this.
         pregrasp_outer_steps: outer steps of the pre-grasp push at most.
+        pregrasp_retreat_m: if the push leaves less clearance than ``pregrasp_margin_m``, the
+            root backs straight out along the palm normal by up to this much (0: never).
         squeeze_gain: the QP contact forces (λ = 1 N total) are multiplied by this before they
             are mapped to joint torques (the reference code uses 10).
         squeeze_steps: MuJoCo steps (contacts off) to let the squeeze targets settle.
@@ -86,7 +88,7 @@ class MujocoRefineConfig(StageConfig):
     hand_self_collision: bool = True
 
     max_start_penetration_m: float = Field(0.01, ge=0)
-    joint_limit_tol: float = Field(0.01, ge=0)
+    joint_limit_tol: float = Field(0.03, ge=0)
     max_penetration_m: float = Field(1e-4, ge=0)
     max_self_penetration_m: float = Field(1e-3, ge=0)
     contact_distance_m: float = Field(0.002, gt=0)
@@ -97,6 +99,7 @@ class MujocoRefineConfig(StageConfig):
     pregrasp_push_m: float = Field(0.005, ge=0)
     pregrasp_tolerance_m: float = Field(0.001, ge=0)
     pregrasp_outer_steps: int = Field(60, ge=1)
+    pregrasp_retreat_m: float = Field(0.06, ge=0)
     squeeze_gain: float = Field(10.0, ge=0)
     squeeze_steps: int = Field(300, ge=1)
 

@@ -783,4 +783,31 @@ class Refiner:
         mujoco.mj_forward(m, d)
         dists = self.link_distances(b, distmax=max(0.05, 2 * push))
         clearance = min((v[0] for v in dists.values()), default=math.inf)
+        if clearance < cfg.pregrasp_margin_m and cfg.pregrasp_retreat_m > 0:
+            clearance = self._retreat(b, clearance)
         return self._hand_pose(b), float(clearance)
+
+    def _retreat(self, b: _SceneBundle, clearance: float) -> float:
+        """Where the margin push left the hand short of the clearance (fingers wrapped round the
+        object), back the root straight out along the palm normal, kinematically, in 2 mm steps
+        up to ``pregrasp_retreat_m``: the validator's pre-grasp → grasp segment then follows
+        this straight approach line. Returns the clearance reached (m)."""
+        import mujoco
+
+        cfg = self.config
+        m, d = b.scene.model, b.data
+        a = b.scene.root_qpos_adr
+        quat = normalise_quat(np.array(d.qpos[a + 3 : a + 7]))
+        R = np.zeros(9)
+        mujoco.mju_quat2Mat(R, quat)
+        out_of_palm = R.reshape(3, 3) @ np.asarray(self.hand.description.palm_normal, float)
+        step = 0.002
+        moved = 0.0
+        while clearance < cfg.pregrasp_margin_m and moved < cfg.pregrasp_retreat_m:
+            d.qpos[a : a + 3] -= step * out_of_palm
+            moved += step
+            dists = self.link_distances(b, distmax=max(0.05, 2 * cfg.pregrasp_margin_m))
+            clearance = min((v[0] for v in dists.values()), default=math.inf)
+        d.qvel[:] = 0.0
+        mujoco.mj_forward(m, d)
+        return float(clearance)

@@ -21,7 +21,7 @@ from dexonomy_core.templates import (
 from dexonomy_core.templates.geometry import link_frames_root
 
 BUNDLED = {
-    "allegro": {"fingertip_wide", "fingertip_narrow"},
+    "allegro": {"fingertip_wide", "fingertip_narrow", "fingertip_large"},
     "shadow": {"1_large_diameter", "6_prismatic_4_finger"},
 }
 
@@ -49,7 +49,7 @@ def test_bundled_templates_load_and_pass_their_checks(hand_name: str) -> None:
 def test_fingertip_template_contacts_face_a_common_centre(allegro) -> None:
     """The fingertip templates are shaped around a virtual sphere: every contact normal points at
     its centre, and the thumb opposes the fingers."""
-    for name in ("fingertip_wide", "fingertip_narrow"):
+    for name in ("fingertip_wide", "fingertip_narrow", "fingertip_large"):
         t = TemplateLibrary(allegro).get(name)
         geo = template_geometry(allegro, t)
         # least-squares point closest to all normal lines
@@ -63,9 +63,14 @@ def test_fingertip_template_contacts_face_a_common_centre(allegro) -> None:
         for p, n in zip(geo.contact_points, geo.contact_normals, strict=True):
             to_centre = (centre - p) / np.linalg.norm(centre - p)
             assert np.degrees(np.arccos(np.clip(n @ to_centre, -1, 1))) < 5
-        thumb = geo.contact_links.index("th_tip")
-        fingers_mean = np.mean(np.delete(geo.contact_normals, thumb, axis=0), axis=0)
-        assert geo.contact_normals[thumb] @ fingers_mean < 0, "the thumb must oppose the fingers"
+        # the contacts must be able to hold the virtual sphere (hand normals point into it)
+        from dexonomy_core.quality import grasp_quality
+
+        radius = float(np.mean(np.linalg.norm(geo.contact_points - centre, axis=1)))
+        q = grasp_quality(
+            geo.contact_points, geo.contact_normals, centre, mu=(0.6, 0.02), torque_length=radius
+        )
+        assert q.error < 1e-3, f"{name}: contacts cannot balance (e = {q.error:.3g})"
         assert set(geo.group_names) == {"index", "middle", "ring", "thumb"}
 
 
@@ -172,8 +177,8 @@ def test_library_resolves_names_and_types_and_grows(allegro) -> None:
     parent = library.get("fingertip_wide")
     child = parent.replace(name="fingertip_wide~e1", n_evo=1, parent=parent.name)
     library.add(child)
-    assert len(library.of_types(["fingertip"], max_n_evo=0)) == 2
-    assert len(library.of_types(["fingertip"])) == 3
+    assert len(library.of_types(["fingertip"], max_n_evo=0)) == 3
+    assert len(library.of_types(["fingertip"])) == 4
     with pytest.raises(TemplateError, match="already"):
         library.add(child)
 
