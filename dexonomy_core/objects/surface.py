@@ -90,7 +90,9 @@ def signed_distance_grid(
     import scipy.ndimage as ndi
 
     pad = 3 * coarse * h
-    origin = np.asarray(lo, dtype=np.float64) - pad
+    # An irrational fraction of a step keeps grid points off axis-aligned faces (a box): samples
+    # exactly on the surface make marching cubes emit degenerate, non-manifold triangles.
+    origin = np.asarray(lo, dtype=np.float64) - pad - (np.sqrt(2.0) - 1.0) * h
     n_coarse = np.ceil((np.asarray(hi) + pad - origin) / (coarse * h)).astype(int)
     shape = tuple(int(x) for x in n_coarse * coarse + 1)
 
