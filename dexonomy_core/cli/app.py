@@ -17,7 +17,17 @@ from dexonomy_core import __version__
 from dexonomy_core.errors import DexonomyError
 
 # Core command modules (dexonomy_core.cli.<name>), each exposing register(app).
-CORE_COMMAND_MODULES = ("plugins", "hands", "taxonomy", "objects", "templates", "align", "synth", "stats", "export")
+CORE_COMMAND_MODULES = (
+    "plugins",
+    "hands",
+    "taxonomy",
+    "objects",
+    "templates",
+    "align",
+    "synth",
+    "stats",
+    "export",
+)
 
 app = typer.Typer(
     name="dexonomy",

@@ -210,7 +210,10 @@ def new_command(
                 )
             made.append(
                 Contact(
-                    link=link, point=np.asarray(keypoints[kp].point), normal=np.asarray(keypoints[kp].normal), keypoint=kp
+                    link=link,
+                    point=np.asarray(keypoints[kp].point),
+                    normal=np.asarray(keypoints[kp].normal),
+                    keypoint=kp,
                 )
             )
         else:

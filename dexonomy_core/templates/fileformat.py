@@ -176,10 +176,19 @@ def load_template(path: Path, hand: LoadedHand | None = None, *, name: str | Non
                     "fix the link or the keypoint",
                 )
             contacts.append(
-                Contact(link=c.link, point=np.asarray(kp.point, float), normal=np.asarray(kp.normal, float), keypoint=kp.name)
+                Contact(
+                    link=c.link,
+                    point=np.asarray(kp.point, float),
+                    normal=np.asarray(kp.normal, float),
+                    keypoint=kp.name,
+                )
             )
         elif c.point is not None and c.normal is not None:
-            contacts.append(Contact(link=c.link, point=np.asarray(c.point, float), normal=np.asarray(_unit(c.normal, path, i))))
+            contacts.append(
+                Contact(
+                    link=c.link, point=np.asarray(c.point, float), normal=np.asarray(_unit(c.normal, path, i))
+                )
+            )
         elif c.point is None and c.normal is None:
             towards = None if spec.object_centre is None else np.asarray(spec.object_centre, float)
             point, normal = place_contact_on_pad(hand, joints, c.link, towards)

@@ -34,7 +34,11 @@ def test_align_cli_writes_candidates_summary_and_mcap(tmp_path: Path, demo_objec
     assert summary["samples"] == 2 * 2 * 256
     assert list(summary["removed_by"]) == ["pose_sanity", "contact_match", "skeleton", "quality", "dedup"]
     assert summary["kept"] + sum(summary["removed_by"].values()) == summary["samples"]
-    assert 0 < summary["kept"] and summary["templates"] == ["fingertip_large", "fingertip_narrow", "fingertip_wide"]
+    assert summary["kept"] > 0 and summary["templates"] == [
+        "fingertip_large",
+        "fingertip_narrow",
+        "fingertip_wide",
+    ]
     with np.load(out / "candidates.npz") as c:
         assert len(c["obj_pos"]) == summary["kept"]
         assert np.all(c["max_contact_dist"] <= 0.02) and np.all(c["max_contact_angle_deg"] <= 30)

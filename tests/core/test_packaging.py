@@ -18,7 +18,18 @@ REPO = Path(__file__).resolve().parents[2]
 def wheel(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("wheel")
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q", "-w", str(out), str(REPO)],
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--no-deps",
+            "--no-build-isolation",
+            "-q",
+            "-w",
+            str(out),
+            str(REPO),
+        ],
         check=True,
         capture_output=True,
     )
@@ -50,13 +61,21 @@ def test_wheel_installs_into_a_fresh_venv_and_lists_hands(wheel: Path, tmp_path:
     Path(site, "zz_host_site.pth").write_text(sysconfig.get_paths()["purelib"] + "\n")
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH",)}
     run = subprocess.run(
-        [str(venv / "bin" / "dexonomy"), "hands", "list"], cwd=tmp_path, env=env, capture_output=True, text=True
+        [str(venv / "bin" / "dexonomy"), "hands", "list"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
     )
     assert run.returncode == 0, run.stderr
     for hand in ("shadow", "allegro", "inspire"):
         assert hand in run.stdout
     where = subprocess.run(
-        [str(py), "-c", "import dexonomy_core, dexonomy_plugins; print(dexonomy_core.__file__, dexonomy_plugins.__file__)"],
+        [
+            str(py),
+            "-c",
+            "import dexonomy_core, dexonomy_plugins; print(dexonomy_core.__file__, dexonomy_plugins.__file__)",
+        ],
         cwd=tmp_path,
         env=env,
         capture_output=True,

@@ -82,7 +82,7 @@ def test_a_different_configuration_is_refused(tmp_path: Path, demo_objects: Path
             **{**BASE, "attempts": 1, "epochs": 1}, objects_dir=str(demo_objects), out=str(out), sinks=[]
         )
     )
-    with pytest.raises(ConfigError, match="another configuration.*attempts"):
+    with pytest.raises(ConfigError, match=r"another configuration.*attempts"):
         synthesize(
             SynthConfig(
                 **{**BASE, "attempts": 2, "epochs": 1}, objects_dir=str(demo_objects), out=str(out), sinks=[]

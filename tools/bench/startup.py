@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import print_table, write_json  # noqa: E402
+from _common import print_table, write_json
 
 
 def _time(cmd: list[str], runs: int) -> list[float]:
@@ -45,7 +45,11 @@ def main() -> None:
     for name, ts in results.items():
         med = statistics.median(ts)
         rows.append([name, med, max(ts), med / base])
-    print_table(f"startup, {args.runs} runs (target: dexonomy --help < 0.5 s)", ["command", "median s", "max s", "x baseline"], rows)
+    print_table(
+        f"startup, {args.runs} runs (target: dexonomy --help < 0.5 s)",
+        ["command", "median s", "max s", "x baseline"],
+        rows,
+    )
     help_median = statistics.median(results["dexonomy --help"])
     write_json(
         args.json,
