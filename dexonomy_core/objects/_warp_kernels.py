@@ -7,6 +7,10 @@ from __future__ import annotations
 
 import warp as wp
 
+from dexonomy_core.warp_support import import_warp
+
+import_warp()  # quiet unless DEXONOMY_WARP_VERBOSE=1
+
 
 @wp.kernel
 def closest_and_sign(

@@ -12,7 +12,9 @@ import numpy as np
 
 
 def _warp() -> Any:
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
 
     if not getattr(_warp, "_initialised", False):
         wp.config.log_level = getattr(wp, "LOG_ERROR", 40)  # no start-up banner per worker

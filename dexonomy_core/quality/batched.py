@@ -197,7 +197,9 @@ def _solve_warp(
     cap: int,
 ) -> BatchQualityResult:
     """Run the Warp kernel; inputs are host arrays, outputs come back to the host."""
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
 
     from dexonomy_core.quality import wolfe_warp
 
@@ -248,7 +250,9 @@ def warp_inputs(
     Returns:
         The kernel's input arrays by name (float64 vectors, int32 mask).
     """
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
 
     return {
         "points": wp.array(np.ascontiguousarray(p), dtype=wp.vec3d, device=device),
@@ -274,7 +278,9 @@ def launch_warp(
 ) -> dict[str, Any]:
     """Launch the kernel on arrays already on ``device`` (see :func:`warp_inputs`); returns
     Warp arrays ``weights (N, 6m)``, ``sq_norm``, ``gap``, ``iterations``, ``converged``."""
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
 
     if wolfe_warp is None:
         from dexonomy_core.quality import wolfe_warp

@@ -18,6 +18,11 @@ from __future__ import annotations
 
 import warp as wp
 
+from dexonomy_core.warp_support import import_warp
+
+import_warp()  # quiet unless DEXONOMY_WARP_VERBOSE=1
+
+
 wp.set_module_options({"enable_backward": False})
 
 vec6d = wp.types.vector(length=6, dtype=wp.float64)

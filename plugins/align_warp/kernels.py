@@ -15,6 +15,10 @@ from __future__ import annotations
 
 import warp as wp
 
+from dexonomy_core.warp_support import import_warp
+
+import_warp()  # quiet unless DEXONOMY_WARP_VERBOSE=1
+
 
 @wp.func
 def _pose(params: wp.array2d(dtype=float), i: int):

@@ -51,7 +51,9 @@ class QualityFn(Protocol):
 
 
 def _sync(device: str) -> None:
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
 
     wp.synchronize_device(device)
 
@@ -68,7 +70,9 @@ class WarpScene:
     def __init__(
         self, inputs: AlignmentInputs, template_index: np.ndarray, object_index: np.ndarray, device: str
     ) -> None:
-        import warp as wp
+        from dexonomy_core.warp_support import import_warp
+
+        wp = import_warp()
 
         self.device = device
         self.n = len(template_index)
@@ -119,13 +123,17 @@ class WarpScene:
 
     def params_array(self, params: np.ndarray) -> wp.array:
         """(N, 8) numpy -> device array with gradient storage."""
-        import warp as wp
+        from dexonomy_core.warp_support import import_warp
+
+        wp = import_warp()
 
         return wp.array(params.astype(np.float32), dtype=float, device=self.device, requires_grad=True)
 
     def closest(self, params: wp.array) -> None:
         """Fill ``self.y`` / ``self.nf`` with the nearest points / outward face normals."""
-        import warp as wp
+        from dexonomy_core.warp_support import import_warp
+
+        wp = import_warp()
         from dexonomy_plugins.align_warp import kernels
 
         wp.launch(
@@ -138,7 +146,9 @@ class WarpScene:
 
     def record_energy(self, params: wp.array, k_p: float, k_n: float) -> wp.Tape:
         """Zero and compute ``self.energy`` from the current nearest points, on a new tape."""
-        import warp as wp
+        from dexonomy_core.warp_support import import_warp
+
+        wp = import_warp()
         from dexonomy_plugins.align_warp import kernels
 
         self.energy.zero_()
@@ -180,7 +190,9 @@ def energy_and_gradient(
     scene: WarpScene, params: np.ndarray, k_p: float, k_n: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """Energy (N,) and its gradient (N, 8) w.r.t. the packed parameters (for tests and tools)."""
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
 
     p = scene.params_array(params)
     scene.closest(p)
@@ -194,7 +206,9 @@ def optimise(
 ) -> np.ndarray:
     """Adam on all samples at once; returns the final (N, 8) parameters (device arrays left with
     the nearest points of the final pose in ``scene.y`` / ``scene.nf``)."""
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
     from dexonomy_plugins.align_warp import kernels
 
     dev = scene.device
@@ -278,7 +292,9 @@ class PoseEvaluation:
 
 def skeleton_hits(scene: WarpScene, params: np.ndarray, sample: np.ndarray, cfg: AlignConfig) -> np.ndarray:
     """(K,) int: skeleton segments of each listed sample that cross or lie inside the object."""
-    import warp as wp
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
     from dexonomy_plugins.align_warp import kernels
 
     k = len(sample)
@@ -340,7 +356,9 @@ class WarpAligner:
 
     def warmup(self, device: str | None = None) -> None:
         """Compile (or load from the kernel cache) the stage's Warp kernels for ``device``."""
-        import warp as wp
+        from dexonomy_core.warp_support import import_warp
+
+        wp = import_warp()
         from dexonomy_plugins.align_warp import kernels
 
         wp.load_module(kernels, device=device or self.device)
@@ -378,7 +396,9 @@ class WarpAligner:
 
     def run(self, inputs: AlignmentInputs) -> AlignmentResult:
         """Sample, optimise and filter; see :class:`AlignmentResult`."""
-        import warp as wp
+        from dexonomy_core.warp_support import import_warp
+
+        wp = import_warp()
 
         cfg = self.config
         try:
