@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Optional
 
@@ -82,17 +83,22 @@ def run_synthesis(config_values: dict) -> dict:
 
 
 def synth_command(
-    hand: str = typer.Option(..., "--hand", help="Hand name (`dexonomy hands list`)."),
-    grasp_type: str = typer.Option(
-        ...,
+    hand: Optional[str] = typer.Option(None, "--hand", help="Hand name (`dexonomy hands list`)."),  # noqa: UP045
+    grasp_type: Optional[str] = typer.Option(  # noqa: UP045
+        None,
         "--type",
         help="Grasp-type id: number, slug, name, fingertip, power|intermediate|precision|all, or a comma list.",
     ),
-    objects: Path = typer.Option(
-        ..., "--objects", help="Folder of prepared objects (`dexonomy objects prepare`)."
+    objects: Optional[Path] = typer.Option(  # noqa: UP045
+        None, "--objects", help="Folder of prepared objects (`dexonomy objects prepare`)."
     ),
-    out: Path = typer.Option(
-        ..., "--out", help="Run folder (created; an existing run with the same parameters is resumed)."
+    out: Optional[Path] = typer.Option(  # noqa: UP045
+        None, "--out", help="Run folder (created; an existing run with the same parameters is resumed)."
+    ),
+    config: Optional[Path] = typer.Option(  # noqa: UP045
+        None,
+        "--config",
+        help="Repeat a run from its RUN_DIR/config.json (--hand/--type/--objects/--out override it).",
     ),
     scales: str = typer.Option(
         "0.05,0.08,0.11,0.14,0.17,0.20", "--scales", help="Object scales, metres (half the diagonal)."
@@ -115,8 +121,39 @@ def synth_command(
     log: str = typer.Option("mcap", "--log", help="Comma-separated sinks ('' for none)."),
 ) -> None:
     """Synthesise grasps of the given types: align, refine, validate, evolve; resumable."""
-    from dexonomy_core.cli.align import parse_scales
+    import json
 
+    from dexonomy_core.cli.align import parse_scales
+    from dexonomy_core.errors import ConfigError
+
+    if config is not None:
+        try:
+            values = dict(json.loads(config.read_text())["synth"])
+        except (OSError, ValueError, KeyError) as exc:
+            raise ConfigError(
+                f"{config}: not a run config.json ({exc})", "pass RUN_DIR/config.json of a dexonomy run"
+            ) from None
+        given = {
+            "hand": hand,
+            "types": grasp_type,
+            "objects_dir": str(objects) if objects else None,
+            "out": str(out) if out else None,
+        }
+        values.update({k: v for k, v in given.items() if v is not None})
+        values["jobs"] = jobs or values.get("jobs") or (os.cpu_count() or 1)
+        summary = run_synthesis(values)
+        print_summary(summary, f"dexonomy synth (from {config}) -> {values['out']}")
+        return
+    missing = [
+        flag
+        for flag, v in (("--hand", hand), ("--type", grasp_type), ("--objects", objects), ("--out", out))
+        if v is None
+    ]
+    if missing:
+        raise ConfigError(
+            f"missing option(s) {', '.join(missing)}",
+            "give them, or --config RUN_DIR/config.json to repeat a run",
+        )
     values = {
         "hand": hand, "types": grasp_type, "objects_dir": str(objects), "out": str(out),
         "scales": parse_scales(scales), "attempts": attempts, "epochs": epochs, "friction": friction,

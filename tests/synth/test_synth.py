@@ -103,3 +103,24 @@ def test_unknown_type_and_missing_templates_say_what_to_do(tmp_path: Path, demo_
         synthesize(
             SynthConfig(**{**BASE, "types": "2"}, objects_dir=str(demo_objects), out=str(tmp_path / "b"))
         )
+
+
+def test_a_run_is_repeated_from_its_config(tmp_path: Path, demo_objects: Path) -> None:
+    first = tmp_path / "first"
+    synthesize(SynthConfig(**{**BASE, "epochs": 1}, objects_dir=str(demo_objects), out=str(first), sinks=[]))
+    second = tmp_path / "second"
+    cmd = [
+        sys.executable,
+        "-m",
+        "dexonomy_core",
+        "synth",
+        "--config",
+        str(first / "config.json"),
+        "--out",
+        str(second),
+    ]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    a = {g.id: g.success for g in load_run(first).grasps()}
+    b = {g.id: g.success for g in load_run(second).grasps()}
+    assert a == b
