@@ -1,0 +1,707 @@
+"""Author the Shadow hand's template library: one template per GRASP type (issue 6).
+
+Maintenance script (not imported by the package). Each type below names a virtual object the
+human grasp holds (a sphere, a cylinder, a thin plate), the hand sites brought onto its surface
+by keypoint IK (mink), and the links that touch it. The script solves the IK (reprojecting the
+targets onto the surface a few rounds, so pads settle where they land), places each contact at
+its link's closest point to the object's core (centre / axis / mid-plane: the normal then faces
+the object), and keeps a template only if
+
+- ``check_template`` passes (contacts within 2 mm, normals outward, joint limits, no
+  self-collision), and
+- its contacts can hold the virtual object: ``grasp_quality(points, normals, centre,
+  mu=(0.6, 0.02), torque_length=size)`` error < 1e-3 (the force-closure types), or, for the
+  types marked ``wrench``, the contacts can resist the named gravity-like wrenches.
+
+It also reports, per template, the IK residual, how far contacts lie off the virtual surface and
+how deep any link dips into the virtual object (``dip``).
+
+    python tools/templates/author_shadow.py [--only 9_palmar_pinch] [--dry-run]
+
+Frames: everything is in the hand root frame (rh_palm): palm normal -y, fingers along +z,
+index finger at +x, little finger at -x; metres.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from author_templates import _mid
+
+from dexonomy_core.hand import load_hand
+from dexonomy_core.records import Contact, GraspTemplate, required_groups_from_contacts
+from dexonomy_core.templates import check_template, place_contact_on_pad, template_to_yaml
+from dexonomy_core.templates.geometry import link_frames_root
+
+ROOT = Path(__file__).resolve().parents[2] / "taxonomy" / "templates" / "shadow"
+HAND = "shadow"
+QUALITY_LIMIT = 1e-3
+MU = (0.6, 0.02)
+ALIGN_DEPTH = 0.01
+
+
+# ----------------------------------------------------------------------------- virtual objects
+
+
+@dataclass(frozen=True)
+class Sphere:
+    """A ball: ``centre`` (3,) metres, root frame; ``radius`` metres."""
+
+    centre: tuple[float, float, float]
+    radius: float
+
+    def sdf(self, p: np.ndarray) -> np.ndarray:
+        return np.linalg.norm(np.atleast_2d(p) - self.c, axis=1) - self.radius
+
+    @property
+    def c(self) -> np.ndarray:
+        return np.asarray(self.centre, float)
+
+    def core(self, p: np.ndarray) -> np.ndarray:
+        """The point a contact near ``p`` faces (the centre)."""
+        return self.c
+
+    def project(self, p: np.ndarray) -> np.ndarray:
+        d = p - self.c
+        return self.c + self.radius * d / np.linalg.norm(d)
+
+    def size(self) -> float:
+        return self.radius
+
+    def centre_of(self, points: np.ndarray) -> np.ndarray:
+        return self.c
+
+    def samples(self) -> np.ndarray:
+        n = 3000
+        i = np.arange(n) + 0.5
+        phi = np.arccos(1 - 2 * i / n)
+        th = np.pi * (1 + 5**0.5) * i
+        u = np.stack([np.cos(th) * np.sin(phi), np.sin(th) * np.sin(phi), np.cos(phi)], 1)
+        return self.c + self.radius * u
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """An infinite round bar (a handle): a point of its axis, the axis direction, radius (m)."""
+
+    point: tuple[float, float, float]
+    axis: tuple[float, float, float]
+    radius: float
+    half_length: float = 0.1
+
+    @property
+    def a0(self) -> np.ndarray:
+        return np.asarray(self.point, float)
+
+    @property
+    def u(self) -> np.ndarray:
+        a = np.asarray(self.axis, float)
+        return a / np.linalg.norm(a)
+
+    def core(self, p: np.ndarray) -> np.ndarray:
+        return self.a0 + self.u * ((p - self.a0) @ self.u)
+
+    def sdf(self, p: np.ndarray) -> np.ndarray:
+        p = np.atleast_2d(p)
+        d = p - self.a0
+        radial = d - np.outer(d @ self.u, self.u)
+        return np.linalg.norm(radial, axis=1) - self.radius
+
+    def project(self, p: np.ndarray) -> np.ndarray:
+        c = self.core(p)
+        d = p - c
+        return c + self.radius * d / np.linalg.norm(d)
+
+    def size(self) -> float:
+        return self.radius
+
+    def centre_of(self, points: np.ndarray) -> np.ndarray:
+        return self.core(points.mean(0))
+
+    def samples(self) -> np.ndarray:
+        u = self.u
+        e1 = np.cross(u, [1.0, 0, 0] if abs(u[0]) < 0.9 else [0, 1.0, 0])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(u, e1)
+        t = np.linspace(-self.half_length, self.half_length, 101)
+        a = np.linspace(0, 2 * np.pi, 72, endpoint=False)
+        T, A = np.meshgrid(t, a)
+        r = self.radius
+        return (
+            self.a0
+            + T.reshape(-1, 1) * u
+            + r * (np.cos(A).reshape(-1, 1) * e1 + np.sin(A).reshape(-1, 1) * e2)
+        )
+
+
+@dataclass(frozen=True)
+class Plate:
+    """A thin flat object (a key, a card, a book): mid-plane point, unit normal, half thickness,
+    half extent in the plane (m)."""
+
+    point: tuple[float, float, float]
+    normal: tuple[float, float, float]
+    half_thickness: float
+    half_extent: float = 0.06
+
+    @property
+    def p0(self) -> np.ndarray:
+        return np.asarray(self.point, float)
+
+    @property
+    def n(self) -> np.ndarray:
+        a = np.asarray(self.normal, float)
+        return a / np.linalg.norm(a)
+
+    def core(self, p: np.ndarray) -> np.ndarray:
+        return p - self.n * ((p - self.p0) @ self.n)
+
+    def sdf(self, p: np.ndarray) -> np.ndarray:
+        p = np.atleast_2d(p)
+        return np.abs((p - self.p0) @ self.n) - self.half_thickness
+
+    def project(self, p: np.ndarray) -> np.ndarray:
+        h = (p - self.p0) @ self.n
+        return p - self.n * (h - np.sign(h) * self.half_thickness)
+
+    def size(self) -> float:
+        return max(self.half_thickness, 0.02)
+
+    def centre_of(self, points: np.ndarray) -> np.ndarray:
+        return self.core(points.mean(0))
+
+    def samples(self) -> np.ndarray:
+        n = self.n
+        e1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
+        e1 /= np.linalg.norm(e1)
+        e2 = np.cross(n, e1)
+        s = np.linspace(-self.half_extent, self.half_extent, 61)
+        S, T = np.meshgrid(s, s)
+        flat = self.p0 + S.reshape(-1, 1) * e1 + T.reshape(-1, 1) * e2
+        return np.concatenate([flat + self.half_thickness * n, flat - self.half_thickness * n])
+
+
+@dataclass(frozen=True)
+class Disk:
+    """A short solid cylinder (a lid, a puck, a plate): centre of its mid-plane, axis, radius,
+    half thickness (m). Contacts on its rim face the axis; contacts on a face face the
+    mid-plane."""
+
+    point: tuple[float, float, float]
+    axis: tuple[float, float, float]
+    radius: float
+    half_length: float
+
+    @property
+    def a0(self) -> np.ndarray:
+        return np.asarray(self.point, float)
+
+    @property
+    def u(self) -> np.ndarray:
+        a = np.asarray(self.axis, float)
+        return a / np.linalg.norm(a)
+
+    def _hr(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        p = np.atleast_2d(p)
+        d = p - self.a0
+        h = d @ self.u
+        radial = d - np.outer(h, self.u)
+        return h, np.linalg.norm(radial, axis=1), radial
+
+    def core(self, p: np.ndarray) -> np.ndarray:
+        h, r, _ = self._hr(p)
+        if abs(h[0]) - self.half_length > r[0] - self.radius:
+            return p - self.u * h[0]  # nearer a face: face the mid-plane
+        return self.a0 + self.u * h[0]  # nearer the rim: face the axis
+
+    def sdf(self, p: np.ndarray) -> np.ndarray:
+        h, r, _ = self._hr(p)
+        dr, dh = r - self.radius, np.abs(h) - self.half_length
+        outside = np.linalg.norm(np.stack([np.maximum(dr, 0), np.maximum(dh, 0)], 1), axis=1)
+        return outside + np.minimum(np.maximum(dr, dh), 0)
+
+    def project(self, p: np.ndarray) -> np.ndarray:
+        h, r, radial = self._hr(p)
+        h0, r0 = float(h[0]), float(r[0])
+        e = radial[0] / max(r0, 1e-12)
+        if abs(h0) - self.half_length > r0 - self.radius:
+            return self.a0 + e * min(r0, self.radius) + self.u * np.sign(h0) * self.half_length
+        return self.a0 + e * self.radius + self.u * float(np.clip(h0, -self.half_length, self.half_length))
+
+    def size(self) -> float:
+        return self.radius
+
+    def centre_of(self, points: np.ndarray) -> np.ndarray:
+        return self.a0
+
+
+Shape = Sphere | Cylinder | Plate | Disk
+
+
+@dataclass(frozen=True)
+class Radial:
+    """An IK target given as a direction out of the object's core (root frame): the site goes to
+    the surface point of a sphere / cylinder / disk rim in that direction (for a cylinder, at the
+    site's own position along the axis)."""
+
+    direction: tuple[float, float, float]
+    along: float | None = None
+    """For a cylinder: the target's place along the axis (m from the shape's point), instead of
+    the site's own."""
+
+    def target(self, shape: Shape, here: np.ndarray) -> np.ndarray:
+        d = np.asarray(self.direction, float)
+        core = shape.core(here)
+        if isinstance(shape, Cylinder | Disk):
+            d = d - shape.u * (d @ shape.u)
+            if self.along is not None:
+                core = shape.a0 + self.along * shape.u
+        d /= np.linalg.norm(d)
+        return core + shape.size() * d
+
+
+# ----------------------------------------------------------------------------- one type
+
+
+@dataclass
+class Spec:
+    """How to shape one template.
+
+    Attributes:
+        slug: the grasp type's slug (file name, unless ``name`` is given).
+        shape: the virtual object.
+        ik: hand keypoint names (``hands/shadow/hand.yaml``) or ``link@x,y,z`` sites (link
+            frame, metres) brought onto the shape's surface; a value overrides the target (root
+            frame, metres) instead of projecting the site onto the surface.
+        contacts: links that carry a contact (placed facing the shape's core).
+        q_init: joint angles (rad) to start from; fingers without IK targets stay there.
+        notes: one line for the file.
+        wrench: for hook / lateral types, the force directions (root frame) the contacts must
+            resist (unit force plus its torque about the centre); force closure is then
+            reported but not required.
+    """
+
+    slug: str
+    shape: Shape
+    ik: Mapping[str, Any]
+    contacts: Sequence[str]
+    q_init: Mapping[str, float] = field(default_factory=dict)
+    notes: str = ""
+    name: str | None = None
+    wrench: Sequence[tuple[float, float, float]] = ()
+    rounds: int = 3
+    align: bool = True
+
+
+def _site(hand: Any, name: str) -> tuple[str, np.ndarray]:
+    if "@" in name:
+        link, xyz = name.split("@")
+        return link, np.array([float(v) for v in xyz.split(",")])
+    kp = {k.name: k for k in hand.description.keypoints}[name]
+    return kp.link, np.asarray(kp.point, float)
+
+
+def _site_root(hand: Any, q: Mapping[str, float], name: str) -> np.ndarray:
+    link, p = _site(hand, name)
+    R, t = link_frames_root(hand, q)[link]
+    return R @ p + t
+
+
+def solve_sites_ik(
+    hand: Any,
+    targets: Mapping[str, np.ndarray],
+    q0: Mapping[str, float],
+    iterations: int = 500,
+    soft: frozenset[str] = frozenset(),
+) -> tuple[dict[str, float], dict[str, float]]:
+    """Keypoint IK (mink) on arbitrary link sites; the posture task keeps untargeted joints at
+    ``q0``. Returns (joints by name, residual metres by site)."""
+    import mink
+    import mujoco
+
+    spec = hand.spec.copy()
+    for j in list(spec.body(hand.root_body).joints):
+        if j.type == mujoco.mjtJoint.mjJNT_FREE:
+            spec.delete(j)
+    sites = {}
+    for i, name in enumerate(targets):
+        link, p = _site(hand, name)
+        sites[name] = f"ik_{i}"
+        spec.body(link).add_site(name=f"ik_{i}", pos=list(p))
+    model = spec.compile()
+    names = [model.joint(j).name for j in range(model.njnt)]
+    qv = np.array(model.qpos0)
+    for j, name in enumerate(names):
+        qv[model.jnt_qposadr[j]] = q0[name]
+    config = mink.Configuration(model, qv)
+    tasks = []
+    for name, target in targets.items():
+        task = mink.FrameTask(
+            sites[name], "site", position_cost=0.3 if name in soft else 1.0, orientation_cost=0.0
+        )
+        task.set_target(mink.SE3.from_translation(np.asarray(target, float)))
+        tasks.append(task)
+    posture = mink.PostureTask(model, cost=1e-3)
+    posture.set_target(qv)
+    limits = [mink.ConfigurationLimit(model)]
+    data = config.data
+    for _ in range(iterations):
+        vel = mink.solve_ik(config, [*tasks, posture], 0.05, solver="daqp", damping=1e-3, limits=limits)
+        config.integrate_inplace(vel, 0.05)
+        if (
+            max(np.linalg.norm(data.site(sites[n]).xpos - t) for n, t in targets.items() if n not in soft)
+            < 3e-4
+        ):
+            break
+    joints = {name: float(config.q[model.jnt_qposadr[j]]) for j, name in enumerate(names)}
+    # clip the tiny limit overshoot of velocity IK
+    for j, name in enumerate(names):
+        lo, hi = model.jnt_range[j]
+        joints[name] = float(np.clip(joints[name], lo, hi))
+    residual = {n: float(np.linalg.norm(data.site(sites[n]).xpos - t)) for n, t in targets.items()}
+    return joints, residual
+
+
+def dip_depth(hand: Any, q: Mapping[str, float], shape: Shape) -> tuple[float, str]:
+    """How deep (m) the hand's collision geometry reaches into the virtual object (0 = not at
+    all), from MuJoCo's own collision of the hand against a geom of the object's shape."""
+    import mujoco
+
+    spec = hand.spec.copy()
+    world = spec.worldbody
+    kw: dict[str, Any] = {"contype": 0xFFFF, "conaffinity": 0xFFFF, "margin": 0.0}
+    if isinstance(shape, Sphere):
+        g = world.add_geom(
+            type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[shape.radius, 0, 0], pos=list(shape.centre), **kw
+        )
+    else:
+        z = shape.n if isinstance(shape, Plate) else shape.u
+        quat = np.zeros(4)
+        mujoco.mju_quatZ2Vec(quat, np.asarray(z, float))
+        if isinstance(shape, Cylinder | Disk):
+            size = [shape.radius, shape.half_length, 0]
+            kind, pos = mujoco.mjtGeom.mjGEOM_CYLINDER, shape.point
+        else:
+            size = [shape.half_extent, shape.half_extent, shape.half_thickness]
+            kind, pos = mujoco.mjtGeom.mjGEOM_BOX, shape.point
+        g = world.add_geom(type=kind, size=size, pos=list(pos), quat=list(quat), **kw)
+    g.name = "virtual_object"
+    model = spec.compile()
+    data = mujoco.MjData(model)
+    data.qpos[:7] = [0, 0, 0, 1, 0, 0, 0]
+    for name, value in q.items():
+        data.qpos[model.jnt_qposadr[model.joint(name).id]] = value
+    mujoco.mj_forward(model, data)
+    obj = model.geom("virtual_object").id
+    worst, where = 0.0, ""
+    for k in range(data.ncon):
+        c = data.contact[k]
+        if obj in (c.geom1, c.geom2) and -c.dist > worst:
+            other = c.geom2 if c.geom1 == obj else c.geom1
+            worst, where = -float(c.dist), model.body(model.geom_bodyid[other]).name
+    return worst, where
+
+
+@dataclass
+class Result:
+    template: GraspTemplate
+    ok: bool
+    quality: float
+    wrench_errors: list[float]
+    residual_mm: float
+    gap_mm: float
+    dip_mm: float
+    dip_link: str
+    failed: list[str]
+    notes: str
+
+
+def build(spec: Spec, hand: Any = None) -> Result:
+    """Shape, place, check and score one template."""
+    from dexonomy_core.quality import grasp_quality
+
+    hand = hand or load_hand(HAND)
+    q = {**_mid(hand), **BASE, **spec.q_init}
+    residual: dict[str, float] = {}
+    fixed = {
+        k: np.asarray(v, float) for k, v in spec.ik.items() if v is not None and not isinstance(v, Radial)
+    }
+    radial = {k: v for k, v in spec.ik.items() if isinstance(v, Radial)}
+    kps = {k.name: k for k in hand.description.keypoints}
+    for _ in range(spec.rounds):
+        targets: dict[str, np.ndarray] = {}
+        soft = set()
+        for k in spec.ik:
+            here = _site_root(hand, q, k)
+            surface = fixed[k] if k in fixed else spec.shape.project(here)
+            if k in radial:
+                surface = radial[k].target(spec.shape, here)
+            if k not in fixed and residual:
+                # after the first round: move the link so that its point nearest the object's
+                # core (where its contact goes) lies on the surface, not the keypoint itself
+                link = _site(hand, k)[0]
+                R, t = link_frames_root(hand, q)[link]
+                point, _n = place_contact_on_pad(hand, q, link, spec.shape.core(here))
+                c = R @ np.asarray(point) + t
+                want = radial[k].target(spec.shape, c) if k in radial else spec.shape.project(c)
+                surface = here + want - c
+            targets[k] = surface
+            if k in kps and spec.align:
+                # a second site 1 cm inside the link along the pad normal, placed 1 cm out along
+                # the object's surface normal: the pad then faces the object (no tip dipping in)
+                kp = kps[k]
+                inner = np.asarray(kp.point) - ALIGN_DEPTH * np.asarray(kp.normal)
+                out = surface - spec.shape.core(surface)
+                out /= np.linalg.norm(out)
+                key = f"{kp.link}@{inner[0]},{inner[1]},{inner[2]}"
+                targets[key] = surface + ALIGN_DEPTH * out
+                soft.add(key)
+        q, residual = solve_sites_ik(hand, targets, q, soft=frozenset(soft))
+        residual = {k: v for k, v in residual.items() if k not in soft}
+    frames = link_frames_root(hand, q)
+    contacts, pts, nrm = [], [], []
+    for link in spec.contacts:
+        _R, t = frames[link]
+        # face the core point nearest the link's own contact region: start from the link's
+        # closest point to the shape's core through the link origin, then refine once
+        towards = spec.shape.core(t)
+        point, normal = place_contact_on_pad(hand, q, link, towards)
+        R, t = frames[link]
+        towards = spec.shape.core(R @ np.asarray(point) + t)
+        point, normal = place_contact_on_pad(hand, q, link, towards)
+        contacts.append(Contact(link=link, point=np.asarray(point), normal=np.asarray(normal)))
+        pts.append(R @ np.asarray(point) + t)
+        nrm.append(R @ np.asarray(normal))
+    P, N = np.asarray(pts), np.asarray(nrm)
+    fingers = {f.name: list(f.links) for f in hand.description.fingers}
+    template = GraspTemplate(
+        hand=hand.name,
+        grasp_type=spec.slug,
+        name=spec.name or spec.slug,
+        joints=q,
+        contacts=tuple(contacts),
+        required_groups=required_groups_from_contacts(contacts, fingers, list(hand.description.palm_links)),
+    )
+    failed = [f"{r.check} {r.subject}: {r.detail}" for r in check_template(hand, template) if not r.ok]
+    centre = spec.shape.centre_of(P)
+    size = spec.shape.size()
+    quality = grasp_quality(P, N, centre, mu=MU, torque_length=size).error
+    wrench_errors = []
+    for f in spec.wrench:
+        g = np.zeros(6)
+        g[:3] = f
+        wrench_errors.append(
+            grasp_quality(P, N, centre, mu=MU, torque_length=size, g=g, lam=0.0, max_normal=10.0).error
+        )
+    holds = quality < QUALITY_LIMIT if not spec.wrench else max(wrench_errors) < QUALITY_LIMIT
+    gap = float(np.max(np.abs(spec.shape.sdf(P)))) * 1000
+    dip, dip_link = dip_depth(hand, q, spec.shape)
+    return Result(
+        template,
+        ok=not failed and holds,
+        quality=quality,
+        wrench_errors=wrench_errors,
+        residual_mm=max(residual.values()) * 1000,
+        gap_mm=gap,
+        dip_mm=dip * 1000,
+        dip_link=dip_link,
+        failed=failed,
+        notes=spec.notes,
+    )
+
+
+# ----------------------------------------------------------------------------- the library
+
+FINGERS = ("ff", "mf", "rf", "lf")
+BASE = {"rh_LFJ5": 0.0, "rh_FFJ4": 0.0, "rh_MFJ4": 0.0, "rh_RFJ4": 0.0, "rh_LFJ4": 0.0}
+"""Start pose on top of mid-range: the mid-range little-finger cup hits the ring finger."""
+
+
+def _pads(fingers: str, phalanges: str) -> list[str]:
+    """``_pads("ff mf", "distal middle")`` -> keypoint names."""
+    return [f"rh_{f}{ph}_pad" for f in fingers.split() for ph in phalanges.split()]
+
+
+def _links(fingers: str, phalanges: str) -> list[str]:
+    return [f"rh_{f}{ph}" for f in fingers.split() for ph in phalanges.split()]
+
+
+def _curl(fingers: str, j3: float = 1.4, j2: float = 1.4, j1: float = 1.0) -> dict[str, float]:
+    """Joint angles that fold fingers away (not in contact)."""
+    out: dict[str, float] = {}
+    for f in fingers.split():
+        F = f.upper()
+        out.update({f"rh_{F}J3": j3, f"rh_{F}J2": j2, f"rh_{F}J1": j1, f"rh_{F}J4": 0.0})
+    if "lf" in fingers.split():
+        out["rh_LFJ5"] = 0.0
+    return out
+
+
+def _straight(fingers: str, j3: float = 0.0) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for f in fingers.split():
+        F = f.upper()
+        out.update({f"rh_{F}J3": j3, f"rh_{F}J2": 0.0, f"rh_{F}J1": 0.0, f"rh_{F}J4": 0.0})
+    return out
+
+
+SPECS: list[Spec] = []
+
+
+def _spec(**kw: Any) -> None:
+    SPECS.append(Spec(**kw))
+
+
+# -- pad (precision) grasps on spheres -----------------------------------------------------------
+
+_spec(
+    slug="9_palmar_pinch",
+    shape=Sphere((0.045, -0.065, 0.115), 0.015),
+    ik=dict.fromkeys(["rh_ffdistal_pad", "rh_thdistal_pad"]),
+    contacts=["rh_ffdistal", "rh_thdistal"],
+    q_init=_curl("mf rf lf"),
+    notes="index and thumb pads on a virtual 1.5 cm-radius ball",
+)
+
+_spec(
+    slug="24_tip_pinch",
+    shape=Sphere((0.035, -0.07, 0.11), 0.008),
+    ik=dict.fromkeys(["rh_ffdistal_tip", "rh_thdistal_tip"]),
+    contacts=["rh_ffdistal", "rh_thdistal"],
+    q_init=_curl("mf rf lf"),
+    notes="index and thumb tips on a virtual 8 mm-radius bead",
+)
+_spec(
+    slug="14_tripod",
+    shape=Sphere((0.03, -0.07, 0.115), 0.02),
+    ik=dict.fromkeys(_pads("ff mf th", "distal")),
+    contacts=_links("ff mf th", "distal"),
+    q_init=_curl("rf lf"),
+    notes="index, middle and thumb pads on a virtual 2 cm-radius ball",
+)
+_spec(
+    slug="27_quadpod",
+    shape=Sphere((0.015, -0.07, 0.115), 0.025),
+    ik=dict.fromkeys(_pads("ff mf rf th", "distal")),
+    contacts=_links("ff mf rf th", "distal"),
+    q_init=_curl("lf"),
+    notes="index, middle, ring and thumb pads on a virtual 2.5 cm-radius ball",
+)
+_spec(
+    slug="13_precision_sphere",
+    shape=Sphere((0.0, -0.08, 0.105), 0.045),
+    ik=dict.fromkeys(_pads("ff mf rf lf th", "distal")),
+    contacts=_links("ff mf rf lf th", "distal"),
+    notes="the five distal pads on a virtual 4.5 cm-radius ball",
+)
+_spec(
+    slug="8_prismatic_2_finger",
+    shape=Cylinder((0.02, -0.07, 0.11), (1, 0, 0), 0.015),
+    ik={
+        **dict.fromkeys(_pads("ff mf", "distal"), Radial((0, 0.5, 1))),
+        "rh_thdistal_pad": Radial((0, -0.5, -1), 0.0),
+    },
+    contacts=_links("ff mf th", "distal"),
+    q_init=_curl("rf lf"),
+    notes="index and middle pads side by side on a virtual 1.5 cm-radius bar across the fingers, thumb opposite",
+)
+_spec(
+    slug="7_prismatic_3_finger",
+    shape=Cylinder((0.01, -0.07, 0.11), (1, 0, 0), 0.015),
+    ik={
+        **dict.fromkeys(_pads("ff mf rf", "distal"), Radial((0, 0.5, 1))),
+        "rh_thdistal_pad": Radial((0, -0.5, -1), 0.0),
+    },
+    contacts=_links("ff mf rf th", "distal"),
+    q_init=_curl("lf"),
+    notes="index, middle and ring pads side by side on a virtual 1.5 cm-radius bar, thumb opposite",
+)
+_spec(
+    slug="33_inferior_pincer",
+    shape=Sphere((0.05, -0.06, 0.09), 0.02),
+    ik=dict.fromkeys(_pads("ff th", "distal middle")),
+    contacts=_links("ff th", "distal middle"),
+    q_init=_curl("mf rf lf"),
+    notes="index and thumb, distal and middle phalanges, round a virtual 2 cm-radius ball",
+)
+
+
+REGISTRY: dict[str, Spec] = {}
+
+
+def _shift(shape: Shape, d: np.ndarray) -> Shape:
+    import dataclasses
+
+    if isinstance(shape, Sphere):
+        return dataclasses.replace(shape, centre=tuple(float(x) for x in shape.c + d))
+    return dataclasses.replace(shape, point=tuple(float(x) for x in np.asarray(shape.point) + d))
+
+
+def search(spec: Spec, hand: Any, step: float) -> None:
+    """Authoring aid: try the virtual object shifted on a 3x3x3 grid of ``step`` metres and print
+    the best shift (the one to write into the spec)."""
+    import dataclasses
+    import itertools
+
+    best = None
+    for d in itertools.product((-step, 0.0, step), repeat=3):
+        r = build(dataclasses.replace(spec, shape=_shift(spec.shape, np.asarray(d))), hand)
+        score = (0 if r.ok else 1000) + r.dip_mm + r.gap_mm + r.residual_mm + (0 if r.quality < 1e-3 else 100)
+        if best is None or score < best[0]:
+            best = (score, d, r)
+    assert best is not None
+    score, d, r = best
+    print(
+        f"   best shift {d}: ok {r.ok} q_err {r.quality:.1e} dip {r.dip_mm:.1f} gap {r.gap_mm:.1f} {r.failed}"
+    )
+    print("   shape", _shift(spec.shape, np.asarray(d)))
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", default=None, help="comma-separated slugs / names")
+    ap.add_argument("--dry-run", action="store_true")
+    ap.add_argument("--search", type=float, default=0.0, help="authoring aid: grid step (m)")
+    args = ap.parse_args()
+    only = set(args.only.split(",")) if args.only else None
+    hand = load_hand(HAND)
+    rows = []
+    for spec in SPECS:
+        name = spec.name or spec.slug
+        if only and name not in only and spec.slug not in only:
+            continue
+        if args.search:
+            search(spec, hand, args.search)
+            continue
+        r = build(spec, hand)
+        wrench = f" wrench_err {max(r.wrench_errors):.1e}" if r.wrench_errors else ""
+        print(
+            f"{'OK ' if r.ok else 'BAD'} {name:28s} q_err {r.quality:.1e}{wrench} ik {r.residual_mm:.1f} mm"
+            f" gap {r.gap_mm:.1f} mm dip {r.dip_mm:.1f} mm ({r.dip_link}) groups"
+            f" {','.join(g.name for g in r.template.required_groups)}"
+        )
+        for f in r.failed:
+            print("     ", f)
+        rows.append(r)
+        if r.ok and not args.dry_run:
+            out = ROOT / f"{name}.yaml"
+            out.write_text(
+                "# Authored by tools/templates/author_shadow.py; review with `dexonomy templates check`.\n"
+                + template_to_yaml(r.template, notes=r.notes)
+            )
+    print(f"{sum(r.ok for r in rows)}/{len(rows)} kept")
+
+
+Builder = Callable[[], Result]
+
+if __name__ == "__main__":
+    main()
