@@ -79,20 +79,20 @@ def render_templates(
 # ----------------------------------------------------------------------------- runs
 
 
-def _penetration_mm(cols: dict[str, np.ndarray], rows: np.ndarray) -> np.ndarray:
-    pen = np.asarray(cols["validation.penetration"], float)[rows] * 1000.0
+def _metric(cols: dict[str, np.ndarray], name: str, rows: np.ndarray) -> np.ndarray:
+    """(len(rows),) float64 values of one metric (NaN where absent or not recorded)."""
     names = [str(n) for n in cols.get("metric_names", [])]
-    if "pd_mm" in names:
-        pd = np.asarray(cols["metrics"], float)[rows, names.index("pd_mm")]
-        pen = np.where(np.isfinite(pen), pen, pd)
-    return np.where(np.isfinite(pen), pen, np.inf)
+    if name not in names:
+        return np.full(len(rows), np.nan)
+    return np.asarray(cols["metrics"], float)[rows, names.index(name)]
 
 
 def best_rows(dataset: RunDataset, types: list[str] | None = None) -> dict[str, int]:
     """The best validated grasp of every grasp type: slug -> record row.
 
-    Best = success, then lowest penetration (validation over the trajectory, in steps of
-    :data:`PENETRATION_STEP_MM`), then highest CLN, then the smallest id (deterministic).
+    Best = success, then lowest penetration depth at the grasp pose (the ``pd_mm`` metric of
+    PROTOCOL.md, compared in steps of :data:`PENETRATION_STEP_MM`), then highest CLN, then the
+    lowest penetration during validation, then the smallest id (deterministic).
 
     Args:
         dataset: the run's dataset.
@@ -103,20 +103,17 @@ def best_rows(dataset: RunDataset, types: list[str] | None = None) -> dict[str, 
     if not len(ok):
         return {}
     gtypes = np.asarray(cols["grasp_type"]).astype(str)[ok]
-    pen = np.floor(_penetration_mm(cols, ok) / PENETRATION_STEP_MM)
-    names = [str(n) for n in cols.get("metric_names", [])]
-    cln = (
-        np.nan_to_num(np.asarray(cols["metrics"], float)[ok, names.index("cln")], nan=-np.inf)
-        if "cln" in names
-        else np.zeros(len(ok))
-    )
+    pd = np.nan_to_num(_metric(cols, "pd_mm", ok), nan=np.inf)
+    pd_step = np.floor(pd / PENETRATION_STEP_MM)
+    cln = np.nan_to_num(_metric(cols, "cln", ok), nan=-np.inf)
+    sim_pen = np.nan_to_num(np.asarray(cols["validation.penetration"], float)[ok], nan=np.inf)
     ids = np.asarray(cols["id"]).astype(str)[ok]
     best: dict[str, int] = {}
     for slug in sorted(set(gtypes)):
         if types is not None and slug not in types:
             continue
         sel = np.flatnonzero(gtypes == slug)
-        order = sorted(sel, key=lambda k: (pen[k], -cln[k], ids[k]))
+        order = sorted(sel, key=lambda k: (pd_step[k], -cln[k], sim_pen[k], ids[k]))
         best[slug] = int(ok[order[0]])
     return best
 
@@ -267,13 +264,12 @@ def render_run(
         result.images[slug] = path
         result.seconds[slug] = seconds
         metrics = grasp.metrics or {}
-        cln = metrics.get("cln")
-        pen = grasp.validation.penetration * 1000 if grasp.validation is not None else float("nan")
+        cln, pd = metrics.get("cln"), metrics.get("pd_mm")
         detail = f"{grasp.object_id} {grasp.object_scale * 100:.0f} cm · {successes}/{attempts} ok"
         if cln is not None and math.isfinite(cln):
             detail += f" · CLN {cln:.0f}"
-        if math.isfinite(pen):
-            detail += f" · pen {pen:.1f} mm"
+        if pd is not None and math.isfinite(pd):
+            detail += f" · PD {pd:.1f} mm"
         tiles.append(Tile(image, slug, detail))
         if progress is not None:
             progress(slug, path, seconds)

@@ -84,7 +84,7 @@ class RenderStyle:
     elevation_deg: float = -22.0
     margin: float = 0.06
     hand_rgba: tuple[float, float, float, float] = (0.62, 0.63, 0.66, 1.0)
-    object_rgba: tuple[float, float, float, float] = (0.20, 0.52, 0.86, 0.55)
+    object_rgba: tuple[float, float, float, float] = (0.16, 0.50, 0.88, 0.45)
     contact_rgba: tuple[float, float, float, float] = (0.90, 0.08, 0.08, 1.0)
     normal_rgba: tuple[float, float, float, float] = (1.0, 0.55, 0.0, 1.0)
     contact_radius: float = 0.045
@@ -192,8 +192,8 @@ def _build(
     vis = spec.visual
     vis.global_.offwidth = max(style.width, 64)
     vis.global_.offheight = max(style.height, 64)
-    vis.headlight.ambient = [0.32, 0.32, 0.32]
-    vis.headlight.diffuse = [0.45, 0.45, 0.45]
+    vis.headlight.ambient = [0.22, 0.22, 0.22]
+    vis.headlight.diffuse = [0.38, 0.38, 0.38]
     vis.headlight.specular = [0.05, 0.05, 0.05]
     vis.quality.shadowsize = 2048
     vis.quality.offsamples = 4
@@ -211,8 +211,8 @@ def _build(
     key.type = mujoco.mjtLightType.mjLIGHT_DIRECTIONAL
     key.pos = [1.0, -0.6, 1.5]
     key.dir = [-0.55, 0.35, -0.75]
-    key.diffuse = [0.55, 0.55, 0.55]
-    key.specular = [0.15, 0.15, 0.15]
+    key.diffuse = [0.62, 0.62, 0.6]
+    key.specular = [0.2, 0.2, 0.2]
     key.castshadow = style.shadows
     fill = spec.worldbody.add_light()
     fill.type = mujoco.mjtLightType.mjLIGHT_DIRECTIONAL

@@ -79,9 +79,11 @@ def contact_sheet(
     head_font = _font(20)
     label_h = 40
     head_h = 36 if title else 0
-    sheet = Image.new(
-        "RGB", (cols * (tw + pad) + pad, head_h + rows * (th + label_h + pad) + pad), BACKGROUND
-    )
+    width = cols * (tw + pad) + pad
+    if title:
+        measure = ImageDraw.Draw(Image.new("RGB", (1, 1)))
+        width = max(width, int(np.ceil(measure.textlength(title, font=head_font))) + 2 * pad + 2)
+    sheet = Image.new("RGB", (width, head_h + rows * (th + label_h + pad) + pad), BACKGROUND)
     draw = ImageDraw.Draw(sheet)
     if title:
         draw.text(
