@@ -159,15 +159,11 @@ def view_rotation(hand: LoadedHand) -> np.ndarray:
 
 
 def _visual_geom_ids(model: mujoco.MjModel) -> set[int]:
-    import mujoco
-
+    """The hand geoms to draw: the visual group (2, Menagerie's convention) if any, else all."""
     groups = model.geom_group
     if (groups == 2).any():
         return {int(i) for i in np.flatnonzero(groups == 2)}
-    meshes = np.flatnonzero(model.geom_type == mujoco.mjtGeom.mjGEOM_MESH)
-    if len(meshes):
-        return {int(i) for i in meshes}
-    return set(range(model.ngeom))
+    return set(range(model.ngeom))  # no visual group (a URDF hand): its collision geoms
 
 
 def _build(
@@ -176,6 +172,7 @@ def _build(
     import mujoco
 
     spec = hand.spec.copy()
+    spec.compiler.discardvisual = False  # URDF-born hands set it; it would drop the object and sky
     visual = _visual_geom_ids(hand.model)
     for i, g in enumerate(spec.geoms):
         if i in visual:

@@ -80,6 +80,19 @@ def test_template_render_shows_the_hand_and_its_contacts(allegro) -> None:
     assert _red_pixels(bare) < _red_pixels(img) / 10, "the hand itself is grey, not red"
 
 
+@pytest.mark.parametrize("name", ["allegro", "shadow", "inspire"])
+def test_every_hand_renders_on_a_light_background(name: str) -> None:
+    from dexonomy_core.hand import load_hand
+
+    hand = load_hand(name)
+    img = render_hand(hand, {}, style=SMALL)
+    background = render_hand(hand, {}, style=SMALL, show_hand=False)
+    assert background.min() > 150, "the sky gradient is drawn (no black background)"
+    _assert_hand_visible(img, background)
+    grey = img[np.abs(img.astype(int) - background.astype(int)).max(axis=-1) > 12]
+    assert np.ptp(grey.mean(axis=0)) < 25, "the hand is drawn grey"
+
+
 def test_the_pose_changes_the_image(allegro) -> None:
     from dexonomy_core.templates import TemplateLibrary
 
