@@ -33,6 +33,9 @@ def templates_render_command(
     width: int = typer.Option(640, "--width", help="Image width, pixels."),
     height: int = typer.Option(480, "--height", help="Image height, pixels."),
     shadows: bool = typer.Option(True, "--shadows/--no-shadows", help="Cast shadows."),
+    sheet: bool = typer.Option(
+        True, "--sheet/--no-sheet", help="Also a labelled sheet <hand>_templates.png of 2+ templates."
+    ),
 ) -> None:
     """A PNG of each template: the hand at the template joints, contacts (red) and normals (orange)."""
     from dexonomy_core.hand import load_hand
@@ -40,7 +43,7 @@ def templates_render_command(
 
     backend = _check_gl()
     loaded = load_hand(hand)
-    for path, seconds in render_templates(loaded, name, out, _style(width, height, shadows)):
+    for path, seconds in render_templates(loaded, name, out, _style(width, height, shadows), sheet=sheet):
         typer.echo(f"wrote {path} ({seconds:.2f} s, {backend})")
 
 

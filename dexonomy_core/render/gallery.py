@@ -59,19 +59,32 @@ def render_template(
 
 
 def render_templates(
-    hand: LoadedHand, name_or_type: str, out_dir: str | Path, style: RenderStyle | None = None
+    hand: LoadedHand,
+    name_or_type: str,
+    out_dir: str | Path,
+    style: RenderStyle | None = None,
+    sheet: bool = True,
 ) -> list[tuple[Path, float]]:
-    """One PNG per template matching ``name_or_type``: ``out_dir/<hand>_<template>.png``.
+    """One PNG per template matching ``name_or_type``: ``out_dir/<hand>_<template>.png``, and
+    with two or more templates (and ``sheet``) a labelled sheet ``out_dir/<hand>_templates.png``.
 
     Returns:
-        (path, seconds to render and write) per template.
+        (path, seconds to render and write) per template, then the sheet's if written.
     """
     from dexonomy_core.templates import TemplateLibrary
 
     out = []
+    tiles = []
     for t in TemplateLibrary(hand).resolve(name_or_type):
         started = time.perf_counter()
-        path = save_png(render_template(hand, t, style), Path(out_dir) / f"{hand.name}_{t.name}.png")
+        image = render_template(hand, t, style)
+        path = save_png(image, Path(out_dir) / f"{hand.name}_{t.name}.png")
+        out.append((path, time.perf_counter() - started))
+        tiles.append(Tile(image, t.name, f"{t.grasp_type} · {len(t.contacts)} contacts"))
+    if sheet and len(tiles) > 1:
+        started = time.perf_counter()
+        path = Path(out_dir) / f"{hand.name}_templates.png"
+        contact_sheet(tiles, title=f"{hand.name} templates: {name_or_type}").save(path)
         out.append((path, time.perf_counter() - started))
     return out
 

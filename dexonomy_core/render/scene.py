@@ -76,6 +76,8 @@ class RenderStyle:
         contact_radius: sphere radius as a fraction of the scene radius (clipped to 1.5-6 mm).
         normal_length: arrow length as a fraction of the scene radius (clipped to 12-40 mm).
         shadows: cast shadows (slower on OSMesa).
+        xray_contacts: contacts hidden behind the hand or inside the object show through,
+            blended at ``xray_alpha`` (a second render of the markers alone).
     """
 
     width: int = 640
@@ -90,6 +92,8 @@ class RenderStyle:
     contact_radius: float = 0.045
     normal_length: float = 0.28
     shadows: bool = True
+    xray_contacts: bool = True
+    xray_alpha: float = 0.5
 
 
 @dataclass
@@ -471,6 +475,19 @@ def render_hand(
         mujoco.mjr_render(rect, scene, mjr)
         rgb = np.empty((style.height, style.width, 3), np.uint8)
         mujoco.mjr_readPixels(rgb, None, rect, mjr)
+        if show_hand and contacts and style.xray_contacts:
+            # the markers alone on black: where they are, blend them over whatever hides them
+            option.geomgroup[:] = 0
+            mujoco.mjv_updateScene(m, d, option, None, camera, mujoco.mjtCatBit.mjCAT_ALL, scene)
+            _add_markers(scene, built, contacts, radius, length, style)
+            scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
+            scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
+            mujoco.mjr_render(rect, scene, mjr)
+            markers = np.empty_like(rgb)
+            mujoco.mjr_readPixels(markers, None, rect, mjr)
+            mask = markers.max(axis=-1) > 8
+            a = float(style.xray_alpha)
+            rgb[mask] = np.round((1 - a) * rgb[mask] + a * markers[mask]).astype(np.uint8)
     finally:
         mjr.free()
     return np.flipud(rgb).copy()

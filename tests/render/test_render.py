@@ -115,8 +115,8 @@ def test_templates_render_cli_writes_one_png_per_template(tmp_path: Path) -> Non
     result = CliRunner().invoke(_app(), [*args, "--width", "200", "--height", "150", "--no-shadows"])
     assert result.exit_code == 0, result.output
     expected = {f"allegro_{t.name}.png" for t in TemplateLibrary(load_hand("allegro")).resolve("fingertip")}
-    assert {p.name for p in out.glob("*.png")} == expected
-    for p in out.glob("*.png"):
+    assert {p.name for p in out.glob("*.png")} == expected | {"allegro_templates.png"}
+    for p in out.glob("allegro_fingertip_*.png"):
         img = _png(p)
         assert img.shape == (150, 200, 3) and img.std() > 10
 
