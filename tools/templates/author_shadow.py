@@ -47,6 +47,9 @@ HAND = "shadow"
 QUALITY_LIMIT = 1e-3
 MU = (0.6, 0.02)
 ALIGN_DEPTH = 0.01
+DIP_LIMIT_MM = 5.0
+"""Kept templates: no link more than 5 mm inside the virtual object, no contact more than 5 mm
+off its surface (so the contacts describe an object the hand can really hold)."""
 
 
 # ----------------------------------------------------------------------------- virtual objects
@@ -263,8 +266,8 @@ class Radial:
         core = shape.core(here)
         if isinstance(shape, Cylinder | Disk):
             d = d - shape.u * (d @ shape.u)
-            if self.along is not None:
-                core = shape.a0 + self.along * shape.u
+            if self.along is not None or isinstance(shape, Disk):
+                core = shape.a0 + (self.along or 0.0) * shape.u
         d /= np.linalg.norm(d)
         return core + shape.size() * d
 
@@ -507,7 +510,7 @@ def build(spec: Spec, hand: Any = None) -> Result:
     dip, dip_link = dip_depth(hand, q, spec.shape)
     return Result(
         template,
-        ok=not failed and holds,
+        ok=not failed and holds and dip * 1000 <= DIP_LIMIT_MM and gap <= DIP_LIMIT_MM,
         quality=quality,
         wrench_errors=wrench_errors,
         residual_mm=max(residual.values()) * 1000,
@@ -544,6 +547,10 @@ def _curl(fingers: str, j3: float = 1.4, j2: float = 1.4, j1: float = 1.0) -> di
     if "lf" in fingers.split():
         out["rh_LFJ5"] = 0.0
     return out
+
+
+THUMB_AWAY = {"rh_THJ5": 0.0, "rh_THJ4": 0.0, "rh_THJ3": 0.0, "rh_THJ2": 0.0, "rh_THJ1": 0.0}
+"""Thumb flat beside the palm, out of the way of the fingers' object."""
 
 
 def _straight(fingers: str, j3: float = 0.0) -> dict[str, float]:
@@ -632,6 +639,263 @@ _spec(
     contacts=_links("ff th", "distal middle"),
     q_init=_curl("mf rf lf"),
     notes="index and thumb, distal and middle phalanges, round a virtual 2 cm-radius ball",
+)
+
+
+# -- power grasps: wraps round bars (axis across the palm, +x) --------------------------------
+
+ALL4 = "ff mf rf lf"
+_spec(
+    slug="2_small_diameter",
+    shape=Cylinder((0.0, -0.032, 0.068), (1, 0, 0), 0.02, half_length=0.05),
+    ik=dict.fromkeys(_pads(ALL4, "proximal middle distal")),
+    contacts=[*_links(ALL4, "proximal middle distal"), "rh_palm"],
+    q_init={**_curl(ALL4, 1.2, 1.2, 0.8), **THUMB_AWAY},
+    notes="palm and every phalanx of the four fingers wrapped round a virtual 2 cm-radius bar; thumb free",
+)
+_spec(
+    slug="3_medium_wrap",
+    shape=Cylinder((0.0, -0.042, 0.065), (1, 0, 0.35), 0.03),
+    ik={
+        **dict.fromkeys(_pads(ALL4, "proximal middle distal")),
+        "rh_thdistal_pad": Radial((0, -1, -0.3), 0.03),
+    },
+    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_palm"],
+    q_init=_curl(ALL4, 1.0, 1.0, 0.7),
+    notes="palm, the four fingers and the thumb tip wrapped round a virtual 3 cm-radius bar",
+)
+_spec(
+    slug="4_adducted_thumb",
+    shape=Cylinder((0.0, -0.037, 0.075), (1, 0, 0), 0.025, half_length=0.045),
+    ik={
+        **dict.fromkeys(_pads(ALL4, "proximal middle distal")),
+        "rh_thdistal_pad": Radial((0, -1, -0.5), 0.035),
+    },
+    contacts=[*_links(ALL4, "proximal distal"), "rh_lfmetacarpal", "rh_thdistal", "rh_palm"],
+    q_init={**_curl(ALL4, 1.0, 1.0, 0.7), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
+    notes="palm and fingers round a virtual 2.5 cm-radius bar, the adducted thumb pad on its far side",
+)
+_spec(
+    slug="5_light_tool",
+    shape=Cylinder((0.0, -0.04, 0.085), (1, 0, 0), 0.012, half_length=0.065),
+    ik={**dict.fromkeys(_pads(ALL4, "proximal middle distal")), "rh_thdistal_pad": Radial((0, -1, 0), 0.055)},
+    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal"],
+    q_init={**_curl(ALL4, 1.2, 1.2, 0.8), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
+    notes="the four fingers round a virtual 1.2 cm-radius handle held off the palm, adducted thumb pad on top",
+)
+_spec(
+    slug="15_fixed_hook",
+    shape=Cylinder((0.0, -0.025, 0.072), (1, 0, 0.15), 0.012, half_length=0.065),
+    ik={
+        **dict.fromkeys(_pads(ALL4, "proximal middle distal")),
+        "rh_thmiddle_pad": Radial((0, -1, -0.5), 0.06),
+    },
+    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thmiddle", "rh_palm"],
+    q_init={**_curl(ALL4, 1.2, 1.2, 0.8), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
+    notes="the four fingers hooked round a virtual 1.2 cm-radius handle against the palm, thumb middle phalanx on it",
+)
+_spec(
+    slug="30_palmar",
+    shape=Cylinder((0.0, -0.092, 0.05), (1, 0, 0), 0.08),
+    ik=dict.fromkeys([*_pads(ALL4, "proximal middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
+    q_init=_curl(ALL4, 0.4, 0.3, 0.2),
+    notes="palm, flat fingers and thumb on a virtual 8 cm-radius drum (a large, nearly flat object)",
+)
+
+# -- power grasps round balls and disks -------------------------------------------------------
+
+_spec(
+    slug="26_sphere_4_finger",
+    shape=Sphere((0.0, -0.047, 0.08), 0.035),
+    ik=dict.fromkeys([*_pads(ALL4, "proximal middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
+    q_init=_curl(ALL4, 0.9, 0.9, 0.6),
+    notes="palm, the four fingers and the thumb round a virtual 3.5 cm-radius ball",
+)
+_spec(
+    slug="28_sphere_3_finger",
+    shape=Sphere((0.012, -0.045, 0.08), 0.033),
+    ik=dict.fromkeys([*_pads("ff mf rf", "proximal middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links("ff mf rf", "proximal middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
+    q_init={**_curl("ff mf rf", 0.9, 0.9, 0.6), **_curl("lf", 1.5, 1.5, 1.0)},
+    notes="palm, index, middle, ring and thumb round a virtual 3.3 cm-radius ball; little finger folded",
+)
+_spec(
+    slug="11_power_sphere",
+    shape=Sphere((0.0, -0.07, 0.085), 0.045),
+    ik=dict.fromkeys([*_pads(ALL4, "middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links(ALL4, "middle distal"), "rh_thdistal", "rh_thmiddle"],
+    q_init=_curl(ALL4, 0.7, 0.9, 0.6),
+    notes="middle and distal phalanges of every finger and the thumb round a virtual 4.5 cm-radius ball",
+)
+_spec(
+    slug="10_power_disk",
+    shape=Disk((0.0, -0.02, 0.08), (0, 1, 0), 0.06, 0.008),
+    ik=dict.fromkeys([*_pads(ALL4, "middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links(ALL4, "middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
+    q_init=_curl(ALL4, 0.0, 1.3, 0.8),
+    notes="a virtual disk (6.5 cm radius, 1.6 cm thick) on the palm, fingers and thumb round its rim",
+)
+_spec(
+    slug="12_precision_disk",
+    shape=Disk((0.0, -0.045, 0.09), (0, 1, 0), 0.045, 0.008),
+    ik=dict.fromkeys([*_pads("ff mf rf lf th", "distal"), "rh_thmiddle_pad"]),
+    contacts=[*_links("ff mf rf lf th", "distal"), "rh_thmiddle"],
+    q_init=_curl(ALL4, 0.6, 0.9, 0.6),
+    notes="five pads and the thumb middle phalanx round the rim of a virtual disk (4.5 cm radius)",
+)
+
+
+# -- side (intermediate) grasps: plates, sticks and pens --------------------------------------
+
+INDEX_SIDE = "rh_ffmiddle@0.009,0,0.0125"  # radial side of the index middle phalanx
+_spec(
+    slug="16_lateral",
+    shape=Plate((0.045, -0.04, 0.13), (1, 0, 0), 0.002),
+    ik={INDEX_SIDE: (0.043, -0.04, 0.13), "rh_thdistal_pad": (0.047, -0.04, 0.13)},
+    contacts=["rh_ffmiddle", "rh_thdistal"],
+    q_init={**_curl("ff", 0.6, 1.0, 0.8), **_curl("mf rf lf", 1.0, 1.2, 0.9)},
+    notes="thumb pad pressing a virtual 4 mm card (a key) on the radial side of the index middle phalanx",
+)
+_spec(
+    slug="23_adduction_grip",
+    shape=Cylinder((0.022, -0.005, 0.165), (0, 1, 0), 0.006),
+    ik=dict.fromkeys(
+        [
+            "rh_ffmiddle@-0.009,0,0.0125",
+            "rh_ffdistal@-0.008,-0.002,0.012",
+            "rh_mfmiddle@0.009,0,0.0125",
+            "rh_mfdistal@0.008,-0.002,0.012",
+        ]
+    ),
+    contacts=_links("ff mf", "middle distal"),
+    q_init={**_straight("ff mf", 0.1), **_curl("rf lf"), **THUMB_AWAY},
+    notes="a virtual 6 mm-radius stick (a cigarette) between the sides of the index and middle fingers",
+)
+_spec(
+    slug="25_lateral_tripod",
+    shape=Cylinder((0.025, -0.04, 0.12), (0, 1, 0), 0.006),
+    ik=dict.fromkeys(["rh_mfmiddle@0.009,0,0.0125", "rh_ffdistal_pad", "rh_thdistal_pad"]),
+    contacts=["rh_mfmiddle", "rh_ffdistal", "rh_thdistal"],
+    q_init={**_curl("ff", 0.6, 1.0, 0.6), **_curl("mf", 0.9, 1.2, 0.6), **_curl("rf lf")},
+    notes="a virtual 6 mm-radius stick pressed by the thumb pad on the middle finger's side, index pad on top",
+)
+_spec(
+    slug="20_writing_tripod",
+    shape=Cylinder((0.03, -0.03, 0.1), (0.3, -1, -0.6), 0.005, half_length=0.08),
+    ik=dict.fromkeys(["rh_mfmiddle@0.009,0,0.0125", "rh_ffdistal_pad", "rh_thdistal_pad"]),
+    contacts=["rh_mfmiddle", "rh_ffdistal", "rh_thdistal", "rh_palm"],
+    q_init={**_curl("ff", 0.6, 0.8, 0.5), **_curl("mf", 0.9, 1.2, 0.6), **_curl("rf lf")},
+    notes="a virtual pen (5 mm radius) on the middle finger's side, index and thumb pads on it, resting on the palm",
+)
+_spec(
+    slug="21_tripod_variation",
+    shape=Cylinder((0.03, -0.035, 0.11), (0.3, -1, -0.6), 0.005, half_length=0.08),
+    ik=dict.fromkeys(["rh_ffdistal_pad", "rh_mfdistal_pad", "rh_rfdistal_pad", "rh_thdistal_pad"]),
+    contacts=["rh_ffdistal", "rh_mfdistal", "rh_rfdistal", "rh_thdistal", "rh_palm"],
+    q_init={**_curl("ff mf rf", 0.7, 0.9, 0.5), **_curl("lf")},
+    notes="a virtual chopstick (5 mm radius) on the index, middle and ring pads against the thumb, resting on the palm",
+)
+_spec(
+    slug="29_stick",
+    shape=Cylinder((0.0, -0.022, 0.07), (1, 0, 0.2), 0.01, half_length=0.06),
+    ik={
+        **dict.fromkeys([*_pads("mf rf lf", "proximal middle distal"), "rh_ffproximal_pad"]),
+        "rh_thdistal_pad": Radial((0, -1, 0), 0.045),
+    },
+    contacts=[
+        *_links("mf rf lf", "proximal middle distal"),
+        "rh_ffproximal",
+        "rh_lfmetacarpal",
+        "rh_thdistal",
+        "rh_palm",
+    ],
+    q_init={
+        **_curl("mf rf lf", 1.2, 1.3, 0.9),
+        **_curl("ff", 0.8, 0.3, 0.2),
+        "rh_THJ4": 0.5,
+        "rh_THJ5": 0.3,
+        "rh_THJ1": 0.5,
+    },
+    notes="a virtual 1 cm-radius stick wrapped by middle, ring and little against the palm, index proximal and thumb on it",
+)
+_spec(
+    slug="32_ventral",
+    shape=Cylinder((0.0, -0.022, 0.055), (1, 0, 0.3), 0.01, half_length=0.06),
+    ik={
+        **dict.fromkeys([*_pads("mf rf lf", "distal"), "rh_ffmiddle_pad"]),
+        "rh_thdistal_pad": Radial((0, -1, 0), 0.045),
+    },
+    contacts=[*_links("mf rf lf", "distal"), "rh_ffmiddle", "rh_lfmetacarpal", "rh_thdistal", "rh_palm"],
+    q_init={**_curl("ff mf rf lf", 1.5, 1.5, 1.2), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
+    notes="a virtual 1 cm-radius stick pressed on the palm by the fingertips, index middle phalanx and thumb on it",
+)
+_spec(
+    slug="31_ring",
+    shape=Cylinder((0.03, -0.032, 0.07), (1, 0, 0), 0.02, half_length=0.035),
+    ik=dict.fromkeys(
+        [*_pads("ff", "proximal middle distal"), "rh_mfproximal_pad", "rh_thdistal_pad", "rh_thmiddle_pad"]
+    ),
+    contacts=[
+        *_links("ff", "proximal middle distal"),
+        "rh_mfproximal",
+        "rh_thdistal",
+        "rh_thmiddle",
+        "rh_palm",
+    ],
+    q_init={**_curl("ff", 1.0, 1.0, 0.7), **_curl("mf", 1.2, 1.4, 1.0), **_curl("rf lf", 1.5, 1.5, 1.0)},
+    notes="index and thumb ringed round a virtual 2 cm-radius bar against the palm, middle proximal phalanx beside",
+)
+_spec(
+    slug="22_parallel_extension",
+    shape=Plate((0.0, -0.027, 0.15), (0, 1, 0), 0.015),
+    ik=dict.fromkeys([*_pads(ALL4, "middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links(ALL4, "middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
+    q_init={**_straight(ALL4, 0.1), "rh_THJ4": 1.2, "rh_THJ5": 0.5},
+    notes="a virtual 3 cm-thick board: straight fingers on one face, thumb on the other, palm at its edge",
+)
+_spec(
+    slug="18_extension_type",
+    shape=Disk((0.0, -0.045, 0.15), (0, 1, 0), 0.06, 0.01),
+    ik=dict.fromkeys([*_pads(ALL4, "distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links(ALL4, "distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
+    q_init={**_curl(ALL4, 0.5, 0.3, 0.2), "rh_THJ4": 1.2, "rh_THJ5": 0.5},
+    notes="a virtual 12 cm plate held by the extended finger pads and the thumb",
+)
+_spec(
+    slug="17_index_finger_extension",
+    shape=Cylinder((0.0, -0.03, 0.07), (1, 0, 0.7), 0.015, half_length=0.08),
+    ik={
+        **dict.fromkeys([*_pads("mf rf lf", "proximal distal"), *_pads("ff", "proximal middle distal")]),
+        "rh_thdistal_pad": Radial((0, -1, 0), 0.04),
+    },
+    contacts=[
+        *_links("mf rf lf", "proximal distal"),
+        *_links("ff", "proximal middle distal"),
+        "rh_lfmetacarpal",
+        "rh_thdistal",
+        "rh_palm",
+    ],
+    q_init={
+        **_curl("mf rf lf", 1.1, 1.1, 0.8),
+        **_straight("ff", 0.4),
+        "rh_THJ4": 0.5,
+        "rh_THJ5": 0.3,
+        "rh_THJ1": 0.5,
+    },
+    notes="a virtual 1.5 cm-radius handle lying obliquely in the palm, wrapped by middle, ring, little; index along it",
+)
+_spec(
+    slug="19_distal_type",
+    shape=Cylinder((0.0, -0.04, 0.11), (1, 0, 0), 0.008, half_length=0.06),
+    ik={
+        **dict.fromkeys([*_pads("mf rf lf", "proximal distal"), "rh_ffmiddle_pad"]),
+        "rh_thmiddle_pad": Radial((0, -1, 0), 0.045),
+    },
+    contacts=[*_links("mf rf lf", "proximal distal"), "rh_ffmiddle", "rh_thmiddle"],
+    q_init={**_curl("ff mf rf lf", 0.9, 1.5, 0.9), "rh_THJ4": 0.8, "rh_THJ5": 0.3},
+    notes="a virtual 8 mm-radius bar (a scissors handle) in the crook of middle, ring and little, index and thumb on it",
 )
 
 
