@@ -27,6 +27,7 @@ CORE_COMMAND_MODULES = (
     "synth",
     "stats",
     "export",
+    "render",
 )
 
 app = typer.Typer(

@@ -47,7 +47,8 @@ class MujocoRefineConfig(StageConfig):
         joint_limit_tol: radians (metres for a prismatic joint) a joint may exceed its range;
             joints within it are clipped into the range, beyond it the attempt is rejected.
         max_penetration_m: deepest hand–object penetration allowed at the grasp pose.
-        max_self_penetration_m: deepest hand–hand penetration allowed at the grasp pose.
+        max_self_penetration_m: deepest hand–hand penetration allowed at the grasp pose (0.01 mm:
+            the paper's SPD is 0; at 1 mm, 21 of 458 YCB successes had SPD up to 0.9 mm).
         contact_distance_m: a link touches the object when its signed distance is below this;
             every required-contact group needs one touching link.
         quality_threshold: grasp-quality QP residual (λ = 1 N, caps 1 N per contact, torques
@@ -91,7 +92,7 @@ class MujocoRefineConfig(StageConfig):
     max_start_penetration_m: float = Field(0.01, ge=0)
     joint_limit_tol: float = Field(0.03, ge=0)
     max_penetration_m: float = Field(1e-4, ge=0)
-    max_self_penetration_m: float = Field(1e-3, ge=0)
+    max_self_penetration_m: float = Field(1e-5, ge=0)
     contact_distance_m: float = Field(0.002, gt=0)
     quality_threshold: float = Field(1e-3, gt=0)
     quality_friction: tuple[float, float] = (0.6, 0.02)
