@@ -170,8 +170,8 @@ def test_library_resolves_names_and_types_and_grows(allegro) -> None:
     library = TemplateLibrary(allegro)
     assert {t.name for t in library.resolve("fingertip")} == BUNDLED["allegro"]
     assert [t.name for t in library.resolve("fingertip_wide")] == ["fingertip_wide"]
-    with pytest.raises(TemplateError, match="no template of 1_large_diameter"):
-        library.resolve("1")
+    with pytest.raises(TemplateError, match="no template of 19_distal_type"):
+        library.resolve("19")
     with pytest.raises(DexonomyError, match="did you mean"):
         library.resolve("fingertip_wid")
     parent = library.get("fingertip_wide")
