@@ -101,7 +101,7 @@ def test_unknown_type_and_missing_templates_say_what_to_do(tmp_path: Path, demo_
         )
     with pytest.raises(ConfigError, match="no template of 19_distal_type"):
         synthesize(
-            SynthConfig(**{**BASE, "types": "2"}, objects_dir=str(demo_objects), out=str(tmp_path / "b"))
+            SynthConfig(**{**BASE, "types": "19"}, objects_dir=str(demo_objects), out=str(tmp_path / "b"))
         )
 
 

@@ -47,6 +47,7 @@ HAND = "shadow"
 QUALITY_LIMIT = 1e-3
 MU = (0.6, 0.02)
 ALIGN_DEPTH = 0.01
+MAX_MISALIGNMENT_DEG = 30.0
 DIP_LIMIT_MM = 5.0
 """Kept templates: no link more than 5 mm inside the virtual object, no contact more than 5 mm
 off its surface (so the contacts describe an object the hand can really hold)."""
@@ -305,6 +306,21 @@ class Spec:
     align: bool = True
 
 
+@dataclass(frozen=True)
+class Opposite:
+    """An IK target facing another link's contact across a plate: that contact point mirrored
+    through the plate's mid-plane (a pinch of a card)."""
+
+    link: str
+
+    def target(self, hand: Any, q: Mapping[str, float], shape: Shape) -> np.ndarray:
+        R, t = link_frames_root(hand, q)[self.link]
+        point, _n = place_contact_on_pad(hand, q, self.link, shape.core(t))
+        c = R @ np.asarray(point) + t
+        assert isinstance(shape, Plate), "Opposite targets are for plates"
+        return c - 2 * shape.n * ((c - shape.p0) @ shape.n)
+
+
 def _site(hand: Any, name: str) -> tuple[str, np.ndarray]:
     if "@" in name:
         link, xyz = name.split("@")
@@ -374,6 +390,13 @@ def solve_sites_ik(
     return joints, residual
 
 
+def _misalignment(shape: Shape, point: np.ndarray, normal: np.ndarray) -> float:
+    """Angle (deg) between a contact normal (root frame) and the object's inward normal there."""
+    inward = shape.core(point) - point
+    inward /= np.linalg.norm(inward)
+    return float(np.degrees(np.arccos(np.clip(normal @ inward, -1.0, 1.0))))
+
+
 def dip_depth(hand: Any, q: Mapping[str, float], shape: Shape) -> tuple[float, str]:
     """How deep (m) the hand's collision geometry reaches into the virtual object (0 = not at
     all), from MuJoCo's own collision of the hand against a geom of the object's shape."""
@@ -436,7 +459,9 @@ def build(spec: Spec, hand: Any = None) -> Result:
     q = {**_mid(hand), **BASE, **spec.q_init}
     residual: dict[str, float] = {}
     fixed = {
-        k: np.asarray(v, float) for k, v in spec.ik.items() if v is not None and not isinstance(v, Radial)
+        k: np.asarray(v, float)
+        for k, v in spec.ik.items()
+        if v is not None and not isinstance(v, Radial | Opposite)
     }
     radial = {k: v for k, v in spec.ik.items() if isinstance(v, Radial)}
     kps = {k.name: k for k in hand.description.keypoints}
@@ -448,7 +473,9 @@ def build(spec: Spec, hand: Any = None) -> Result:
             surface = fixed[k] if k in fixed else spec.shape.project(here)
             if k in radial:
                 surface = radial[k].target(spec.shape, here)
-            if k not in fixed and residual:
+            if isinstance(spec.ik[k], Opposite):
+                surface = spec.ik[k].target(hand, q, spec.shape)
+            elif k not in fixed and residual:
                 # after the first round: move the link so that its point nearest the object's
                 # core (where its contact goes) lies on the surface, not the keypoint itself
                 link = _site(hand, k)[0]
@@ -474,13 +501,38 @@ def build(spec: Spec, hand: Any = None) -> Result:
     contacts, pts, nrm = [], [], []
     for link in spec.contacts:
         _R, t = frames[link]
-        # face the core point nearest the link's own contact region: start from the link's
-        # closest point to the shape's core through the link origin, then refine once
-        towards = spec.shape.core(t)
+        # face the core point nearest the link's own contact region (its IK site, else its
+        # origin), then refine once from the placed point
+        sites = [k for k in spec.ik if _site(hand, k)[0] == link]
+        towards = spec.shape.core(_site_root(hand, q, sites[0]) if sites else t)
         point, normal = place_contact_on_pad(hand, q, link, towards)
         R, t = frames[link]
         towards = spec.shape.core(R @ np.asarray(point) + t)
         point, normal = place_contact_on_pad(hand, q, link, towards)
+        c = R @ np.asarray(point) + t
+        if _misalignment(spec.shape, c, R @ np.asarray(normal)) > 15:
+            # a corner of the link (the palm's boxes meet in edges) was nearest: try points
+            # beside it and keep the flattest one that still touches the object
+            inward = spec.shape.core(c) - c
+            inward /= np.linalg.norm(inward)
+            e1 = np.cross(inward, [1.0, 0, 0] if abs(inward[0]) < 0.9 else [0, 1.0, 0])
+            e1 /= np.linalg.norm(e1)
+            e2 = np.cross(inward, e1)
+
+            def score(pn: tuple[list[float], list[float]], R: np.ndarray = R, t: np.ndarray = t) -> float:
+                pc = R @ np.asarray(pn[0]) + t
+                gap_mm = 1000 * abs(float(spec.shape.sdf(pc)[0]))
+                return _misalignment(spec.shape, pc, R @ np.asarray(pn[1])) + 5 * gap_mm
+
+            best = (score((point, normal)), point, normal)
+            for d1, d2 in ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)):
+                for step in (0.004, 0.008):
+                    far = c + 0.05 * inward + step * (d1 * e1 + d2 * e2)
+                    cand = place_contact_on_pad(hand, q, link, far)
+                    sc = score(cand)
+                    if sc < best[0]:
+                        best = (sc, cand[0], cand[1])
+            point, normal = best[1], best[2]
         contacts.append(Contact(link=link, point=np.asarray(point), normal=np.asarray(normal)))
         pts.append(R @ np.asarray(point) + t)
         nrm.append(R @ np.asarray(normal))
@@ -507,6 +559,9 @@ def build(spec: Spec, hand: Any = None) -> Result:
         )
     holds = quality < QUALITY_LIMIT if not spec.wrench else max(wrench_errors) < QUALITY_LIMIT
     gap = float(np.max(np.abs(spec.shape.sdf(P)))) * 1000
+    misaligned = max(_misalignment(spec.shape, p, n) for p, n in zip(P, N, strict=True))
+    if misaligned > MAX_MISALIGNMENT_DEG:
+        failed.append(f"a contact normal is {misaligned:.0f} deg off the object's normal")
     dip, dip_link = dip_depth(hand, q, spec.shape)
     return Result(
         template,
@@ -739,7 +794,7 @@ _spec(
 )
 _spec(
     slug="12_precision_disk",
-    shape=Disk((0.0, -0.045, 0.09), (0, 1, 0), 0.045, 0.008),
+    shape=Disk((0.008, -0.053, 0.082), (0, 1, 0), 0.045, 0.008),
     ik=dict.fromkeys([*_pads("ff mf rf lf th", "distal"), "rh_thmiddle_pad"]),
     contacts=[*_links("ff mf rf lf th", "distal"), "rh_thmiddle"],
     q_init=_curl(ALL4, 0.6, 0.9, 0.6),
@@ -752,10 +807,16 @@ _spec(
 INDEX_SIDE = "rh_ffmiddle@0.009,0,0.0125"  # radial side of the index middle phalanx
 _spec(
     slug="16_lateral",
-    shape=Plate((0.045, -0.04, 0.13), (1, 0, 0), 0.002),
-    ik={INDEX_SIDE: (0.043, -0.04, 0.13), "rh_thdistal_pad": (0.047, -0.04, 0.13)},
+    shape=Plate((0.045, -0.05, 0.1), (1, 0, 0), 0.002, half_extent=0.015),
+    ik={INDEX_SIDE: None, "rh_thdistal_pad": Opposite("rh_ffmiddle")},
     contacts=["rh_ffmiddle", "rh_thdistal"],
-    q_init={**_curl("ff", 0.6, 1.0, 0.8), **_curl("mf rf lf", 1.0, 1.2, 0.9)},
+    q_init={
+        **_curl("ff", 1.0, 1.2, 0.6),
+        **_curl("mf rf lf", 1.2, 1.4, 1.0),
+        "rh_THJ4": 1.2,
+        "rh_THJ5": 0.3,
+        "rh_THJ1": 0.3,
+    },
     notes="thumb pad pressing a virtual 4 mm card (a key) on the radial side of the index middle phalanx",
 )
 _spec(
@@ -802,7 +863,7 @@ _spec(
     shape=Cylinder((0.0, -0.022, 0.07), (1, 0, 0.2), 0.01, half_length=0.06),
     ik={
         **dict.fromkeys([*_pads("mf rf lf", "proximal middle distal"), "rh_ffproximal_pad"]),
-        "rh_thdistal_pad": Radial((0, -1, 0), 0.045),
+        "rh_thdistal_pad": Radial((0, -1, -0.5), 0.06),
     },
     contacts=[
         *_links("mf rf lf", "proximal middle distal"),
@@ -825,7 +886,7 @@ _spec(
     shape=Cylinder((0.0, -0.022, 0.055), (1, 0, 0.3), 0.01, half_length=0.06),
     ik={
         **dict.fromkeys([*_pads("mf rf lf", "distal"), "rh_ffmiddle_pad"]),
-        "rh_thdistal_pad": Radial((0, -1, 0), 0.045),
+        "rh_thdistal_pad": Radial((0, -1, -0.5), 0.06),
     },
     contacts=[*_links("mf rf lf", "distal"), "rh_ffmiddle", "rh_lfmetacarpal", "rh_thdistal", "rh_palm"],
     q_init={**_curl("ff mf rf lf", 1.5, 1.5, 1.2), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
@@ -833,7 +894,7 @@ _spec(
 )
 _spec(
     slug="31_ring",
-    shape=Cylinder((0.03, -0.032, 0.07), (1, 0, 0), 0.02, half_length=0.035),
+    shape=Cylinder((0.032, -0.032, 0.085), (1, 0, 0), 0.02, half_length=0.035),
     ik=dict.fromkeys(
         [*_pads("ff", "proximal middle distal"), "rh_mfproximal_pad", "rh_thdistal_pad", "rh_thmiddle_pad"]
     ),
@@ -844,24 +905,24 @@ _spec(
         "rh_thmiddle",
         "rh_palm",
     ],
-    q_init={**_curl("ff", 1.0, 1.0, 0.7), **_curl("mf", 1.2, 1.4, 1.0), **_curl("rf lf", 1.5, 1.5, 1.0)},
+    q_init={**_curl("ff", 1.0, 1.0, 0.7), **_curl("mf", 0.6, 0.0, 0.0), **_curl("rf lf", 1.5, 1.5, 1.0)},
     notes="index and thumb ringed round a virtual 2 cm-radius bar against the palm, middle proximal phalanx beside",
 )
 _spec(
     slug="22_parallel_extension",
-    shape=Plate((0.0, -0.027, 0.15), (0, 1, 0), 0.015),
+    shape=Plate((-0.01, -0.085, 0.076), (0, 0, 1), 0.01),
     ik=dict.fromkeys([*_pads(ALL4, "middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
-    contacts=[*_links(ALL4, "middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
-    q_init={**_straight(ALL4, 0.1), "rh_THJ4": 1.2, "rh_THJ5": 0.5},
-    notes="a virtual 3 cm-thick board: straight fingers on one face, thumb on the other, palm at its edge",
+    contacts=[*_links(ALL4, "middle distal"), "rh_thdistal", "rh_thmiddle"],
+    q_init={**_curl(ALL4, 1.5, 0.05, 0.05), "rh_THJ4": 1.2, "rh_THJ5": 0.3, "rh_THJ1": 0.3},
+    notes="a virtual 2 cm-thick board under the straight fingers (flexed at the knuckles), thumb beneath; no palm contact (the Shadow thumb pad cannot face the palm)",
 )
 _spec(
     slug="18_extension_type",
-    shape=Disk((0.0, -0.045, 0.15), (0, 1, 0), 0.06, 0.01),
+    shape=Plate((0.0, -0.075, 0.07), (0, 0, 1), 0.015),
     ik=dict.fromkeys([*_pads(ALL4, "distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
-    contacts=[*_links(ALL4, "distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
-    q_init={**_curl(ALL4, 0.5, 0.3, 0.2), "rh_THJ4": 1.2, "rh_THJ5": 0.5},
-    notes="a virtual 12 cm plate held by the extended finger pads and the thumb",
+    contacts=[*_links(ALL4, "distal"), "rh_thdistal", "rh_thmiddle"],
+    q_init={**_curl(ALL4, 1.3, 0.3, 0.2), "rh_THJ4": 1.2, "rh_THJ5": 0.3, "rh_THJ1": 0.3},
+    notes="a virtual 3 cm-thick plate under the extended finger pads, thumb beneath; no palm contact",
 )
 _spec(
     slug="17_index_finger_extension",
