@@ -618,6 +618,10 @@ def _straight(fingers: str, j3: float = 0.0) -> dict[str, float]:
 
 SPECS: list[Spec] = []
 
+PALM_UP = ((0, -1, 0), (0.3, -1, 0), (-0.3, -1, 0), (0, -1, 0.3), (0, -1, -0.3))
+"""Forces (N, root frame) the contacts must apply to carry an object resting on the upturned
+palm: its weight, and the weight with the hand tilted by about 17 degrees each way."""
+
 
 def _spec(**kw: Any) -> None:
     SPECS.append(Spec(**kw))
@@ -710,14 +714,14 @@ _spec(
 )
 _spec(
     slug="3_medium_wrap",
-    shape=Cylinder((0.0, -0.042, 0.065), (1, 0, 0.35), 0.03),
+    shape=Cylinder((0.0, -0.042, 0.075), (1, 0, 0), 0.03, half_length=0.05),
     ik={
         **dict.fromkeys(_pads(ALL4, "proximal middle distal")),
-        "rh_thdistal_pad": Radial((0, -1, -0.3), 0.03),
+        "rh_thdistal_pad": Radial((0, -1, -0.5), 0.04),
     },
     contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_palm"],
-    q_init=_curl(ALL4, 1.0, 1.0, 0.7),
-    notes="palm, the four fingers and the thumb tip wrapped round a virtual 3 cm-radius bar",
+    q_init={**_curl(ALL4, 1.0, 1.0, 0.7), "rh_THJ4": 0.8, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
+    notes="palm, the four fingers and the thumb tip wrapped round a virtual 3 cm-radius bar (10 cm long)",
 )
 _spec(
     slug="4_adducted_thumb",
@@ -751,22 +755,21 @@ _spec(
 )
 _spec(
     slug="30_palmar",
-    shape=Cylinder((0.0, -0.092, 0.05), (1, 0, 0), 0.08),
-    ik=dict.fromkeys([*_pads(ALL4, "proximal middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
-    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
-    q_init=_curl(ALL4, 0.4, 0.3, 0.2),
-    notes="palm, flat fingers and thumb on a virtual 8 cm-radius drum (a large, nearly flat object)",
+    shape=Plate((0.0, -0.017, 0.1), (0, 1, 0), 0.005, half_extent=0.045),
+    ik=dict.fromkeys(_pads(ALL4, "proximal middle distal")),
+    contacts=[*_links(ALL4, "proximal middle distal"), "rh_palm"],
+    q_init={**_straight(ALL4, 0.05), **THUMB_AWAY},
+    wrench=PALM_UP,
+    notes="a virtual 1 cm board (9 cm square) on the flat palm and fingers, carried palm up (gravity-like "
+    "wrenches, no force closure); the thumb stays beside it (under a board it would dip into it)",
 )
-
-# -- power grasps round balls and disks -------------------------------------------------------
-
 _spec(
     slug="26_sphere_4_finger",
-    shape=Sphere((0.0, -0.047, 0.08), 0.035),
+    shape=Sphere((0.0, -0.052, 0.085), 0.04),
     ik=dict.fromkeys([*_pads(ALL4, "proximal middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
     contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
     q_init=_curl(ALL4, 0.9, 0.9, 0.6),
-    notes="palm, the four fingers and the thumb round a virtual 3.5 cm-radius ball",
+    notes="palm, the four fingers and the thumb round a virtual 4 cm-radius ball",
 )
 _spec(
     slug="28_sphere_3_finger",
@@ -860,7 +863,7 @@ _spec(
 )
 _spec(
     slug="29_stick",
-    shape=Cylinder((0.0, -0.022, 0.07), (1, 0, 0.2), 0.01, half_length=0.06),
+    shape=Cylinder((-0.01, -0.025, 0.07), (1, 0, 0.2), 0.013, half_length=0.06),
     ik={
         **dict.fromkeys([*_pads("mf rf lf", "proximal middle distal"), "rh_ffproximal_pad"]),
         "rh_thdistal_pad": Radial((0, -1, -0.5), 0.06),
@@ -879,11 +882,11 @@ _spec(
         "rh_THJ5": 0.3,
         "rh_THJ1": 0.5,
     },
-    notes="a virtual 1 cm-radius stick wrapped by middle, ring and little against the palm, index proximal and thumb on it",
+    notes="a virtual 1.3 cm-radius stick wrapped by middle, ring and little against the palm, index proximal and thumb on it",
 )
 _spec(
     slug="32_ventral",
-    shape=Cylinder((0.0, -0.022, 0.055), (1, 0, 0.3), 0.01, half_length=0.06),
+    shape=Cylinder((0.0, -0.022, 0.065), (1, 0, 0.3), 0.01, half_length=0.06),
     ik={
         **dict.fromkeys([*_pads("mf rf lf", "distal"), "rh_ffmiddle_pad"]),
         "rh_thdistal_pad": Radial((0, -1, -0.5), 0.06),

@@ -8,16 +8,16 @@ joints: {rh_FFJ4: -0.037084, rh_FFJ3: 0.028068, rh_FFJ2: 0.09201, rh_FFJ1: 0.447
   rh_LFJ3: 1.4, rh_LFJ2: 1.4, rh_LFJ1: 1.0, rh_THJ5: 0.0, rh_THJ4: 0.0, rh_THJ3: 0.0, rh_THJ2: 0.0, rh_THJ1: 0.0}
 contacts:
 - link: rh_ffmiddle
-  point: [-0.008911, 0.001259, 0.024508]
-  normal: [-0.990165, 0.139905, 0.0]
+  point: [-0.008977, 0.000638, 0.024623]
+  normal: [-0.997482, 0.070926, 0.0]
 - link: rh_ffdistal
-  point: [-0.00851, -0.001889, 0.006961]
-  normal: [-0.61719, -0.099638, -0.78048]
+  point: [-0.008169, -0.003905, 0.007078]
+  normal: [-0.735954, -0.345007, -0.58253]
 - link: rh_mfmiddle
-  point: [0.008993, 0.000344, 0.02053]
-  normal: [0.99927, 0.038191, 0.0]
+  point: [0.008999, 0.000135, 0.020542]
+  normal: [0.999887, 0.015005, 0.0]
 - link: rh_mfdistal
-  point: [0.007964, -0.004229, 0.007078]
-  normal: [0.695384, -0.393193, -0.601531]
+  point: [0.008074, -0.004034, 0.007078]
+  normal: [0.724583, -0.377009, -0.576926]
 n_evo: 0
 notes: a virtual 6 mm-radius stick (a cigarette) between the sides of the index and middle fingers

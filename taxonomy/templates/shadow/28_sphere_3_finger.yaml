@@ -42,7 +42,7 @@ contacts:
   point: [-0.006689, -0.006021, 0.003512]
   normal: [-0.743239, -0.669026, 0.0]
 - link: rh_palm
-  point: [0.016044, -0.012596, 0.07743]
-  normal: [-0.451556, -0.746287, 0.489032]
+  point: [0.013841, -0.012, 0.085379]
+  normal: [0.0, -1.0, 0.0]
 n_evo: 0
 notes: palm, index, middle, ring and thumb round a virtual 3.3 cm-radius ball; little finger folded

@@ -9,16 +9,16 @@ joints: {rh_FFJ4: -0.000109, rh_FFJ3: 0.238216, rh_FFJ2: 1.551025, rh_FFJ1: 0.0,
   rh_THJ2: -0.020011, rh_THJ1: -0.039167}
 contacts:
 - link: rh_ffdistal
-  point: [4.4e-05, -0.003469, 0.029893]
+  point: [0.00024, -0.003478, 0.029882]
   normal: [-0.001265, -0.782392, 0.622785]
 - link: rh_mfdistal
-  point: [3.0e-05, -0.003026, 0.030375]
+  point: [0.000226, -0.003032, 0.030369]
   normal: [-0.000461, -0.705543, 0.708667]
 - link: rh_rfdistal
-  point: [4.4e-05, -0.003469, 0.029893]
+  point: [0.00024, -0.003478, 0.029882]
   normal: [-0.001265, -0.782392, 0.622785]
 - link: rh_thdistal
-  point: [-0.007336, -0.00436, 0.025578]
-  normal: [-0.654601, -0.709103, 0.262052]
+  point: [-0.006101, -0.005039, 0.026508]
+  normal: [-0.509072, -0.813616, 0.280846]
 n_evo: 0
 notes: index, middle and ring pads side by side on a virtual 1.5 cm-radius bar, thumb opposite

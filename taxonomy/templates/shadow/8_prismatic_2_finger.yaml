@@ -9,13 +9,13 @@ joints: {rh_FFJ4: -0.000109, rh_FFJ3: 0.238216, rh_FFJ2: 1.551025, rh_FFJ1: 0.0,
   rh_THJ1: 0.06998}
 contacts:
 - link: rh_ffdistal
-  point: [4.4e-05, -0.003469, 0.029893]
+  point: [0.00024, -0.003478, 0.029882]
   normal: [-0.001265, -0.782392, 0.622785]
 - link: rh_mfdistal
-  point: [3.0e-05, -0.003026, 0.030375]
+  point: [0.000226, -0.003032, 0.030369]
   normal: [-0.000461, -0.705543, 0.708667]
 - link: rh_thdistal
-  point: [-0.00668, -0.004779, 0.026035]
-  normal: [-0.573295, -0.772305, 0.273638]
+  point: [-0.005458, -0.005484, 0.026311]
+  normal: [-0.441061, -0.850807, 0.285646]
 n_evo: 0
 notes: index and middle pads side by side on a virtual 1.5 cm-radius bar across the fingers, thumb opposite

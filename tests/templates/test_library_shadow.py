@@ -1,0 +1,154 @@
+"""The Shadow template library: one template per GRASP type (issue 6 asks for all 33).
+
+Every shipped template loads, passes ``check_template``, touches with the fingers (and palm) the
+taxonomy expects except the differences listed below (each with its reason), and its contacts
+can hold the virtual object it was shaped around in ``tools/templates/author_shadow.py``: the
+grasp-quality error about that object's centre is below 1e-3 (mu = 0.6, torsional 0.02), every
+contact lies within 5 mm of the object's surface and no link reaches more than 5 mm into it.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from dexonomy_core.hand import load_hand
+from dexonomy_core.quality import grasp_quality
+from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_type
+from dexonomy_core.templates import TemplateLibrary, check_template, template_geometry
+
+HAND = "shadow"
+GOAL = 33
+FINGERS = ("thumb", "index", "middle", "ring", "little")
+SCRIPT = Path(__file__).resolve().parents[2] / "tools" / "templates" / "author_shadow.py"
+
+# Types not shipped, each with the reason (the test requires shipped + these = all 33).
+NOT_SHIPPED: dict[str, str] = {
+    "10_power_disk": "pending",
+    "12_precision_disk": "pending",
+    "16_lateral": "pending",
+    "17_index_finger_extension": "pending",
+    "18_extension_type": "pending",
+    "19_distal_type": "pending",
+    "20_writing_tripod": "pending",
+    "21_tripod_variation": "pending",
+    "25_lateral_tripod": "pending",
+}
+
+# template -> {finger or "palm": why it differs from grasp_types.yaml} (report-only rows of
+# ``templates check``, pinned here so a change is noticed).
+DIFFERENCES: dict[str, dict[str, str]] = {
+    "22_parallel_extension": {
+        "palm": "the board lies under the fingers flexed at the knuckles, clear of the palm: the Shadow "
+        "thumb pad cannot face the palm, so it opposes the fingers from below instead",
+    },
+    "30_palmar": {
+        "thumb": "the board rests on the flat palm and fingers; the Shadow thumb base sits below the palm "
+        "plane, so a thumb under the board would dip into it",
+    },
+}
+
+
+@pytest.fixture(scope="module")
+def hand():
+    return load_hand(HAND)
+
+
+@pytest.fixture(scope="module")
+def library(hand):
+    return TemplateLibrary(hand)
+
+
+@pytest.fixture(scope="module")
+def author():
+    """The authoring script as a module (its specs name each template's virtual object)."""
+    sys.path.insert(0, str(SCRIPT.parent.parent))
+    spec = importlib.util.spec_from_file_location("author_shadow", SCRIPT)
+    assert spec and spec.loader
+    module = importlib.util.module_from_spec(spec)
+    sys.modules["author_shadow"] = module  # dataclasses look their module up
+    spec.loader.exec_module(module)
+    return module
+
+
+def _typed(library) -> list:
+    return [t for t in library if t.grasp_type != "fingertip" and t.n_evo == 0]
+
+
+def test_the_library_covers_every_type_or_says_why_not(library) -> None:
+    slugs = {t.slug for t in default_taxonomy().types}
+    shipped = {t.grasp_type for t in _typed(library)}
+    assert len(slugs) == GOAL
+    assert shipped | set(NOT_SHIPPED) == slugs, sorted(slugs - shipped - set(NOT_SHIPPED))
+    assert not shipped & set(NOT_SHIPPED)
+    assert len(shipped) >= GOAL - len(NOT_SHIPPED)
+    for t in _typed(library):
+        assert t.name == resolve_grasp_type(t.grasp_type).slug  # one template per type, named by slug
+
+
+def test_every_template_passes_its_checks(hand, library) -> None:
+    for t in library:
+        failed = [r for r in check_template(hand, t) if not r.ok]
+        assert not failed, f"{t.name}: {failed}"
+
+
+def test_contacting_fingers_agree_with_the_taxonomy(library) -> None:
+    for t in _typed(library):
+        gtype = resolve_grasp_type(t.grasp_type)
+        expected = {f for f in FINGERS if getattr(gtype.contacts, f)}
+        if gtype.contacts.palm:
+            expected.add("palm")
+        actual = {g.name for g in t.required_groups}
+        differ = expected ^ actual
+        assert differ == set(DIFFERENCES.get(t.name, {})), f"{t.name}: differs in {sorted(differ)}"
+
+
+def test_contacts_hold_the_virtual_object_they_were_shaped_around(hand, library, author) -> None:
+    specs = {s.name or s.slug: s for s in author.SPECS}
+    for t in _typed(library):
+        if t.name not in specs:  # authored elsewhere (tools/author_templates.py)
+            continue
+        spec = specs[t.name]
+        geo = template_geometry(hand, t)
+        shape = spec.shape
+        gap = np.abs(shape.sdf(geo.contact_points))
+        assert gap.max() <= 0.005, f"{t.name}: a contact is {gap.max() * 1000:.1f} mm off the object"
+        centre = shape.centre_of(geo.contact_points)
+        args = (geo.contact_points, geo.contact_normals, centre)
+        if spec.wrench:  # carried, not squeezed (palm up): the contacts balance the weight
+            for force in spec.wrench:
+                g = np.concatenate([force, [0.0, 0.0, 0.0]])
+                q = grasp_quality(
+                    *args, mu=(0.6, 0.02), torque_length=shape.size(), g=g, lam=0.0, max_normal=10.0
+                )
+                assert q.error < 1e-3, f"{t.name}: cannot apply {force} (e = {q.error:.3g})"
+        else:
+            q = grasp_quality(*args, mu=(0.6, 0.02), torque_length=shape.size())
+            assert q.error < 1e-3, f"{t.name}: e = {q.error:.3g}"
+        # the contact normals face the object: into it, within 30 degrees of its surface normal
+        for p, n in zip(geo.contact_points, geo.contact_normals, strict=True):
+            inward = shape.core(p) - p
+            inward /= np.linalg.norm(inward)
+            assert n @ inward > np.cos(np.radians(30)), f"{t.name}: a normal points off the object"
+
+
+def test_no_link_dips_into_the_virtual_object(hand, library, author) -> None:
+    specs = {s.name or s.slug: s for s in author.SPECS}
+    for t in _typed(library):
+        if t.name in specs:
+            depth, link = author.dip_depth(hand, t.joints, specs[t.name].shape)
+            assert depth <= 0.005, f"{t.name}: {link} is {depth * 1000:.1f} mm inside the object"
+
+
+def test_the_script_reproduces_a_shipped_template(hand, library, author) -> None:
+    """Rebuilding one spec gives the shipped file's joints (the data is what the script makes)."""
+    spec = next(s for s in author.SPECS if s.slug == "9_palmar_pinch")
+    rebuilt = author.build(spec, hand)
+    shipped = library.get("9_palmar_pinch")
+    assert rebuilt.ok
+    for name, value in shipped.joints.items():
+        assert abs(rebuilt.template.joints[name] - value) < 1e-4, name
