@@ -29,9 +29,7 @@ SCRIPT = Path(__file__).resolve().parents[2] / "tools" / "templates" / "author_s
 # Types not shipped, each with the reason (the test requires shipped + these = all 33).
 NOT_SHIPPED: dict[str, str] = {
     "10_power_disk": "pending",
-    "12_precision_disk": "pending",
     "16_lateral": "pending",
-    "17_index_finger_extension": "pending",
     "18_extension_type": "pending",
     "19_distal_type": "pending",
     "20_writing_tripod": "pending",
@@ -131,9 +129,7 @@ def test_contacts_hold_the_virtual_object_they_were_shaped_around(hand, library,
             assert q.error < 1e-3, f"{t.name}: e = {q.error:.3g}"
         # the contact normals face the object: into it, within 30 degrees of its surface normal
         for p, n in zip(geo.contact_points, geo.contact_normals, strict=True):
-            inward = shape.core(p) - p
-            inward /= np.linalg.norm(inward)
-            assert n @ inward > np.cos(np.radians(30)), f"{t.name}: a normal points off the object"
+            assert author._misalignment(shape, p, n) <= 30, f"{t.name}: a normal points off the object"
 
 
 def test_no_link_dips_into_the_virtual_object(hand, library, author) -> None:

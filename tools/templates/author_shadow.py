@@ -391,9 +391,11 @@ def solve_sites_ik(
 
 
 def _misalignment(shape: Shape, point: np.ndarray, normal: np.ndarray) -> float:
-    """Angle (deg) between a contact normal (root frame) and the object's inward normal there."""
-    inward = shape.core(point) - point
-    inward /= np.linalg.norm(inward)
+    """Angle (deg) between a contact normal (root frame) and the object's inward normal there
+    (minus the gradient of its signed distance: at a disk's edge, between rim and face)."""
+    eps = 1e-4
+    grad = np.array([(shape.sdf(point + eps * e) - shape.sdf(point - eps * e))[0] for e in np.eye(3)])
+    inward = -grad / np.linalg.norm(grad)
     return float(np.degrees(np.arccos(np.clip(normal @ inward, -1.0, 1.0))))
 
 
@@ -704,6 +706,8 @@ _spec(
 # -- power grasps: wraps round bars (axis across the palm, +x) --------------------------------
 
 ALL4 = "ff mf rf lf"
+RIM = (("ff", 0.7), ("mf", 0.25), ("rf", -0.25), ("lf", -0.7))
+"""Each finger's direction (x of (x, 0, 1)) round a disk's rim, index to little."""
 _spec(
     slug="2_small_diameter",
     shape=Cylinder((0.0, -0.032, 0.068), (1, 0, 0), 0.02, half_length=0.05),
@@ -789,21 +793,24 @@ _spec(
 )
 _spec(
     slug="10_power_disk",
-    shape=Disk((0.0, -0.02, 0.08), (0, 1, 0), 0.06, 0.008),
-    ik=dict.fromkeys([*_pads(ALL4, "middle distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
+    shape=Disk((0.0, -0.022, 0.09), (0, 1, 0), 0.05, 0.01),
+    ik={
+        **{f"rh_{f}{ph}_pad": Radial((x, 0, 1)) for f, x in RIM for ph in ("middle", "distal")},
+        "rh_thdistal_pad": Radial((1, 0, -0.3)),
+        "rh_thmiddle_pad": Radial((1, 0, -0.8)),
+    },
     contacts=[*_links(ALL4, "middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
-    q_init=_curl(ALL4, 0.0, 1.3, 0.8),
-    notes="a virtual disk (6.5 cm radius, 1.6 cm thick) on the palm, fingers and thumb round its rim",
+    q_init={**_curl(ALL4, 0.2, 1.3, 0.6), "rh_THJ4": 0.6, "rh_THJ5": -0.2},
+    notes="a virtual disk (5 cm radius, 2 cm thick) on the palm, fingers and thumb round its rim",
 )
 _spec(
     slug="12_precision_disk",
-    shape=Disk((0.008, -0.053, 0.082), (0, 1, 0), 0.045, 0.008),
+    shape=Disk((0.002, -0.06, 0.088), (0, 1, 0), 0.045, 0.02),
     ik=dict.fromkeys([*_pads("ff mf rf lf th", "distal"), "rh_thmiddle_pad"]),
     contacts=[*_links("ff mf rf lf th", "distal"), "rh_thmiddle"],
     q_init=_curl(ALL4, 0.6, 0.9, 0.6),
-    notes="five pads and the thumb middle phalanx round the rim of a virtual disk (4.5 cm radius)",
+    notes="five pads and the thumb middle phalanx round the rim of a virtual disk (4.5 cm radius, 4 cm thick)",
 )
-
 
 # -- side (intermediate) grasps: plates, sticks and pens --------------------------------------
 
@@ -929,26 +936,28 @@ _spec(
 )
 _spec(
     slug="17_index_finger_extension",
-    shape=Cylinder((0.0, -0.03, 0.07), (1, 0, 0.7), 0.015, half_length=0.08),
+    shape=Cylinder((0.0, -0.032, 0.07), (1, 0, 0), 0.018, half_length=0.08),
     ik={
-        **dict.fromkeys([*_pads("mf rf lf", "proximal distal"), *_pads("ff", "proximal middle distal")]),
-        "rh_thdistal_pad": Radial((0, -1, 0), 0.04),
+        **dict.fromkeys([*_pads("mf rf lf", "proximal distal"), "rh_ffdistal_pad"]),
+        "rh_thdistal_pad": Radial((0, -1, -0.5), 0.06),
     },
     contacts=[
         *_links("mf rf lf", "proximal distal"),
-        *_links("ff", "proximal middle distal"),
+        "rh_ffdistal",
         "rh_lfmetacarpal",
         "rh_thdistal",
         "rh_palm",
     ],
     q_init={
         **_curl("mf rf lf", 1.1, 1.1, 0.8),
-        **_straight("ff", 0.4),
+        **_straight("ff", 1.0),
         "rh_THJ4": 0.5,
         "rh_THJ5": 0.3,
         "rh_THJ1": 0.5,
     },
-    notes="a virtual 1.5 cm-radius handle lying obliquely in the palm, wrapped by middle, ring, little; index along it",
+    notes="a virtual 1.8 cm-radius handle wrapped by middle, ring and little against the palm; the index, "
+    "kept straight at its middle and distal joints, presses its pad on the handle (Shadow's index cannot lie "
+    "along a handle its neighbours wrap, so only its distal phalanx touches)",
 )
 _spec(
     slug="19_distal_type",
