@@ -40,6 +40,10 @@ NOT_SHIPPED: dict[str, str] = {
 # template -> {finger or "palm": why it differs from grasp_types.yaml} (report-only rows of
 # ``templates check``, pinned here so a change is noticed).
 DIFFERENCES: dict[str, dict[str, str]] = {
+    "12_precision_disk": {
+        "palm": "a precision (pad-opposition) grasp: the disk is held by the five pads and the thumb "
+        "middle phalanx clear of the palm, as Feix draws it; the reference annotation adds the palm",
+    },
     "22_parallel_extension": {
         "palm": "the board lies under the fingers flexed at the knuckles, clear of the palm: the Shadow "
         "thumb pad cannot face the palm, so it opposes the fingers from below instead",
