@@ -29,12 +29,10 @@ SCRIPT = Path(__file__).resolve().parents[2] / "tools" / "templates" / "author_s
 # Types not shipped, each with the reason (the test requires shipped + these = all 33).
 NOT_SHIPPED: dict[str, str] = {
     "10_power_disk": "pending",
-    "16_lateral": "pending",
     "18_extension_type": "pending",
     "19_distal_type": "pending",
     "20_writing_tripod": "pending",
     "21_tripod_variation": "pending",
-    "25_lateral_tripod": "pending",
 }
 
 # template -> {finger or "palm": why it differs from grasp_types.yaml} (report-only rows of

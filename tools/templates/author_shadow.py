@@ -817,15 +817,19 @@ _spec(
 INDEX_SIDE = "rh_ffmiddle@0.009,0,0.0125"  # radial side of the index middle phalanx
 _spec(
     slug="16_lateral",
-    shape=Plate((0.045, -0.05, 0.1), (1, 0, 0), 0.002, half_extent=0.015),
-    ik={INDEX_SIDE: None, "rh_thdistal_pad": Opposite("rh_ffmiddle")},
+    shape=Plate((0.045, -0.046, 0.103), (1, 0, 0), 0.002, half_extent=0.012),
+    # the thumb pad faces -x only in a small part of its workspace (found by sampling its joints):
+    # the index middle phalanx is brought there, the pad pinches from the other side
+    ik={INDEX_SIDE: (0.043, -0.046, 0.103), "rh_thdistal_pad": (0.047, -0.046, 0.103)},
     contacts=["rh_ffmiddle", "rh_thdistal"],
     q_init={
         **_curl("ff", 1.0, 1.2, 0.6),
         **_curl("mf rf lf", 1.2, 1.4, 1.0),
-        "rh_THJ4": 1.2,
-        "rh_THJ5": 0.3,
-        "rh_THJ1": 0.3,
+        "rh_THJ5": 0.75,
+        "rh_THJ4": 0.6,
+        "rh_THJ3": 0.0,
+        "rh_THJ2": -0.35,
+        "rh_THJ1": 1.3,
     },
     notes="thumb pad pressing a virtual 4 mm card (a key) on the radial side of the index middle phalanx",
 )
@@ -846,11 +850,25 @@ _spec(
 )
 _spec(
     slug="25_lateral_tripod",
-    shape=Cylinder((0.025, -0.04, 0.12), (0, 1, 0), 0.006),
-    ik=dict.fromkeys(["rh_mfmiddle@0.009,0,0.0125", "rh_ffdistal_pad", "rh_thdistal_pad"]),
+    shape=Cylinder((0.034, -0.05, 0.095), (0, 1, 0), 0.01, half_length=0.015),
+    ik={
+        "rh_mfmiddle@0.009,0,0.0125": Radial((-1, 0, 0)),
+        "rh_ffdistal_pad": Radial((0, 0, 1)),
+        "rh_thdistal_pad": Radial((1, 0, 0)),
+    },
     contacts=["rh_mfmiddle", "rh_ffdistal", "rh_thdistal"],
-    q_init={**_curl("ff", 0.6, 1.0, 0.6), **_curl("mf", 0.9, 1.2, 0.6), **_curl("rf lf")},
-    notes="a virtual 6 mm-radius stick pressed by the thumb pad on the middle finger's side, index pad on top",
+    q_init={
+        **_curl("ff", 0.6, 1.2, 0.6),
+        **_curl("mf", 1.0, 1.2, 0.6),
+        **_curl("rf lf", 1.2, 1.4, 1.0),
+        "rh_THJ5": 0.75,
+        "rh_THJ4": 0.6,
+        "rh_THJ3": 0.0,
+        "rh_THJ2": -0.35,
+        "rh_THJ1": 1.3,
+    },
+    notes="a virtual 1 cm-radius, 3 cm-long peg pressed by the thumb pad on the radial side of the middle finger's "
+    "middle phalanx, the index pad on top",
 )
 _spec(
     slug="20_writing_tripod",
