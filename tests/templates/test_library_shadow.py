@@ -31,8 +31,6 @@ NOT_SHIPPED: dict[str, str] = {
     "10_power_disk": "pending",
     "18_extension_type": "pending",
     "19_distal_type": "pending",
-    "20_writing_tripod": "pending",
-    "21_tripod_variation": "pending",
 }
 
 # template -> {finger or "palm": why it differs from grasp_types.yaml} (report-only rows of
@@ -41,6 +39,10 @@ DIFFERENCES: dict[str, dict[str, str]] = {
     "12_precision_disk": {
         "palm": "a precision (pad-opposition) grasp: the disk is held by the five pads and the thumb "
         "middle phalanx clear of the palm, as Feix draws it; the reference annotation adds the palm",
+    },
+    "21_tripod_variation": {
+        "palm": "the ring pad cannot reach a chopstick laid through the thumb-index web (it meets the "
+        "middle finger), so the stick is held by the four pads alone",
     },
     "22_parallel_extension": {
         "palm": "the board lies under the fingers flexed at the knuckles, clear of the palm: the Shadow "

@@ -872,19 +872,39 @@ _spec(
 )
 _spec(
     slug="20_writing_tripod",
-    shape=Cylinder((0.03, -0.03, 0.1), (0.3, -1, -0.6), 0.005, half_length=0.08),
-    ik=dict.fromkeys(["rh_mfmiddle@0.009,0,0.0125", "rh_ffdistal_pad", "rh_thdistal_pad"]),
+    shape=Cylinder((0.034, -0.05, 0.095), (0.3, 0.8, -0.3), 0.006, half_length=0.08),
+    ik={
+        "rh_mfmiddle@0.009,0,0.0125": Radial((-1, 0, 0)),
+        "rh_ffdistal_pad": Radial((0, 0, 1)),
+        "rh_thdistal_pad": Radial((1, 0, 0)),
+    },
     contacts=["rh_mfmiddle", "rh_ffdistal", "rh_thdistal", "rh_palm"],
-    q_init={**_curl("ff", 0.6, 0.8, 0.5), **_curl("mf", 0.9, 1.2, 0.6), **_curl("rf lf")},
-    notes="a virtual pen (5 mm radius) on the middle finger's side, index and thumb pads on it, resting on the palm",
+    q_init={
+        **_curl("ff", 0.6, 1.2, 0.6),
+        **_curl("mf", 1.0, 1.2, 0.6),
+        **_curl("rf lf", 1.2, 1.4, 1.0),
+        "rh_THJ5": 0.75,
+        "rh_THJ4": 0.6,
+        "rh_THJ3": 0.0,
+        "rh_THJ2": -0.35,
+        "rh_THJ1": 1.3,
+    },
+    notes="a virtual pen (6 mm radius) on the radial side of the middle finger's middle phalanx, index pad "
+    "on top, thumb pad opposite, its back resting on the palm by the index knuckle",
 )
 _spec(
     slug="21_tripod_variation",
-    shape=Cylinder((0.03, -0.035, 0.11), (0.3, -1, -0.6), 0.005, half_length=0.08),
-    ik=dict.fromkeys(["rh_ffdistal_pad", "rh_mfdistal_pad", "rh_rfdistal_pad", "rh_thdistal_pad"]),
-    contacts=["rh_ffdistal", "rh_mfdistal", "rh_rfdistal", "rh_thdistal", "rh_palm"],
-    q_init={**_curl("ff mf rf", 0.7, 0.9, 0.5), **_curl("lf")},
-    notes="a virtual chopstick (5 mm radius) on the index, middle and ring pads against the thumb, resting on the palm",
+    # Feix's chopstick grasp rests the stick on the web of the hand too; on the Shadow the ring
+    # pad cannot reach a stick laid through the thumb-index web (it meets the middle finger), so
+    # the stick is held by the four pads alone, tilted towards the palm
+    shape=Cylinder((0.01, -0.065, 0.115), (1, 0.3, 0), 0.005, half_length=0.1),
+    ik={
+        **dict.fromkeys(_pads("ff mf rf", "distal"), Radial((0, 0.5, 1))),
+        "rh_thdistal_pad": Radial((0, -0.5, -1), 0.0),
+    },
+    contacts=_links("ff mf rf th", "distal"),
+    q_init=_curl("lf"),
+    notes="a virtual chopstick (5 mm radius) on the index, middle and ring pads against the thumb pad; no palm contact",
 )
 _spec(
     slug="29_stick",
