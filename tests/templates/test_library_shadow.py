@@ -28,7 +28,6 @@ SCRIPT = Path(__file__).resolve().parents[2] / "tools" / "templates" / "author_s
 
 # Types not shipped, each with the reason (the test requires shipped + these = all 33).
 NOT_SHIPPED: dict[str, str] = {
-    "10_power_disk": "pending",
     "18_extension_type": "pending",
     "19_distal_type": "pending",
 }

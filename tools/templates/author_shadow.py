@@ -304,6 +304,8 @@ class Spec:
     wrench: Sequence[tuple[float, float, float]] = ()
     rounds: int = 3
     align: bool = True
+    limits: Mapping[str, tuple[float, float]] = field(default_factory=dict)
+    """Narrower joint ranges (rad) for the IK (e.g. keep two fingers from spreading into each other)."""
 
 
 @dataclass(frozen=True)
@@ -341,6 +343,7 @@ def solve_sites_ik(
     q0: Mapping[str, float],
     iterations: int = 500,
     soft: frozenset[str] = frozenset(),
+    limits: Mapping[str, tuple[float, float]] | None = None,
 ) -> tuple[dict[str, float], dict[str, float]]:
     """Keypoint IK (mink) on arbitrary link sites; the posture task keeps untargeted joints at
     ``q0``. Returns (joints by name, residual metres by site)."""
@@ -356,6 +359,8 @@ def solve_sites_ik(
         link, p = _site(hand, name)
         sites[name] = f"ik_{i}"
         spec.body(link).add_site(name=f"ik_{i}", pos=list(p))
+    for joint, (lo, hi) in (limits or {}).items():
+        spec.joint(joint).range = [lo, hi]
     model = spec.compile()
     names = [model.joint(j).name for j in range(model.njnt)]
     qv = np.array(model.qpos0)
@@ -497,7 +502,7 @@ def build(spec: Spec, hand: Any = None) -> Result:
                 key = f"{kp.link}@{inner[0]},{inner[1]},{inner[2]}"
                 targets[key] = surface + ALIGN_DEPTH * out
                 soft.add(key)
-        q, residual = solve_sites_ik(hand, targets, q, soft=frozenset(soft))
+        q, residual = solve_sites_ik(hand, targets, q, soft=frozenset(soft), limits=spec.limits)
         residual = {k: v for k, v in residual.items() if k not in soft}
     frames = link_frames_root(hand, q)
     contacts, pts, nrm = [], [], []
@@ -793,15 +798,23 @@ _spec(
 )
 _spec(
     slug="10_power_disk",
-    shape=Disk((0.0, -0.022, 0.09), (0, 1, 0), 0.05, 0.01),
+    shape=Disk((0.006, -0.03, 0.096), (0, 1, 0), 0.042, 0.018),
     ik={
-        **{f"rh_{f}{ph}_pad": Radial((x, 0, 1)) for f, x in RIM for ph in ("middle", "distal")},
-        "rh_thdistal_pad": Radial((1, 0, -0.3)),
-        "rh_thmiddle_pad": Radial((1, 0, -0.8)),
+        **dict.fromkeys(_pads(ALL4, "middle distal")),
+        "rh_thdistal_pad": Radial((1, 0, 0)),
+        "rh_thmiddle_pad": None,
     },
     contacts=[*_links(ALL4, "middle distal"), "rh_thdistal", "rh_thmiddle", "rh_palm"],
-    q_init={**_curl(ALL4, 0.2, 1.3, 0.6), "rh_THJ4": 0.6, "rh_THJ5": -0.2},
-    notes="a virtual disk (5 cm radius, 2 cm thick) on the palm, fingers and thumb round its rim",
+    q_init={
+        **_curl(ALL4, 0.0, 1.5, 0.3),
+        "rh_THJ5": 0.75,
+        "rh_THJ4": 0.6,
+        "rh_THJ3": 0.0,
+        "rh_THJ2": -0.35,
+        "rh_THJ1": 1.3,
+    },
+    limits={"rh_FFJ4": (-0.349, 0.0), "rh_LFJ4": (-0.349, 0.0)},
+    notes="a virtual puck (4.2 cm radius, 3.6 cm thick) on the palm, fingers hooked over its rim, thumb on its side",
 )
 _spec(
     slug="12_precision_disk",
@@ -966,10 +979,10 @@ _spec(
 )
 _spec(
     slug="18_extension_type",
-    shape=Plate((0.0, -0.075, 0.07), (0, 0, 1), 0.015),
+    shape=Plate((0.0, -0.092, 0.122), (0, 0.5, 0.87), 0.015),
     ik=dict.fromkeys([*_pads(ALL4, "distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
     contacts=[*_links(ALL4, "distal"), "rh_thdistal", "rh_thmiddle"],
-    q_init={**_curl(ALL4, 1.3, 0.3, 0.2), "rh_THJ4": 1.2, "rh_THJ5": 0.3, "rh_THJ1": 0.3},
+    q_init={**_straight(ALL4, 1.05), "rh_THJ4": 1.2, "rh_THJ5": 0.3, "rh_THJ1": 0.3},
     notes="a virtual 3 cm-thick plate under the extended finger pads, thumb beneath; no palm contact",
 )
 _spec(
