@@ -29,7 +29,6 @@ SCRIPT = Path(__file__).resolve().parents[2] / "tools" / "templates" / "author_s
 # Types not shipped, each with the reason (the test requires shipped + these = all 33).
 NOT_SHIPPED: dict[str, str] = {
     "18_extension_type": "pending",
-    "19_distal_type": "pending",
 }
 
 # template -> {finger or "palm": why it differs from grasp_types.yaml} (report-only rows of
@@ -38,6 +37,10 @@ DIFFERENCES: dict[str, dict[str, str]] = {
     "12_precision_disk": {
         "palm": "a precision (pad-opposition) grasp: the disk is held by the five pads and the thumb "
         "middle phalanx clear of the palm, as Feix draws it; the reference annotation adds the palm",
+    },
+    "19_distal_type": {
+        "little": "the Shadow little finger is too short to reach the tilted scissors handle that the "
+        "middle and ring fingers clamp; it stays folded",
     },
     "21_tripod_variation": {
         "palm": "the ring pad cannot reach a chopstick laid through the thumb-index web (it meets the "

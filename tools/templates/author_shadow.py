@@ -1012,14 +1012,23 @@ _spec(
 )
 _spec(
     slug="19_distal_type",
-    shape=Cylinder((0.0, -0.04, 0.11), (1, 0, 0), 0.008, half_length=0.06),
-    ik={
-        **dict.fromkeys([*_pads("mf rf lf", "proximal distal"), "rh_ffmiddle_pad"]),
-        "rh_thmiddle_pad": Radial((0, -1, 0), 0.045),
+    # scissors: one handle clamped in the crook of the middle and ring fingers (between their
+    # proximal and distal phalanges), index middle phalanx on it, the thumb's middle phalanx
+    # under its far end; the Shadow little finger is too short to reach the tilted handle
+    shape=Cylinder((0.0, -0.022, 0.125), (1, 0, -0.4), 0.007, half_length=0.06),
+    ik=dict.fromkeys([*_pads("mf rf", "proximal distal"), "rh_ffmiddle_pad", "rh_thmiddle_pad"]),
+    contacts=[*_links("mf rf", "proximal distal"), "rh_ffmiddle", "rh_thmiddle"],
+    q_init={
+        **_curl("mf rf", 0.3, 1.5, 1.2),
+        **_curl("lf", 1.5, 1.5, 1.2),
+        **_curl("ff", 0.3, 1.5, 0.3),
+        "rh_THJ4": 1.0,
+        "rh_THJ5": 0.3,
+        "rh_THJ1": 0.0,
     },
-    contacts=[*_links("mf rf lf", "proximal distal"), "rh_ffmiddle", "rh_thmiddle"],
-    q_init={**_curl("ff mf rf lf", 0.9, 1.5, 0.9), "rh_THJ4": 0.8, "rh_THJ5": 0.3},
-    notes="a virtual 8 mm-radius bar (a scissors handle) in the crook of middle, ring and little, index and thumb on it",
+    limits={"rh_THJ1": (-0.262, 0.2), "rh_FFJ4": (-0.349, 0.0)},
+    notes="a virtual 7 mm-radius scissors handle clamped between the proximal and distal phalanges of the "
+    "middle and ring fingers, index and thumb middle phalanges on it; little finger folded",
 )
 
 
