@@ -27,9 +27,7 @@ FINGERS = ("thumb", "index", "middle", "ring", "little")
 SCRIPT = Path(__file__).resolve().parents[2] / "tools" / "templates" / "author_shadow.py"
 
 # Types not shipped, each with the reason (the test requires shipped + these = all 33).
-NOT_SHIPPED: dict[str, str] = {
-    "18_extension_type": "pending",
-}
+NOT_SHIPPED: dict[str, str] = {}  # every type ships
 
 # template -> {finger or "palm": why it differs from grasp_types.yaml} (report-only rows of
 # ``templates check``, pinned here so a change is noticed).
@@ -37,6 +35,10 @@ DIFFERENCES: dict[str, dict[str, str]] = {
     "12_precision_disk": {
         "palm": "a precision (pad-opposition) grasp: the disk is held by the five pads and the thumb "
         "middle phalanx clear of the palm, as Feix draws it; the reference annotation adds the palm",
+    },
+    "18_extension_type": {
+        "palm": "as in 22_parallel_extension: the plate lies under the fingers, the thumb opposes them "
+        "from below (its pad cannot face the palm), so the palm stays clear",
     },
     "19_distal_type": {
         "little": "the Shadow little finger is too short to reach the tilted scissors handle that the "

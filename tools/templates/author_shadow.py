@@ -979,11 +979,12 @@ _spec(
 )
 _spec(
     slug="18_extension_type",
-    shape=Plate((0.0, -0.092, 0.122), (0, 0.5, 0.87), 0.015),
+    shape=Plate((-0.01, -0.085, 0.076), (0, 0, 1), 0.01),
     ik=dict.fromkeys([*_pads(ALL4, "distal"), "rh_thdistal_pad", "rh_thmiddle_pad"]),
     contacts=[*_links(ALL4, "distal"), "rh_thdistal", "rh_thmiddle"],
-    q_init={**_straight(ALL4, 1.05), "rh_THJ4": 1.2, "rh_THJ5": 0.3, "rh_THJ1": 0.3},
-    notes="a virtual 3 cm-thick plate under the extended finger pads, thumb beneath; no palm contact",
+    q_init={**_curl(ALL4, 1.2, 0.4, 0.3), "rh_THJ4": 1.2, "rh_THJ5": 0.3, "rh_THJ1": 0.3},
+    notes="a virtual 2 cm-thick plate under the four distal pads (distal joints straight), thumb beneath; "
+    "no palm contact (the Shadow thumb pad cannot face the palm)",
 )
 _spec(
     slug="17_index_finger_extension",
