@@ -144,7 +144,12 @@ TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
         "four fingertip pads on a virtual sphere of radius 5.5 cm (larger objects)",
     ),
     "shadow/fingertip_large": lambda: sphere_template(
-        "shadow", "fingertip", "fingertip_large", SHADOW_TIPS, (0.0, -0.075, 0.11), 0.045,
+        "shadow",
+        "fingertip",
+        "fingertip_large",
+        SHADOW_TIPS,
+        (0.0, -0.075, 0.11),
+        0.045,
         "all five distal pads on a virtual sphere of radius 4.5 cm (the type-unaware fingertip grasp)",
     ),
     "shadow/6_prismatic_4_finger": lambda: sphere_template(

@@ -48,7 +48,9 @@ def templates_render_command(
 
 
 def render_command(
-    run_dir: Path = typer.Argument(..., help="A run folder written by `dexonomy synth --out`."),
+    run_dirs: list[Path] = typer.Argument(
+        ..., help="Run folder(s) written by `dexonomy synth --out` (one hand)."
+    ),
     out: Optional[Path] = typer.Option(  # noqa: UP045
         None, "--out", help="Folder for <type>.png and contact_sheet.png (default RUN_DIR/gallery)."
     ),
@@ -67,9 +69,9 @@ def render_command(
     from dexonomy_core.render import render_run
 
     backend = _check_gl()
-    out_dir = out if out is not None else run_dir / "gallery"
+    out_dir = out if out is not None else run_dirs[0] / "gallery"
     result = render_run(
-        run_dir,
+        run_dirs,
         out_dir,
         types=types,
         objects_dir=objects,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -203,7 +203,7 @@ def _run_config(run_dir: Path) -> dict[str, Any]:
 
 
 def render_run(
-    run_dir: str | Path,
+    run_dir: str | Path | Sequence[str | Path],
     out_dir: str | Path,
     *,
     types: str | None = None,
@@ -214,63 +214,83 @@ def render_run(
     """One PNG per grasp type of a run (its best validated grasp) and ``contact_sheet.png``.
 
     Args:
-        run_dir: the run folder (``config.json`` + ``dataset/``).
+        run_dir: the run folder (``config.json`` + ``dataset/``), or several run folders of one
+            hand (e.g. one synthesis per grasp type): each type is taken from the first run
+            that holds a validated grasp of it.
         out_dir: where ``<slug>.png`` and ``contact_sheet.png`` go.
-        types: grasp-type ids for the one resolver (default: every type the run asked for or
-            holds records of).
-        objects_dir: prepared objects (default: ``synth.objects_dir`` of ``config.json``).
+        types: grasp-type ids for the one resolver (default: every type the runs asked for or
+            hold records of).
+        objects_dir: prepared objects (default: ``synth.objects_dir`` of each ``config.json``).
         style: image size, camera and colours.
         progress: called with (slug, path, seconds) after each image.
 
     Raises:
-        ConfigError: not a run folder; no type of ``types`` in the run.
-        DatasetError: the dataset cannot be read.
+        ConfigError: not a run folder; no type of ``types`` in the runs; runs of several hands.
+        DatasetError: a dataset cannot be read.
     """
     from dexonomy_core.dataset import load_run
     from dexonomy_core.hand import load_hand
     from dexonomy_core.taxonomy import resolve_grasp_types
 
-    run_dir, out_dir = Path(run_dir), Path(out_dir)
-    config = _run_config(run_dir)
-    objects = Path(objects_dir or config.get("objects_dir") or "")
-    if not objects.is_dir():
-        raise ConfigError(f"objects folder {objects} of the run does not exist", "pass --objects DIR")
-    dataset = load_run(run_dir)
-    hand_name = dataset.hand or config.get("hand")
-    if not hand_name:
-        raise ConfigError(f"{run_dir}: the run names no hand", "render a run written by `dexonomy synth`")
-    hand = load_hand(hand_name)
+    run_dirs = [Path(run_dir)] if isinstance(run_dir, (str, Path)) else [Path(r) for r in run_dir]
+    out_dir = Path(out_dir)
+    runs = []
+    hand_names = set()
+    for rd in run_dirs:
+        config = _run_config(rd)
+        objects = Path(objects_dir or config.get("objects_dir") or "")
+        if not objects.is_dir():
+            raise ConfigError(
+                f"objects folder {objects} of the run {rd} does not exist", "pass --objects DIR"
+            )
+        dataset = load_run(rd)
+        hand_name = dataset.hand or config.get("hand")
+        if not hand_name:
+            raise ConfigError(f"{rd}: the run names no hand", "render a run written by `dexonomy synth`")
+        hand_names.add(hand_name)
+        present = set(np.asarray(dataset.columns["grasp_type"]).astype(str).tolist())
+        requested: set[str] = set()
+        if config.get("types"):
+            requested = {t.slug for t in resolve_grasp_types(str(config["types"]))}
+        runs.append((rd, dataset, objects, present | requested))
+    if len(hand_names) != 1:
+        raise ConfigError(
+            f"the runs are of several hands ({', '.join(sorted(hand_names))})", "render one hand at a time"
+        )
+    hand = load_hand(hand_names.pop())
 
-    present = set(np.asarray(dataset.columns["grasp_type"]).astype(str).tolist())
-    requested: set[str] = set()
-    if config.get("types"):
-        requested = {t.slug for t in resolve_grasp_types(str(config["types"]))}
-    wanted = present | requested
+    wanted: set[str] = set().union(*(r[3] for r in runs))
     if types:
         chosen = {t.slug for t in resolve_grasp_types(types)}
         wanted &= chosen
         if not wanted:
             raise ConfigError(
                 f"the run has no grasp of {types}",
-                f"its types: {', '.join(_type_order(present | requested))}",
+                f"its types: {', '.join(_type_order(set().union(*(r[3] for r in runs))))}",
             )
     order = _type_order(wanted)
-    best = best_rows(dataset, order)
+    best = [best_rows(r[1], order) for r in runs]
     result = RunRender()
     tiles = []
-    cols = dataset.columns
-    all_types = np.asarray(cols["grasp_type"]).astype(str)
-    all_ok = np.asarray(cols["success"], bool)
     style = style or RenderStyle()
     for slug in order:
-        attempts = int((all_types == slug).sum())
-        successes = int((all_ok & (all_types == slug)).sum())
-        if slug not in best:
+        attempts = successes = 0
+        chosen_run = None
+        for k, (_rd, dataset, _objects, _w) in enumerate(runs):
+            cols = dataset.columns
+            all_types = np.asarray(cols["grasp_type"]).astype(str)
+            all_ok = np.asarray(cols["success"], bool)
+            attempts += int((all_types == slug).sum())
+            successes += int((all_ok & (all_types == slug)).sum())
+            if chosen_run is None and slug in best[k]:
+                chosen_run = k
+        if chosen_run is None:
             result.missing.append(slug)
             tiles.append(Tile(None, slug, f"no validated grasp (0/{attempts})"))
             continue
+        _rd, dataset, objects, _w = runs[chosen_run]
         started = time.perf_counter()
-        grasp = dataset.grasps([best[slug]])[0]
+        grasp = dataset.grasps([best[chosen_run][slug]])[0]
         image = render_grasp(hand, grasp, objects, style)
         path = save_png(image, out_dir / f"{slug}.png")
         seconds = time.perf_counter() - started
@@ -286,7 +306,8 @@ def render_run(
         tiles.append(Tile(image, slug, detail))
         if progress is not None:
             progress(slug, path, seconds)
-    heading = f"{hand.name}: {run_dir.name} — best validated grasp per type"
+    name = run_dirs[0].name if len(run_dirs) == 1 else f"{len(run_dirs)} runs"
+    heading = f"{hand.name}: {name} — best validated grasp per type"
     sheet = contact_sheet(tiles, tile_size=(320, 240), title=heading)
     out_dir.mkdir(parents=True, exist_ok=True)
     result.sheet = out_dir / SHEET_NAME
