@@ -37,15 +37,27 @@ def _mid(hand):  # type: ignore[no-untyped-def]
 
 
 def sphere_template(
-    hand_name: str, grasp_type: str, name: str, keypoints: list[str], centre, radius, notes=""
+    hand_name: str,
+    grasp_type: str,
+    name: str,
+    keypoints: list[str],
+    centre,
+    radius,
+    notes="",
+    spread=1.0,
+    lateral=(0.0, 1.0, 0.0),
 ):  # type: ignore[no-untyped-def]
-    """Pads on a sphere: each pad's IK target is its mid-range position projected on the sphere."""
+    """Pads on a sphere: each pad's IK target is its mid-range position projected on the sphere.
+    ``spread`` > 1 pushes the targets apart along the ``lateral`` axis (root frame) first, so that
+    neighbouring fingertips keep clear of each other."""
     hand = load_hand(hand_name)
     c = np.asarray(centre, float)
+    a = np.asarray(lateral, float) / np.linalg.norm(lateral)
     q0 = _mid(hand)
     targets = {}
     for k in keypoints:
         p = _kp_root(hand, q0, k)
+        p = p + (spread - 1.0) * float((p - c) @ a) * a
         targets[k] = c + radius * (p - c) / np.linalg.norm(p - c)
     q, residual = solve_keypoint_ik(hand, targets, q0, iterations=400)
     towards = {k: c for k in keypoints}
