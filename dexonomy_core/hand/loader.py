@@ -140,27 +140,13 @@ def read_description(path: Path) -> HandDescription:
         HandDescriptionError: YAML syntax error, unknown key, missing or invalid field — one
             line naming the file, the field and what to do.
     """
-    import yaml
     from pydantic import ValidationError
 
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as exc:
-        raise HandDescriptionError(f"cannot read hand description {path}: {exc}", "check the path") from exc
-    try:
-        raw = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" line {mark.line + 1} column {mark.column + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise HandDescriptionError(
-            f"{path}:{where}: YAML syntax error: {problem}", "fix the YAML syntax at that position"
-        ) from exc
-    if not isinstance(raw, dict):
-        raise HandDescriptionError(
-            f"{path}: the file must be a YAML mapping of fields, got {type(raw).__name__}",
-            "start from hands/allegro/hand.yaml",
-        )
+    from dexonomy_core.yamlfile import read_yaml_mapping
+
+    raw = read_yaml_mapping(
+        path, HandDescriptionError, what="hand description", mapping_fix="start from hands/allegro/hand.yaml"
+    )
     try:
         return HandDescription.model_validate(raw)
     except ValidationError as exc:

@@ -244,30 +244,16 @@ def load_types_file(path: Path | str) -> GraspTypesFile:
         TaxonomyError: one line naming the file and the field (missing file, YAML syntax error,
             unknown key, missing field, bad value).
     """
-    import yaml
+    from dexonomy_core.yamlfile import read_yaml_mapping
 
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise TaxonomyError(
-            f"{path}: cannot read grasp-types file ({exc.strerror or exc})",
-            "check the path the plugin registered with registry.add_types_file()",
-        ) from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise TaxonomyError(
-            f"{path}: YAML syntax error{where}: {problem}", "fix the YAML syntax there"
-        ) from None
-    if not isinstance(data, dict):
-        raise TaxonomyError(
-            f"{path}: expected a mapping with 'types' (and 'template_groups'), got {type(data).__name__}",
-            "see taxonomy/grasp_types.yaml for the layout",
-        )
+    data = read_yaml_mapping(
+        path,
+        TaxonomyError,
+        what="grasp-types file",
+        unreadable_fix="check the path the plugin registered with registry.add_types_file()",
+        mapping_fix="give a mapping with 'types' (and 'template_groups'); see taxonomy/grasp_types.yaml",
+    )
     try:
         return GraspTypesFile.model_validate(data)
     except ValidationError as exc:

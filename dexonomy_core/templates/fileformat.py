@@ -77,20 +77,15 @@ def read_template_file(path: Path) -> TemplateFile:
     Raises:
         TemplateError: unreadable file, YAML syntax error, unknown key, wrong type.
     """
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise TemplateError(f"{path}: no such template file", "check the path") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise TemplateError(
-            f"{path}:{where} YAML syntax error: {getattr(exc, 'problem', exc)}", "fix the YAML"
-        ) from None
-    if not isinstance(raw, dict):
-        raise TemplateError(
-            f"{path}: a template file must be a mapping", "see dexonomy_core.templates for the layout"
-        )
+    from dexonomy_core.yamlfile import read_yaml_mapping
+
+    raw = read_yaml_mapping(
+        path,
+        TemplateError,
+        what="template file",
+        unreadable_fix="check the path",
+        mapping_fix="see dexonomy_core.templates for the layout",
+    )
     try:
         return TemplateFile.model_validate(raw)
     except ValidationError as exc:
