@@ -28,6 +28,9 @@ class MujocoRefineConfig(StageConfig):
             (stiffer than MuJoCo's default 0.02 so the 1 mm margin holds under the virtual
             forces; keep timeconst >= 2 × timestep).
         contact_solimp: ``[dmin, dmax, width m]`` impedance of the same contacts.
+        joint_limit_solref: ``[timeconst s, dampratio]`` of the joint limits while refining
+            (stiffer than MuJoCo's default 0.02 so the virtual springs cannot drag a joint
+            past its range; None keeps the model's).
         recompute_targets: recompute each contact's nearest object point every outer step
             (False: fixed in the world from the start, as in the paper, so the hand cannot drift).
         early_stop_m: stop once no contact got closer to its target by more than this during an
@@ -83,6 +86,7 @@ class MujocoRefineConfig(StageConfig):
     contact_margin_m: float = Field(0.001, ge=0)
     contact_solref: tuple[float, float] = (0.004, 1.0)
     contact_solimp: tuple[float, float, float] = (0.95, 0.99, 0.001)
+    joint_limit_solref: tuple[float, float] | None = (0.004, 1.0)
     recompute_targets: bool = False
     early_stop_m: float = Field(1e-4, ge=0)
     root_weld_solref: tuple[float, float] = (0.02, 1.0)

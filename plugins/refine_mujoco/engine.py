@@ -258,6 +258,9 @@ class Refiner:
         obj = scene.object_geom_ids
         model.geom_solref[obj] = cfg.contact_solref
         model.geom_solimp[obj, :3] = cfg.contact_solimp
+        if cfg.joint_limit_solref is not None:
+            # stiff joint limits: the virtual springs must not drag a joint far past its range
+            model.jnt_solref[:] = cfg.joint_limit_solref
         if not cfg.hold_actuators:
             model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
         geom_link = {int(g): model.body(int(model.geom_bodyid[g])).name for g in scene.hand_geom_ids}
