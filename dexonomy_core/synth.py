@@ -137,14 +137,14 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     Raises:
         ConfigError: a bad parameter, or ``out`` holds a run with a different configuration.
     """
-    from dexonomy_core.cli.align import load_objects
     from dexonomy_core.dataset import DatasetWriter, load_run, peak_rss_mb, summarise_run, write_summary
     from dexonomy_core.dataset.schema import UnitKey
     from dexonomy_core.grasp_metrics import GraspMetricsEvaluator
     from dexonomy_core.hand import load_hand
     from dexonomy_core.logging import RunInfo, make_stage_log
+    from dexonomy_core.objects.folder import prepared_object_records
     from dexonomy_core.plugins import registries
-    from dexonomy_core.records import AlignmentRequest, StageVerdict
+    from dexonomy_core.records import AlignmentRequest, Grasp, StageVerdict
     from dexonomy_core.sim.scene import load_convex_pieces
     from dexonomy_core.taxonomy import resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
@@ -181,7 +181,9 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
             f"hand {hand.name} has no template of {', '.join(slugs)}",
             "author one with `dexonomy templates new`, or pick a type `dexonomy templates list` shows",
         )
-    objects = load_objects(Path(config.objects_dir), ",".join(config.objects) if config.objects else None)
+    objects = prepared_object_records(
+        Path(config.objects_dir), ",".join(config.objects) if config.objects else None
+    )
     regs = registries()
 
     per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))
@@ -271,7 +273,6 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
 
             pieces = load_convex_pieces(Path(obj.folder), scale)
             cobj = evaluator.object((obj.id, scale), pieces)
-            refined_by_id = {r.id: r for r in refine_result.output}
             refine_drops = {d.id: d for d in refine_result.drops}
             validated = {g.id: g for g in validate_result.output}
             validate_drops = {d.id: d for d in validate_result.drops}
@@ -282,8 +283,6 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
                 if c.id in refine_drops:
                     d = refine_drops[c.id]
                     verdicts = (align_ok, StageVerdict("refine", config.refiner, False, d.reason, d.filter))
-                    from dexonomy_core.records import Grasp
-
                     g = Grasp.from_stages(
                         c, n_evo=n_evo.get(c.template, 0), refined=d.record, verdicts=verdicts
                     )
@@ -301,7 +300,6 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
                             )
                         )
                 grasps.append(g)
-            _ = refined_by_id
 
             new_templates: list[Any] = []
             successes = [g for g in grasps if g.success]

@@ -35,38 +35,6 @@ def parse_scales(text: str) -> list[float]:
     return values
 
 
-def load_objects(objects_dir: Path, only: str | None = None):
-    """The prepared objects of a folder as :class:`PreparedObject` records."""
-    from dexonomy_core.errors import ObjectError
-    from dexonomy_core.objects.folder import list_prepared_objects
-    from dexonomy_core.records import PreparedObject
-
-    found = list_prepared_objects(objects_dir)
-    if only:
-        wanted = {x.strip() for x in only.split(",") if x.strip()}
-        missing = wanted - {o.id for o in found}
-        if missing:
-            raise ObjectError(
-                f"no prepared object {', '.join(sorted(missing))} in {objects_dir}",
-                f"prepared: {', '.join(o.id for o in found)}",
-            )
-        found = [o for o in found if o.id in wanted]
-    if not found:
-        raise ObjectError(
-            f"{objects_dir} holds no prepared object",
-            "run `dexonomy objects prepare INPUT --out " + str(objects_dir) + "` first",
-        )
-    return [
-        PreparedObject(
-            id=o.id,
-            folder=str(Path(o.path).resolve()),
-            query_mesh="mesh/simplified.obj",
-            convex_pieces=tuple(str(Path(p).relative_to(o.path)) for p in o.piece_paths),
-        )
-        for o in found
-    ]
-
-
 def align_command(
     hand: str = typer.Option(..., "--hand", help="Hand name (`dexonomy hands list`)."),
     template: str = typer.Option(
@@ -100,7 +68,9 @@ def align_command(
 
     loaded = load_hand(hand)
     chosen = TemplateLibrary(loaded).resolve(template)
-    objs = load_objects(objects, only)
+    from dexonomy_core.objects.folder import prepared_object_records
+
+    objs = prepared_object_records(objects, only)
     request = AlignmentRequest(
         batch_id="align",
         hand=loaded.name,

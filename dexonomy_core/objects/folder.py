@@ -333,3 +333,41 @@ def read_failures(objects_dir: str | os.PathLike[str]) -> list[dict[str, Any]]:
             except json.JSONDecodeError:
                 continue
     return records
+
+
+def prepared_object_records(objects_dir: str | os.PathLike[str], only: str | None = None) -> list[Any]:
+    """The prepared objects of a folder as :class:`~dexonomy_core.records.PreparedObject` records.
+
+    Args:
+        objects_dir: folder of prepared objects.
+        only: comma-separated object ids to keep (default: all).
+
+    Raises:
+        ObjectError: an id of ``only`` is not prepared there, or the folder holds none.
+    """
+    from dexonomy_core.records import PreparedObject
+
+    found = list_prepared_objects(objects_dir)
+    if only:
+        wanted = {x.strip() for x in only.split(",") if x.strip()}
+        missing = wanted - {o.id for o in found}
+        if missing:
+            raise ObjectError(
+                f"no prepared object {', '.join(sorted(missing))} in {objects_dir}",
+                f"prepared: {', '.join(o.id for o in found)}",
+            )
+        found = [o for o in found if o.id in wanted]
+    if not found:
+        raise ObjectError(
+            f"{objects_dir} holds no prepared object",
+            "run `dexonomy objects prepare INPUT --out " + str(objects_dir) + "` first",
+        )
+    return [
+        PreparedObject(
+            id=o.id,
+            folder=str(Path(o.path).resolve()),
+            query_mesh="mesh/simplified.obj",
+            convex_pieces=tuple(str(Path(p).relative_to(o.path)) for p in o.piece_paths),
+        )
+        for o in found
+    ]
