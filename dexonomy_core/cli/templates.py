@@ -181,18 +181,13 @@ def new_command(
             f"--qpos: unknown joint(s) {', '.join(unknown)}", f"valid joints: {', '.join(loaded.joint_names)}"
         )
     model = loaded.model
-    joints = {
-        j: float(
-            raw.get(
-                j,
-                0.0
-                if not model.jnt_limited[model.joint(j).id]
-                else np.clip(0.0, *model.jnt_range[model.joint(j).id]),
-            )
-        )
-        * (scale if j in raw else 1.0)
-        for j in loaded.joint_names
-    }
+    joints = {}
+    for j in loaded.joint_names:
+        jid = model.joint(j).id
+        if j in raw:
+            joints[j] = float(raw[j]) * scale
+        else:  # a joint not given rests at 0, moved into its range
+            joints[j] = float(np.clip(0.0, *model.jnt_range[jid])) if model.jnt_limited[jid] else 0.0
     centre = None if towards is None else np.array([float(x) for x in towards.split(",")])
     keypoints = {k.name: k for k in loaded.description.keypoints}
     made = []
