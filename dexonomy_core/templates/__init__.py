@@ -27,6 +27,7 @@ from dexonomy_core.templates.fileformat import (
 from dexonomy_core.templates.geometry import (
     TemplateGeometry,
     check_template,
+    expected_contact_groups,
     place_contact_on_pad,
     template_geometry,
 )
@@ -38,6 +39,7 @@ __all__ = [
     "TemplateGeometry",
     "TemplateLibrary",
     "check_template",
+    "expected_contact_groups",
     "load_template",
     "place_contact_on_pad",
     "read_template_file",

@@ -251,24 +251,33 @@ def check_template(hand: LoadedHand, template: GraspTemplate) -> list[CheckResul
     return results
 
 
+def expected_contact_groups(hand: LoadedHand, grasp_type: str) -> set[str]:
+    """The required-contact groups the taxonomy expects for a grasp type on this hand: its
+    contacting fingers that the hand has, plus ``"palm"`` if the palm is in contact."""
+    from dexonomy_core.taxonomy import FINGERS, resolve_grasp_type
+
+    gtype = resolve_grasp_type(grasp_type)
+    hand_fingers = {f.name for f in hand.description.fingers}
+    expected = {f for f in FINGERS if getattr(gtype.contacts, f)} & hand_fingers
+    if gtype.contacts.palm:
+        expected.add("palm")
+    return expected
+
+
 def _taxonomy_agreement(hand: LoadedHand, template: GraspTemplate) -> CheckResult:
     """Do the template's contacting fingers and palm agree with its type's expected contacts?
     Reported, never failed: hands differ (no little finger, fused phalanges)."""
     from dexonomy_core.taxonomy import resolve_grasp_type
 
     gtype = resolve_grasp_type(template.grasp_type)
-    expected = {f for f in ("thumb", "index", "middle", "ring", "little") if getattr(gtype.contacts, f)}
-    hand_fingers = {f.name for f in hand.description.fingers}
-    expected &= hand_fingers
-    actual = {g.name for g in template.required_groups} - {"palm"}
-    palm_expected = gtype.contacts.palm
-    palm_actual = "palm" in {g.name for g in template.required_groups}
+    expected = expected_contact_groups(hand, template.grasp_type)
+    actual = {g.name for g in template.required_groups}
     diffs = []
-    if expected - actual:
-        diffs.append("missing " + ", ".join(sorted(expected - actual)))
-    if actual - expected:
-        diffs.append("unexpected " + ", ".join(sorted(actual - expected)))
-    if palm_expected != palm_actual:
-        diffs.append("palm " + ("expected" if palm_expected else "not expected"))
+    if (expected - actual) - {"palm"}:
+        diffs.append("missing " + ", ".join(sorted((expected - actual) - {"palm"})))
+    if (actual - expected) - {"palm"}:
+        diffs.append("unexpected " + ", ".join(sorted((actual - expected) - {"palm"})))
+    if ("palm" in expected) != ("palm" in actual):
+        diffs.append("palm " + ("expected" if "palm" in expected else "not expected"))
     detail = "agrees" if not diffs else "note: differs from the taxonomy: " + "; ".join(diffs)
     return CheckResult(f"taxonomy {gtype.slug}", True, detail)

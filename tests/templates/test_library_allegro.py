@@ -10,16 +10,21 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from template_helpers import aim_point
 
 from dexonomy_core.hand import load_hand
 from dexonomy_core.quality import grasp_quality
 from dexonomy_core.taxonomy import resolve_grasp_type
-from dexonomy_core.templates import TemplateLibrary, check_template, template_geometry
+from dexonomy_core.templates import (
+    TemplateLibrary,
+    check_template,
+    expected_contact_groups,
+    template_geometry,
+)
 
 HAND = "allegro"
 MIN_TYPES = 10
 FINGERTIP = {"fingertip_wide", "fingertip_narrow", "fingertip_large"}
-FINGERS = ("thumb", "index", "middle", "ring", "little")
 
 # template -> {finger or "palm": why it differs from grasp_types.yaml}; "little" never counts
 # (Allegro has none; the ring finger takes its place in the wraps).
@@ -55,33 +60,17 @@ def test_every_template_passes_its_checks(hand, library) -> None:
 
 
 def test_contacting_fingers_agree_with_the_taxonomy(hand, library) -> None:
-    hand_fingers = {f.name for f in hand.description.fingers}
     for t in _typed(library):
-        gtype = resolve_grasp_type(t.grasp_type)
-        expected = {f for f in FINGERS if getattr(gtype.contacts, f)} & hand_fingers
-        if gtype.contacts.palm:
-            expected.add("palm")
+        expected = expected_contact_groups(hand, t.grasp_type)
         actual = {g.name for g in t.required_groups}
         differ = expected ^ actual
         assert differ == set(DIFFERENCES.get(t.name, {})), f"{t.name}: differs in {sorted(differ)}"
 
 
-def _aim_point(points: np.ndarray, normals: np.ndarray) -> np.ndarray:
-    """The point closest to every contact's normal line (regularised towards the contacts'
-    centroid along directions no normal constrains, e.g. a cylinder's axis)."""
-    A = 1e-6 * np.eye(3)
-    b = 1e-6 * points.mean(axis=0)
-    for p, n in zip(points, normals, strict=True):
-        P = np.eye(3) - np.outer(n, n)
-        A += P
-        b += P @ p
-    return np.linalg.solve(A, b)
-
-
 def test_contacts_can_hold_the_object_they_were_shaped_around(hand, library) -> None:
     for t in _typed(library):
         geo = template_geometry(hand, t)
-        centre = _aim_point(geo.contact_points, geo.contact_normals)
+        centre = aim_point(geo.contact_points, geo.contact_normals)
         size = float(np.mean(np.linalg.norm(geo.contact_points - centre, axis=1)))
         q = grasp_quality(geo.contact_points, geo.contact_normals, centre, mu=(0.6, 0.02), torque_length=size)
         assert q.error < 1e-3, f"{t.name}: e = {q.error:.3g}"

@@ -19,11 +19,15 @@ import pytest
 from dexonomy_core.hand import load_hand
 from dexonomy_core.quality import grasp_quality
 from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_type
-from dexonomy_core.templates import TemplateLibrary, check_template, template_geometry
+from dexonomy_core.templates import (
+    TemplateLibrary,
+    check_template,
+    expected_contact_groups,
+    template_geometry,
+)
 
 HAND = "shadow"
 GOAL = 33
-FINGERS = ("thumb", "index", "middle", "ring", "little")
 SCRIPT = Path(__file__).resolve().parents[2] / "tools" / "templates" / "author_shadow.py"
 
 # Types not shipped, each with the reason (the test requires shipped + these = all 33).
@@ -102,12 +106,9 @@ def test_every_template_passes_its_checks(hand, library) -> None:
         assert not failed, f"{t.name}: {failed}"
 
 
-def test_contacting_fingers_agree_with_the_taxonomy(library) -> None:
+def test_contacting_fingers_agree_with_the_taxonomy(hand, library) -> None:
     for t in _typed(library):
-        gtype = resolve_grasp_type(t.grasp_type)
-        expected = {f for f in FINGERS if getattr(gtype.contacts, f)}
-        if gtype.contacts.palm:
-            expected.add("palm")
+        expected = expected_contact_groups(hand, t.grasp_type)
         actual = {g.name for g in t.required_groups}
         differ = expected ^ actual
         assert differ == set(DIFFERENCES.get(t.name, {})), f"{t.name}: differs in {sorted(differ)}"

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from template_helpers import aim_point
 
 from dexonomy_core.errors import DexonomyError, TemplateError
 from dexonomy_core.hand import load_hand
@@ -52,14 +53,7 @@ def test_fingertip_template_contacts_face_a_common_centre(allegro) -> None:
     for name in ("fingertip_wide", "fingertip_narrow", "fingertip_large"):
         t = TemplateLibrary(allegro).get(name)
         geo = template_geometry(allegro, t)
-        # least-squares point closest to all normal lines
-        A = np.zeros((3, 3))
-        b = np.zeros(3)
-        for p, n in zip(geo.contact_points, geo.contact_normals, strict=True):
-            P = np.eye(3) - np.outer(n, n)
-            A += P
-            b += P @ p
-        centre = np.linalg.solve(A, b)
+        centre = aim_point(geo.contact_points, geo.contact_normals)  # closest to all normal lines
         for p, n in zip(geo.contact_points, geo.contact_normals, strict=True):
             to_centre = (centre - p) / np.linalg.norm(centre - p)
             assert np.degrees(np.arccos(np.clip(n @ to_centre, -1, 1))) < 5
