@@ -440,6 +440,11 @@ def _modify(spec: mujoco.MjSpec, desc: HandDescription, path: Path) -> None:
 
     # Actuators.
     gains = desc.actuators
+    model_acts = {a.name: a for a in spec.actuators}
+    for aname in gains.remove:
+        if aname not in model_acts:
+            raise _unknown(path, "actuators.remove", "actuator", aname, model_acts)
+        spec.delete(model_acts[aname])
     for jname in gains.add:
         jnt = spec.joint(jname)
         act = spec.add_actuator()

@@ -142,6 +142,8 @@ class Actuators(_Strict):
     Attributes:
         kp: position gain, N m / rad (or N / m).
         forcerange: (min, max) actuator force.
+        remove: actuators of the model deleted first, by name (e.g. a tendon actuator that
+            drives two joints, to be replaced by one actuator per joint with ``add``).
         add: joints that get a new position actuator (models that ship none, e.g. a URDF);
             its ctrlrange is the joint range; named ``<joint>_pos``.
         overrides: per-actuator gains, by actuator name (after ``add``).
@@ -149,6 +151,7 @@ class Actuators(_Strict):
 
     kp: float = Field(default=5.0, gt=0)
     forcerange: tuple[float, float] = (-3.0, 3.0)
+    remove: list[str] = Field(default_factory=list)
     add: list[str] = Field(default_factory=list)
     overrides: dict[str, ActuatorGains] = Field(default_factory=dict)
 

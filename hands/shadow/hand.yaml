@@ -12,6 +12,14 @@ fingers:
   - {name: little, links: [rh_lfdistal, rh_lfmiddle, rh_lfproximal, rh_lfknuckle, rh_lfmetacarpal], tip_link: rh_lfdistal}
   - {name: thumb, links: [rh_thdistal, rh_thmiddle, rh_thhub, rh_thproximal, rh_thbase], tip_link: rh_thdistal}
 palm_links: [rh_palm]
+# Menagerie drives J1+J2 of each finger through one tendon actuator and leaves their split to
+# the dynamics: in simulation the split drifts during the approach and the squeeze (the middle
+# phalanx opens while the distal curls), so grasps refined with both phalanges in contact lose
+# them. Each of J1 and J2 gets its own position actuator instead (22 actuators, as the hand is
+# modelled in DexGraspNet and BODex). See README.md.
+actuators:
+  remove: [rh_A_FFJ0, rh_A_MFJ0, rh_A_RFJ0, rh_A_LFJ0]
+  add: [rh_FFJ2, rh_FFJ1, rh_MFJ2, rh_MFJ1, rh_RFJ2, rh_RFJ1, rh_LFJ2, rh_LFJ1]
 # Grandparent pairs that overlap at the knuckles in 9-12 % of uniform random joint samples, and
 # Menagerie's own thumb exclusion; parent-child pairs are always skipped.
 collision:

@@ -54,12 +54,20 @@ def _broken_mjcf(d: dict[str, Any], tmp: Path) -> None:
     d["model"] = {"file": "broken.xml"}
 
 
+def _misspelled_actuator(d: dict[str, Any], tmp: Path) -> None:
+    d["actuators"] = {"remove": ["ff_a0"]}
+
+
 # case -> (mutation, substrings the one-line message must contain)
 CASES = {
     "unknown key": (_unknown_key, ["unknown key 'palm_normals'", "did you mean 'palm_normal'"]),
     "missing field": (_missing_field, ["missing field 'root_body'", "add it"]),
     "misspelled link": (_misspelled_link, ["fingers[0].links[1]", "'ff_distl'", "did you mean 'ff_distal'"]),
     "missing joint": (_missing_joint, ["locked_joints[0]", "'ffj9'", "valid joints: ffj0"]),
+    "misspelled actuator": (
+        _misspelled_actuator,
+        ["actuators.remove", "no actuator 'ff_a0'", "did you mean 'ffa0'"],
+    ),
     "missing MJCF": (
         _missing_mjcf,
         ["field 'model'", "no_such_model.xml", "does not exist", "fix model.file"],

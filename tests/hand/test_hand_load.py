@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -13,7 +14,7 @@ from dexonomy_core.hand import HandDescription, LoadedHand, load_hand
 EXPECTED = {
     # name: (root body, hand DoF, actuators, equality constraints)
     "allegro": ("palm", 16, 16, 0),
-    "shadow": ("rh_palm", 22, 18, 0),
+    "shadow": ("rh_palm", 22, 22, 0),
     "inspire": ("hand_base_link", 12, 6, 6),
 }
 
@@ -80,13 +81,18 @@ def test_pinocchio_reads_saved_mjcf(hand: LoadedHand) -> None:
     assert pm.nq == hand.model.nq and pm.nv == hand.model.nv
 
 
-def test_shadow_joint_order_and_tendons() -> None:
+def test_shadow_joint_order_and_actuators(shadow_tendon: Any) -> None:
     hand = load_hand("shadow")
     assert hand.joint_names == SHADOW_JOINTS
     m = hand.model
-    assert m.ntendon == 4  # J1 + J2 couplings kept, driven by tendon actuators
+    # the description removes Menagerie's four J1+J2 tendon actuators and actuates each joint
+    assert all(m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_JOINT for i in range(m.nu))
+    driven = sorted(m.joint(int(m.actuator_trnid[i, 0])).name for i in range(m.nu))
+    assert driven == sorted(SHADOW_JOINTS)
+    t = shadow_tendon.model  # Menagerie's own actuation, for comparison
+    assert t.nu == 18 and t.ntendon == 4
     tendon_acts = [
-        m.actuator(i).name for i in range(m.nu) if m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_TENDON
+        t.actuator(i).name for i in range(t.nu) if t.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_TENDON
     ]
     assert sorted(tendon_acts) == ["rh_A_FFJ0", "rh_A_LFJ0", "rh_A_MFJ0", "rh_A_RFJ0"]
     assert "rh_forearm" not in hand.body_names and "rh_wrist" not in hand.body_names

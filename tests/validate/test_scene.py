@@ -55,9 +55,9 @@ def test_free_root_mode_keeps_a_free_joint(allegro):
     np.testing.assert_allclose(d.body("palm").xpos, ROOT_POSE[:3], atol=1e-12)
 
 
-def test_actuator_targets_hold_tendon_driven_joints(shadow):
-    """Shadow couples J1+J2 through tendons: targets = actuator lengths hold the hand at q."""
-    scene = build_scene(shadow, [box_vertices(0.04)])
+def test_actuator_targets_hold_tendon_driven_joints(shadow_tendon):
+    """Menagerie's Shadow couples J1+J2 through tendons: targets = actuator lengths hold the hand at q."""
+    scene = build_scene(shadow_tendon, [box_vertices(0.04)])
     assert scene.model.ntendon > 0
     lo, hi = scene.model.jnt_range[scene.hand_qpos_adr].T
     q = lo + 0.4 * (hi - lo)
