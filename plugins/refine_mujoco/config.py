@@ -73,6 +73,11 @@ class MujocoRefineConfig(StageConfig):
             are mapped to joint torques (the reference code uses 10; 15 validated best of
             5-30 on a six-object YCB subset: GSR 0.38 at 10, 0.56 at 15, 0.56 at 20, 0.53 at 30).
         squeeze_steps: MuJoCo steps (contacts off) to let the squeeze targets settle.
+        squeeze_close_gaps: the squeeze targets first close each found contact's measured gap
+            (the refinement's ≈1 mm margin) through the contact Jacobians, then add the force
+            term; off, the force term alone must travel the gap.
+        squeeze_close_damping_m: damping of that least-squares solve (metres; larger = smaller
+            joint motions where contacts conflict).
         objects_dir: folder of prepared objects (``<objects_dir>/<object_id>/``) used when the
             stage was not given the objects themselves.
         scene_cache: compiled scenes (one per object-scale) kept in memory.
@@ -108,6 +113,8 @@ class MujocoRefineConfig(StageConfig):
     pregrasp_retreat_m: float = Field(0.06, ge=0)
     squeeze_gain: float = Field(15.0, ge=0)
     squeeze_steps: int = Field(300, ge=1)
+    squeeze_close_gaps: bool = True
+    squeeze_close_damping_m: float = Field(0.01, gt=0)
 
     objects_dir: str | None = None
     scene_cache: int = Field(8, ge=1)

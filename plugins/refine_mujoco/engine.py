@@ -737,6 +737,8 @@ class Refiner:
         kp = np.array(m.actuator_gainprm[:, 0])
         kp[kp == 0] = 1.0
         ctrl = np.array(d.actuator_length) + u / kp
+        if cfg.squeeze_close_gaps:
+            ctrl += moment[:, dofs] @ self._closing_motion(b, found, dofs)
         limited = m.actuator_ctrllimited.astype(bool)
         rng = m.actuator_ctrlrange
         ctrl[limited] = np.clip(ctrl[limited], rng[limited, 0], rng[limited, 1])
@@ -759,6 +761,30 @@ class Refiner:
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
         return self._hand_pose(b), ctrl
+
+    def _closing_motion(
+        self, b: _SceneBundle, found: Sequence[tuple[Any, ...]], dofs: np.ndarray
+    ) -> np.ndarray:
+        """Joint motion (over ``dofs``, rad) that brings every found contact point onto the
+        object: each moves its measured gap along the inward normal (damped least squares over
+        the normal rows of the contact Jacobians). The refined grasp keeps a margin (≈1 mm) off
+        the object; without this the squeeze torques must first travel that gap before they
+        press, and with many contacts (power grasps) each one's share of the QP force is too
+        small to do so."""
+        import mujoco
+
+        m, d = b.scene.model, b.data
+        if not found:
+            return np.zeros(len(dofs))
+        jacp = np.zeros((3, m.nv))
+        rows = np.zeros((len(found), len(dofs)))
+        gaps = np.zeros(len(found))
+        for k, (_link, body, p_hand, _po, inward, dist) in enumerate(found):
+            mujoco.mj_jac(m, d, jacp, None, p_hand, int(body))
+            rows[k] = np.asarray(inward) @ jacp[:, dofs]
+            gaps[k] = max(float(dist), 0.0)
+        damping = self.config.squeeze_close_damping_m**2
+        return rows.T @ np.linalg.solve(rows @ rows.T + damping * np.eye(len(found)), gaps)
 
     def _pregrasp(self, b: _SceneBundle) -> tuple[HandPose, float]:
         """Push the hand back with an enlarged margin; the pose and its clearance (m)."""

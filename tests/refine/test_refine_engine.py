@@ -118,8 +118,10 @@ def test_same_input_same_result(allegro: Any) -> None:
     assert a.contacts == b.contacts
 
 
-def test_shadow_tendon_hand(shadow: Any) -> None:
+def test_shadow_tendon_hand(shadow_tendon: Any) -> None:
     import mujoco
+
+    shadow = shadow_tendon
 
     # The tripod on a 2 cm sphere is borderline force closure (residual ≈ 0.002): judge the
     # mechanics here, not the threshold.
@@ -144,3 +146,20 @@ def test_shadow_tendon_hand(shadow: Any) -> None:
     assert len(tendon_acts) == 4
     moved = np.abs(out.squeeze.qpos - out.grasp.qpos)
     assert moved.max() > 0.01
+
+
+def test_squeeze_closes_the_contact_margin(allegro: Any) -> None:
+    """With the force term off (gain 0), the squeeze targets alone bring every contact link from
+    the refinement's ~1 mm margin onto the object; without the gap closing they stay off it."""
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.003)
+    closed = _refine(Refiner(allegro, {"squeeze_gain": 0.0}), case)
+    open_ = _refine(Refiner(allegro, {"squeeze_gain": 0.0, "squeeze_close_gaps": False}), case)
+    assert closed.passed and open_.passed
+    links = {c.link for c in closed.contacts}
+    grasp = _link_distances(allegro, closed.grasp, case)
+    shut = _link_distances(allegro, closed.squeeze, case)
+    kept = _link_distances(allegro, open_.squeeze, case)
+    assert min(grasp[ln] for ln in links) > 5e-4  # the margin is there at the grasp pose
+    for ln in links:
+        assert shut[ln] < 3e-4, (ln, shut[ln])
+        assert kept[ln] > grasp[ln] - 3e-4, (ln, kept[ln])
