@@ -124,3 +124,28 @@ def test_a_run_is_repeated_from_its_config(tmp_path: Path, demo_objects: Path) -
     a = {g.id: g.success for g in load_run(first).grasps()}
     b = {g.id: g.success for g in load_run(second).grasps()}
     assert a == b
+
+
+def test_shadow_large_diameter_wrap_validates(tmp_path: Path, demo_objects: Path) -> None:
+    """Issue 4's simple test grasp of the Shadow 1_large_diameter template: palm, every phalanx
+    and the thumb round a real prepared cylinder (scales 0.06-0.08: a 3.1-4.1 cm radius bar),
+    through alignment, refinement and the six-force validation."""
+    summary = synthesize(
+        SynthConfig(
+            hand="shadow",
+            types="1",
+            objects_dir=str(demo_objects),
+            objects=["cylinder"],
+            scales=[0.06, 0.07, 0.08],
+            attempts=4,
+            samples=4096,
+            jobs=1,
+            seed=0,
+            sinks=[],
+            out=str(tmp_path / "run"),
+        )
+    )
+    assert summary["attempts"] >= 1
+    assert summary["successes"] >= 1, summary["stage_counts"]
+    best = load_run(tmp_path / "run").successes()
+    assert "rh_palm" in {c.link for c in best[0].contacts}
