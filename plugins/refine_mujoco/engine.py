@@ -722,12 +722,11 @@ class Refiner:
         cfg = self.config
         scene, m, d = b.scene, b.scene.model, b.data
         mujoco.mj_forward(m, d)
-        jacp = np.zeros((3, m.nv))
-        tau = np.zeros(m.nv)
-        f_world = quat_rotate(np.broadcast_to(T_world_obj[3:], (len(found), 4)), forces) * cfg.squeeze_gain
+        jacs = np.zeros((len(found), 3, m.nv))  # positional Jacobian of each contact point
         for k, (_link, body, p_hand, _po, _n, _dist) in enumerate(found):
-            mujoco.mj_jac(m, d, jacp, None, p_hand, int(body))
-            tau += jacp.T @ f_world[k]
+            mujoco.mj_jac(m, d, jacs[k], None, p_hand, int(body))
+        f_world = quat_rotate(np.broadcast_to(T_world_obj[3:], (len(found), 4)), forces) * cfg.squeeze_gain
+        tau = np.einsum("kin,ki->n", jacs, f_world)
         dofs = scene.hand_dof_adr
         if m.nu == 0:
             return self._hand_pose(b), np.zeros(0)
@@ -737,8 +736,11 @@ class Refiner:
         kp = np.array(m.actuator_gainprm[:, 0])
         kp[kp == 0] = 1.0
         ctrl = np.array(d.actuator_length) + u / kp
-        if cfg.squeeze_close_gaps:
-            ctrl += moment[:, dofs] @ self._closing_motion(b, found, dofs)
+        if cfg.squeeze_close_gaps and found:
+            inward = np.array([r[4] for r in found], dtype=np.float64)
+            gaps = np.array([max(float(r[5]), 0.0) for r in found])
+            closing = _gap_closing_motion(jacs[:, :, dofs], inward, gaps, cfg.squeeze_close_damping_m)
+            ctrl += moment[:, dofs] @ closing
         limited = m.actuator_ctrllimited.astype(bool)
         rng = m.actuator_ctrlrange
         ctrl[limited] = np.clip(ctrl[limited], rng[limited, 0], rng[limited, 1])
@@ -761,30 +763,6 @@ class Refiner:
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
         return self._hand_pose(b), ctrl
-
-    def _closing_motion(
-        self, b: _SceneBundle, found: Sequence[tuple[Any, ...]], dofs: np.ndarray
-    ) -> np.ndarray:
-        """Joint motion (over ``dofs``, rad) that brings every found contact point onto the
-        object: each moves its measured gap along the inward normal (damped least squares over
-        the normal rows of the contact Jacobians). The refined grasp keeps a margin (≈1 mm) off
-        the object; without this the squeeze torques must first travel that gap before they
-        press, and with many contacts (power grasps) each one's share of the QP force is too
-        small to do so."""
-        import mujoco
-
-        m, d = b.scene.model, b.data
-        if not found:
-            return np.zeros(len(dofs))
-        jacp = np.zeros((3, m.nv))
-        rows = np.zeros((len(found), len(dofs)))
-        gaps = np.zeros(len(found))
-        for k, (_link, body, p_hand, _po, inward, dist) in enumerate(found):
-            mujoco.mj_jac(m, d, jacp, None, p_hand, int(body))
-            rows[k] = np.asarray(inward) @ jacp[:, dofs]
-            gaps[k] = max(float(dist), 0.0)
-        damping = self.config.squeeze_close_damping_m**2
-        return rows.T @ np.linalg.solve(rows @ rows.T + damping * np.eye(len(found)), gaps)
 
     def _pregrasp(self, b: _SceneBundle) -> tuple[HandPose, float]:
         """Push the hand back with an enlarged margin; the pose and its clearance (m)."""
@@ -840,3 +818,23 @@ class Refiner:
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
         return float(clearance)
+
+
+def _gap_closing_motion(
+    jacs: np.ndarray, inward: np.ndarray, gaps: np.ndarray, damping_m: float
+) -> np.ndarray:
+    """Joint motion (rad) that brings every contact point onto the object: each moves its
+    measured gap along its inward normal (damped least squares over the normal rows of the
+    contact Jacobians). The refined grasp keeps a margin (≈1 mm) off the object; without this
+    the squeeze torques must first travel that gap before they press, and with many contacts
+    (power grasps) each one's share of the QP force is too small to do so.
+
+    Args:
+        jacs: (K, 3, n) positional Jacobians of the K contact points over the n hand joints.
+        inward: (K, 3) unit directions from each hand point into the object (world).
+        gaps: (K,) metres each point must travel.
+        damping_m: damping of the solve (metres).
+    """
+    rows = np.einsum("ki,kin->kn", inward, jacs)
+    lhs = rows @ rows.T + damping_m**2 * np.eye(len(gaps))
+    return rows.T @ np.linalg.solve(lhs, gaps)
