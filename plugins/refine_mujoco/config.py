@@ -40,6 +40,16 @@ class MujocoRefineConfig(StageConfig):
         hold_actuators: keep the position actuators on with their targets reset to the current
             joints every outer step (they damp the motion); False disables actuation.
         hand_self_collision: let hand links collide with each other in the simulation.
+        self_contact_solref: ``[timeconst s, dampratio]`` of hand–hand contacts while refining
+            (None keeps the model's, typically 0.02 s; object geoms then get a large ``solmix``
+            so hand–object contacts keep ``contact_solref``). Soft hand–hand contacts let a
+            neighbouring finger sink 0.02-0.3 mm into another under the virtual springs, which
+            the 0.01 mm self-penetration filter rejects (measured on thin YCB objects, Allegro
+            fingertip: 5 of 95 validated at the model's solref, 17 of 106 with 0.004 s and the
+            0.1 mm margin below; neutral on the whole set: 127/255 vs 122/243).
+        self_contact_margin_m: hand–hand contact margin while refining (MuJoCo takes the larger
+            margin of a geom pair, so hand–object pairs keep ``contact_margin_m``); 0.3 mm and
+            more turn self-penetration failures into missing-contact ones.
 
     Filters, in the order they run:
 
@@ -97,6 +107,8 @@ class MujocoRefineConfig(StageConfig):
     root_weld_solref: tuple[float, float] = (0.02, 1.0)
     hold_actuators: bool = True
     hand_self_collision: bool = True
+    self_contact_solref: tuple[float, float] | None = (0.004, 1.0)
+    self_contact_margin_m: float = Field(1e-4, ge=0)
 
     max_start_penetration_m: float = Field(0.01, ge=0)
     joint_limit_tol: float = Field(0.03, ge=0)

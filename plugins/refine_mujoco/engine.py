@@ -258,6 +258,17 @@ class Refiner:
         obj = scene.object_geom_ids
         model.geom_solref[obj] = cfg.contact_solref
         model.geom_solimp[obj, :3] = cfg.contact_solimp
+        hand_geoms = np.asarray(scene.hand_geom_ids, dtype=int)
+        if cfg.self_contact_solref is not None:
+            # hand–hand pairs mix two hand geoms (this solref); hand–object pairs are dominated
+            # by the object's solmix, so they keep contact_solref/solimp.
+            model.geom_solref[hand_geoms] = cfg.self_contact_solref
+            model.geom_solmix[obj] = 1e6
+        if cfg.self_contact_margin_m > 0:
+            # a pair's margin is the larger of its two geoms': hand–object keeps the object's
+            model.geom_margin[hand_geoms] = np.maximum(
+                model.geom_margin[hand_geoms], cfg.self_contact_margin_m
+            )
         if cfg.joint_limit_solref is not None:
             # stiff joint limits: the virtual springs must not drag a joint far past its range
             model.jnt_solref[:] = cfg.joint_limit_solref
