@@ -24,9 +24,14 @@ class AlignConfig:
 
     with distances in metres and ``n_o`` the object's *inward* face normal at the nearest
     point, so that a perfect match has ``n_h = n_o``. The contact-match filter does not threshold
-    ``L``: it requires *every* contact to be within ``max_contact_dist`` and ``max_contact_angle_deg``
-    (real units, per contact — neither a sum nor a mean). ``max_energy`` (sum form, optional) adds a
-    threshold on ``L`` itself.
+    ``L``: it judges each contact in real units (neither a sum nor a mean). At least
+    ``ceil(contact_match_fraction × m)`` of a template's ``m`` contacts must be within
+    ``max_contact_dist`` and ``max_contact_angle_deg``, and every contact within the looser
+    ``max_contact_dist_loose`` / ``max_contact_angle_loose_deg``. With the default fraction 0.8,
+    templates of up to four contacts (fingertip grasps) need every contact tight; a 15-contact
+    power wrap may leave three (typically thumb and palm, which a template can only place on the
+    fingers' virtual surface approximately) for the refinement to close. ``max_energy`` (sum form,
+    optional) adds a threshold on ``L`` itself.
 
     Rotation is optimised as an unnormalised quaternion (normalised inside the energy), the
     translation in metres, and (optionally) the scale as ``log s``.
@@ -46,8 +51,12 @@ class AlignConfig:
         palm_side_min_cos: pose sanity: the object centre must lie in the palm half-space,
             ``dot(palm_normal, unit(c − palm_origin)) > palm_side_min_cos`` ...
         palm_side_near: ... or be within this distance of ``palm_origin`` (metres).
-        max_contact_dist: contact-match filter: every contact within this distance, metres.
+        max_contact_dist: contact-match filter: a tight contact is within this distance, metres ...
         max_contact_angle_deg: ... and its normal within this angle of the object's inward normal.
+        contact_match_fraction: at least this fraction of a template's contacts (rounded up) must
+            be tight; 1.0 requires every contact to be.
+        max_contact_dist_loose: every contact, tight or not, within this distance, metres ...
+        max_contact_angle_loose_deg: ... and this angle.
         max_energy: optional threshold on the summed energy L (None: not used).
         skeleton_filter: run the skeleton-penetration filter (off only for ablations).
         skeleton_inside_test: also reject skeleton segments fully inside the object (winding number).
@@ -85,6 +94,9 @@ class AlignConfig:
     palm_side_near: float = 0.1
     max_contact_dist: float = 0.02
     max_contact_angle_deg: float = 30.0
+    contact_match_fraction: float = 0.8
+    max_contact_dist_loose: float = 0.04
+    max_contact_angle_loose_deg: float = 60.0
     max_energy: float | None = None
     skeleton_filter: bool = True
     skeleton_inside_test: bool = True
@@ -111,10 +123,22 @@ class AlignConfig:
                 )
         if self.k_n < 0:
             raise ConfigError(f"align config k_n={self.k_n!r} must be >= 0", "give a non-negative value")
-        if not 0 < self.max_contact_angle_deg <= 180:
+        for name in ("max_contact_angle_deg", "max_contact_angle_loose_deg"):
+            if not 0 < getattr(self, name) <= 180:
+                raise ConfigError(
+                    f"align config {name}={getattr(self, name)!r} is not in (0, 180]",
+                    "give an angle in degrees",
+                )
+        if not 0 < self.contact_match_fraction <= 1:
             raise ConfigError(
-                f"align config max_contact_angle_deg={self.max_contact_angle_deg!r} is not in (0, 180]",
-                "give an angle in degrees",
+                f"align config contact_match_fraction={self.contact_match_fraction!r} is not in (0, 1]",
+                "give the fraction of contacts that must match tightly (1.0: every contact)",
+            )
+        if self.max_contact_dist_loose < self.max_contact_dist:
+            raise ConfigError(
+                f"align config max_contact_dist_loose={self.max_contact_dist_loose!r} is below "
+                f"max_contact_dist={self.max_contact_dist!r}",
+                "give a loose bound at least as large as the tight one",
             )
         if self.dedup_group not in DEDUP_GROUPS:
             raise ConfigError(

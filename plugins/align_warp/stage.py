@@ -290,6 +290,20 @@ class PoseEvaluation:
         return np.degrees(np.arccos(np.clip(self.cos.min(axis=1), -1.0, 1.0)))
 
 
+def contact_match(dist: np.ndarray, cos: np.ndarray, valid: np.ndarray, cfg: AlignConfig) -> np.ndarray:
+    """(N,) bool: the contact-match rule of :class:`AlignConfig` over (N, M) contact errors.
+
+    ``dist`` in metres, ``cos`` of the normal mismatch, ``valid`` marks each sample's real
+    contacts (templates of fewer contacts are padded)."""
+    tight = (dist <= cfg.max_contact_dist) & (cos >= np.cos(np.radians(cfg.max_contact_angle_deg)))
+    loose = (dist <= cfg.max_contact_dist_loose) & (
+        cos >= np.cos(np.radians(cfg.max_contact_angle_loose_deg))
+    )
+    m = valid.sum(axis=1)
+    need = np.ceil(cfg.contact_match_fraction * m - 1e-9)
+    return np.all(loose | ~valid, axis=1) & ((tight & valid).sum(axis=1) >= need)
+
+
 def skeleton_hits(scene: WarpScene, params: np.ndarray, sample: np.ndarray, cfg: AlignConfig) -> np.ndarray:
     """(K,) int: skeleton segments of each listed sample that cross or lie inside the object."""
     from dexonomy_core.warp_support import import_warp
@@ -454,8 +468,7 @@ class WarpAligner:
 
         # 2. contact match, per contact, real units
         t0 = time.perf_counter()
-        cos_min = np.cos(np.radians(cfg.max_contact_angle_deg))
-        ok = np.all((ev.dist[alive] <= cfg.max_contact_dist) & (ev.cos[alive] >= cos_min), axis=1)
+        ok = contact_match(ev.dist[alive], ev.cos[alive], ev.valid[alive], cfg)
         if cfg.max_energy is not None:
             ok &= ev.energy[alive] <= cfg.max_energy
         step("contact_match", ok, t0)
@@ -570,8 +583,9 @@ def filter_reasons(cfg: AlignConfig) -> dict[str, str]:
             f"≥ {cfg.palm_side_near * 100:g} cm from the palm)"
         ),
         "contact_match": (
-            f"a contact farther than {cfg.max_contact_dist * 1000:g} mm or its normal more than "
-            f"{cfg.max_contact_angle_deg:g}° off{energy}"
+            f"fewer than {cfg.contact_match_fraction:.0%} of the contacts within {cfg.max_contact_dist * 1000:g} mm "
+            f"and {cfg.max_contact_angle_deg:g}°, or a contact beyond {cfg.max_contact_dist_loose * 1000:g} mm "
+            f"or {cfg.max_contact_angle_loose_deg:g}°{energy}"
         ),
         "skeleton": "a skeleton segment crosses the object"
         + (" or lies inside it" if cfg.skeleton_inside_test else ""),

@@ -1,4 +1,4 @@
-"""Skeleton-penetration filter (Warp ray + winding number) and farthest-point de-duplication."""
+"""Contact match, skeleton-penetration filter (Warp ray + winding number), farthest-point de-duplication."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from dexonomy_plugins.align_warp.arrays import AlignmentInputs, TemplateArrays
 from dexonomy_plugins.align_warp.config import AlignConfig
 from dexonomy_plugins.align_warp.dedup import farthest_point_select
 from dexonomy_plugins.align_warp.rotations import quat_from_axis_angle, quat_normalize
-from dexonomy_plugins.align_warp.stage import WarpScene, pack_params, skeleton_hits
+from dexonomy_plugins.align_warp.stage import WarpScene, contact_match, pack_params, skeleton_hits
 from dexonomy_plugins.align_warp.synthetic import CENTRE, box, box_template
 
 Z90 = quat_from_axis_angle(np.array([0.0, 0.0, 1.0]), np.pi / 2)
@@ -22,6 +22,38 @@ def _hits(template: TemplateArrays, quats, positions, scales, inside_test: bool 
     params = pack_params(np.array(quats), np.array(positions), np.array(scales))
     cfg = AlignConfig(skeleton_inside_test=inside_test)
     return skeleton_hits(scene, params, np.arange(n), cfg)
+
+
+def _errors(dists_mm: list[float], m_pad: int = 15) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    m = len(dists_mm)
+    dist = np.zeros((1, m_pad))
+    dist[0, :m] = np.asarray(dists_mm) / 1000
+    valid = np.zeros((1, m_pad), dtype=bool)
+    valid[0, :m] = True
+    return dist, np.ones((1, m_pad)), valid
+
+
+def test_contact_match_needs_every_contact_of_a_small_template() -> None:
+    cfg = AlignConfig()  # 2 cm tight, 4 cm loose, 80 % tight
+    assert contact_match(*_errors([5, 5, 5, 19]), cfg)[0]
+    # four contacts: ceil(0.8 * 4) = 4 must be tight, so one at 2.5 cm rejects the pose
+    assert not contact_match(*_errors([5, 5, 5, 25]), cfg)[0]
+    assert contact_match(*_errors([5, 5, 5, 25]), AlignConfig(contact_match_fraction=0.75))[0]
+
+
+def test_contact_match_lets_a_many_contact_wrap_leave_a_few_loose() -> None:
+    cfg = AlignConfig()
+    wrap = [5.0] * 12 + [25.0, 30.0, 35.0]  # 15 contacts: 12 tight, thumb and palm 2.5-3.5 cm off
+    assert contact_match(*_errors(wrap), cfg)[0]
+    assert not contact_match(*_errors(wrap), AlignConfig(contact_match_fraction=1.0))[0]
+    # one contact beyond the loose bound rejects the pose whatever the others do
+    assert not contact_match(*_errors([5.0] * 14 + [45.0]), cfg)[0]
+    # a wrong normal counts like a far contact
+    dist, cos, valid = _errors([5.0] * 15)
+    cos[0, :4] = np.cos(np.radians(40))  # 4 of 15 beyond 30°: only 11 tight < ceil(12)
+    assert not contact_match(dist, cos, valid, cfg)[0]
+    cos[0, :4] = np.cos(np.radians(70))  # and beyond the loose 60° too
+    assert not contact_match(dist, cos, valid, AlignConfig(contact_match_fraction=0.5))[0]
 
 
 def test_skeleton_rejects_a_hand_pushed_through_and_keeps_one_beside() -> None:
