@@ -42,7 +42,11 @@ GOALS = {
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--objects-src", default=str(REPO.parent / "shared" / "objects" / "ycb"))
+    ap.add_argument(
+        "--objects-src",
+        default=str(REPO.parent / "shared" / "objects" / "ycb"),
+        help="raw meshes to prepare into --objects-dir (cached); '' uses --objects-dir as prepared",
+    )
     ap.add_argument("--objects-dir", default="out/objects/ycb")
     ap.add_argument("--runs-dir", default="out/bench/fingertip_runs")
     ap.add_argument("--hand", default="allegro")
@@ -63,7 +67,8 @@ def main() -> None:
     from dexonomy_core.synth import SynthConfig, synthesize
 
     t0 = time.perf_counter()
-    prepare_batch([args.objects_src], args.objects_dir, jobs=args.jobs)
+    if args.objects_src:
+        prepare_batch([args.objects_src], args.objects_dir, jobs=args.jobs)
     prep_s = time.perf_counter() - t0
     scales = parse_scales(args.scales)
     only = [x for x in args.only.split(",")] if args.only else None
@@ -98,7 +103,7 @@ def main() -> None:
         rows.append([friction, "attempts", summary["attempts"], "-", "-", ""])
         rows.append([friction, "attempts_per_second", summary.get("attempts_per_second"), 323.4, "-", ""])
         rows.append([friction, "validated_per_second", summary.get("validated_per_second"), "-", "-", ""])
-    protocol = f"{args.hand} {args.type}, objects {only or 'all'} of {args.objects_src}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs"
+    protocol = f"{args.hand} {args.type}, objects {only or 'all'} of {args.objects_src or args.objects_dir}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs, alignment on {args.device}"
     print_table(
         f"fingertip benchmark ({protocol})", ["friction", "metric", "ours", "paper", "goal", "met"], rows
     )

@@ -39,6 +39,7 @@ def main() -> None:
     ap.add_argument("--epochs", type=int, default=1)
     ap.add_argument("--friction", default="normal")
     ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--device", default="cpu", help="Warp device of the alignment (cpu or cuda)")
     ap.add_argument("--json", default="out/bench/taxonomy.json")
     args = ap.parse_args()
 
@@ -64,6 +65,7 @@ def main() -> None:
             values = dict(
                 hand=args.hand, types=t.slug, objects_dir=args.objects_dir, out=str(Path(args.runs_dir) / tag),
                 scales=scales, attempts=args.attempts, epochs=args.epochs, friction=friction, objects=only, sinks=[],
+                device=args.device,
             )  # fmt: skip
             if args.jobs:
                 values["jobs"] = args.jobs
@@ -105,7 +107,7 @@ def main() -> None:
                     9.1,
                 ]
             )
-    protocol = f"{args.hand}, {len(types)} types, objects {only or 'all'} of {args.objects_dir}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs"
+    protocol = f"{args.hand}, {len(types)} types, objects {only or 'all'} of {args.objects_dir}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs, alignment on {args.device}"
     print_table(
         f"taxonomy benchmark ({protocol})",
         ["friction", "type", "group", "attempts", "successes", "GSR", "OSR", "CLN", "paper"],
