@@ -184,6 +184,8 @@ def shape(
     normal_weight: float = 5.0,
     collision_weight: float = 3.0,
     balance_weight: float = 20.0,
+    limit_margin: float = 0.0,
+    limit_weight: float = 30.0,
     notes: str = "",
 ) -> Result:
     """Shape a hand around ``obj`` and build the template.
@@ -206,6 +208,10 @@ def shape(
         collision_weight: push out of the object and apart from other links.
         balance_weight: pull of the mean contact direction (towards the centre or axis) to
             zero, so that the contacts surround the object (spheres and cylinders).
+        limit_margin: radians each shaped joint is pushed to keep from its limits (0: none). A
+            thumb shaped against three of its limits at once cannot move in refinement: the
+            first Allegro 7/8/14 templates lost every attempt to "thumb does not touch".
+        limit_weight: weight of that push (per radian, against mm of distance).
         notes: the template's notes.
     """
     from scipy.optimize import least_squares
@@ -238,6 +244,10 @@ def shape(
         for k in clear:
             r.append(max(0.0, 3.0 - link_gap(hand, frames, links[k], o, kps[k][0]) * 1000.0))
         r.extend(posture_weight * (z[:n_q] - shaping.x0))
+        if limit_margin > 0:
+            x = z[:n_q]
+            r.extend(limit_weight * np.maximum(0.0, limit_margin - (x - shaping.lower)))
+            r.extend(limit_weight * np.maximum(0.0, limit_margin - (shaping.upper - x)))
         return np.concatenate([np.asarray(r), collisions.residuals(q, o, collision_weight)])
 
     z0 = np.concatenate([shaping.x0, np.zeros(len(dirs))])
@@ -460,6 +470,7 @@ def _make(
     oppose: Sequence[tuple[str, str]] = (),
     name: str | None = None,
     posture_weight: float = 0.3,
+    limit_margin: float = 0.0,
 ) -> Callable[[], Result]:
     def make() -> Result:
         hand = _allegro()
@@ -476,6 +487,7 @@ def _make(
             oppose=oppose,
             move=move,
             posture_weight=posture_weight,
+            limit_margin=limit_margin,
             notes=notes,
         )
 
@@ -554,6 +566,7 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         _cyl(0.02, x=0.07, z=0.09),
         [*TIPS, "th_tip_pad"],
         "index, middle and ring tip pads opposed by the thumb tip across a virtual bar of radius 2 cm",
+        limit_margin=0.15,
     ),
     "8_prismatic_2_finger": _make(
         "8_prismatic_2_finger",
@@ -562,6 +575,7 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         "index and middle tip pads opposed by the thumb tip across a virtual bar of radius 1.5 cm; ring folded",
         q=_q(rfj1=1.2, rfj2=1.2, rfj3=1.0),
         move=((1, 0, 0), (0, 0, 1), (0, 1, 0)),
+        limit_margin=0.15,
     ),
     "9_palmar_pinch": _make(
         "9_palmar_pinch",
@@ -595,6 +609,7 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         "index, middle and thumb tips on a virtual sphere of radius 2 cm; ring folded",
         q=_q(rfj1=1.2, rfj2=1.2, rfj3=1.0),
         move=((1, 0, 0), (0, 0, 1), (0, 1, 0)),
+        limit_margin=0.15,
     ),
     "16_lateral": _make(
         "16_lateral",

@@ -3,17 +3,17 @@ schema_version: 1
 hand: allegro
 type: 14_tripod
 joint_units: rad
-joints: {ffj0: -0.010475, ffj1: 0.442495, ffj2: 0.520792, ffj3: 1.361148, mfj0: 0.294567, mfj1: -0.196, mfj2: 1.629996,
-  mfj3: 0.025358, rfj0: -0.0, rfj1: 1.2, rfj2: 1.2, rfj3: 1.0, thj0: 1.396, thj1: -0.09263, thj2: 1.470415, thj3: -0.121146}
+joints: {ffj0: -0.107722, ffj1: -0.048325, ffj2: 1.313394, ffj3: 0.537776, mfj0: 0.120335, mfj1: -0.04891, mfj2: 1.33155,
+  mfj3: 0.547818, rfj0: -0.0, rfj1: 1.2, rfj2: 1.2, rfj3: 1.0, thj0: 1.253914, thj1: 0.034657, thj2: 1.470087, thj3: -0.016233}
 contacts:
 - link: ff_tip
-  point: [0.010301, -0.006155, 0.024364]
-  normal: [0.858428, -0.512934, 0.0]
+  point: [0.010106, -0.006471, 0.025564]
+  normal: [0.842165, -0.53922, 0.0]
 - link: mf_tip
-  point: [0.010783, 0.005263, 0.029149]
-  normal: [0.898611, 0.438571, 0.012408]
+  point: [0.00972, 0.007037, 0.02655]
+  normal: [0.810006, 0.586421, 0.0]
 - link: th_tip
-  point: [0.002767, 0.005649, 0.053219]
-  normal: [0.230565, 0.470791, 0.851584]
+  point: [0.002433, 0.005261, 0.053507]
+  normal: [0.202747, 0.438384, 0.875622]
 n_evo: 0
 notes: index, middle and thumb tips on a virtual sphere of radius 2 cm; ring folded

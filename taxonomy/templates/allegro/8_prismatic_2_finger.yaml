@@ -3,18 +3,18 @@ schema_version: 1
 hand: allegro
 type: 8_prismatic_2_finger
 joint_units: rad
-joints: {ffj0: 0.469614, ffj1: -0.034606, ffj2: 1.702729, ffj3: -0.207772, mfj0: 0.00012, mfj1: 0.803172, mfj2: 0.34942,
-  mfj3: 1.154663, rfj0: -0.0, rfj1: 1.450006, rfj2: 1.367009, rfj3: 1.0, thj0: 1.395681, thj1: -0.105, thj2: 1.304405,
-  thj3: -0.161996}
+joints: {ffj0: 0.322518, ffj1: -0.049382, ffj2: 1.562003, ffj3: 0.135931, mfj0: -0.0, mfj1: 0.745428, mfj2: 0.50847,
+  mfj3: 1.036411, rfj0: -0.0, rfj1: 1.462607, rfj2: 1.328912, rfj3: 1.0, thj0: 1.021105, thj1: 0.034739, thj2: 1.325282,
+  thj3: -0.015622}
 contacts:
 - link: ff_tip
-  point: [0.011608, -0.002305, 0.030986]
-  normal: [0.967327, -0.192099, 0.16546]
+  point: [0.011732, -0.000977, 0.031326]
+  normal: [0.977653, -0.08144, 0.193811]
 - link: mf_tip
-  point: [0.012, 1.0e-06, 0.015179]
-  normal: [1.0, 6.8e-05, 0.0]
+  point: [0.012, -0.0, 0.012824]
+  normal: [1.0, -0.0, 0.0]
 - link: th_tip
-  point: [0.005583, 0.006786, 0.051171]
-  normal: [0.465279, 0.565539, 0.680942]
+  point: [0.002351, 0.006827, 0.052585]
+  normal: [0.195915, 0.568883, 0.798743]
 n_evo: 0
 notes: index and middle tip pads opposed by the thumb tip across a virtual bar of radius 1.5 cm; ring folded
