@@ -31,6 +31,8 @@ VARIANTS = {
         "align": {
             "max_contact_dist": 10.0,
             "max_contact_angle_deg": 180.0,
+            "max_contact_dist_loose": 10.0,
+            "max_contact_angle_loose_deg": 180.0,
             "skeleton_filter": False,
             "quality": False,
         }
