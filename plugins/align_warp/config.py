@@ -51,7 +51,11 @@ class AlignConfig:
         palm_side_min_cos: pose sanity: the object centre must lie in the palm half-space,
             ``dot(palm_normal, unit(c − palm_origin)) > palm_side_min_cos`` ...
         palm_side_near: ... or be within this distance of ``palm_origin`` (metres).
-        max_contact_dist: contact-match filter: a tight contact is within this distance, metres ...
+        max_contact_dist: contact-match filter: a tight contact is within this distance, metres
+            (1.5 cm: on 18 YCB x 3 scales x 6 attempts, Allegro fingertip, 124 of 230 attempts
+            validated against 127 of 255 at 2 cm and 110 of 190 at 1 cm — the removed attempts
+            were those whose thumb or neighbouring fingertips the refinement could not bring
+            onto the object; Shadow types 1, 3, 11, 13, 27 kept their successes) ...
         max_contact_angle_deg: ... and its normal within this angle of the object's inward normal.
         contact_match_fraction: at least this fraction of a template's contacts (rounded up) must
             be tight; 1.0 requires every contact to be.
@@ -92,7 +96,7 @@ class AlignConfig:
     scale_bounds: tuple[float, float] | None = None
     palm_side_min_cos: float = 0.1
     palm_side_near: float = 0.1
-    max_contact_dist: float = 0.02
+    max_contact_dist: float = 0.015
     max_contact_angle_deg: float = 30.0
     contact_match_fraction: float = 0.8
     max_contact_dist_loose: float = 0.04

@@ -44,7 +44,7 @@ def test_align_cli_writes_candidates_summary_and_mcap(tmp_path: Path, demo_objec
     with np.load(out / "candidates.npz") as c:
         assert len(c["obj_pos"]) == summary["kept"]
         # four-contact templates: every contact must be tight (ceil(0.8 * 4) = 4)
-        assert np.all(c["max_contact_dist"] <= 0.02) and np.all(c["max_contact_angle_deg"] <= 30)
+        assert np.all(c["max_contact_dist"] <= 0.015) and np.all(c["max_contact_angle_deg"] <= 30)
     from dexonomy_plugins.log_mcap.reader import read_mcap
 
     log = read_mcap(next(out.glob("*.mcap")))

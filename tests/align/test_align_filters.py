@@ -34,18 +34,24 @@ def _errors(dists_mm: list[float], m_pad: int = 15) -> tuple[np.ndarray, np.ndar
 
 
 def test_contact_match_needs_every_contact_of_a_small_template() -> None:
-    cfg = AlignConfig()  # 2 cm tight, 4 cm loose, 80 % tight
+    cfg = AlignConfig(max_contact_dist=0.02)  # 2 cm tight, 4 cm loose (default), 80 % tight
     assert contact_match(*_errors([5, 5, 5, 19]), cfg)[0]
     # four contacts: ceil(0.8 * 4) = 4 must be tight, so one at 2.5 cm rejects the pose
     assert not contact_match(*_errors([5, 5, 5, 25]), cfg)[0]
-    assert contact_match(*_errors([5, 5, 5, 25]), AlignConfig(contact_match_fraction=0.75))[0]
+    assert contact_match(
+        *_errors([5, 5, 5, 25]), AlignConfig(max_contact_dist=0.02, contact_match_fraction=0.75)
+    )[0]
+    # the default tight bound is 1.5 cm
+    assert not contact_match(*_errors([5, 5, 5, 19]), AlignConfig())[0]
 
 
 def test_contact_match_lets_a_many_contact_wrap_leave_a_few_loose() -> None:
-    cfg = AlignConfig()
+    cfg = AlignConfig(max_contact_dist=0.02)
     wrap = [5.0] * 12 + [25.0, 30.0, 35.0]  # 15 contacts: 12 tight, thumb and palm 2.5-3.5 cm off
     assert contact_match(*_errors(wrap), cfg)[0]
-    assert not contact_match(*_errors(wrap), AlignConfig(contact_match_fraction=1.0))[0]
+    assert not contact_match(*_errors(wrap), AlignConfig(max_contact_dist=0.02, contact_match_fraction=1.0))[
+        0
+    ]
     # one contact beyond the loose bound rejects the pose whatever the others do
     assert not contact_match(*_errors([5.0] * 14 + [45.0]), cfg)[0]
     # a wrong normal counts like a far contact
@@ -53,7 +59,9 @@ def test_contact_match_lets_a_many_contact_wrap_leave_a_few_loose() -> None:
     cos[0, :4] = np.cos(np.radians(40))  # 4 of 15 beyond 30°: only 11 tight < ceil(12)
     assert not contact_match(dist, cos, valid, cfg)[0]
     cos[0, :4] = np.cos(np.radians(70))  # and beyond the loose 60° too
-    assert not contact_match(dist, cos, valid, AlignConfig(contact_match_fraction=0.5))[0]
+    assert not contact_match(
+        dist, cos, valid, AlignConfig(max_contact_dist=0.02, contact_match_fraction=0.5)
+    )[0]
 
 
 def test_skeleton_rejects_a_hand_pushed_through_and_keeps_one_beside() -> None:

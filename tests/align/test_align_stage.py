@@ -47,7 +47,7 @@ def test_best_candidate_matches_the_fingertips(shape: str) -> None:
     assert np.linalg.norm((c.obj_pos[best] - CENTRE)[fixed]) < 1e-3
     assert c.scale[best] == pytest.approx(scale)
     # every kept candidate passed the contact filter in real units
-    assert np.all(c.max_contact_dist <= 0.02) and np.all(c.max_contact_angle_deg <= 30.0)
+    assert np.all(c.max_contact_dist <= 0.015) and np.all(c.max_contact_angle_deg <= 30.0)
     # counts add up: nothing is padded back in
     assert result.samples == 192
     assert list(result.removed_by) == list(FILTERS)
@@ -141,7 +141,7 @@ def test_summary_and_files(tmp_path) -> None:
     reports = filter_reports(res)
     assert [r.name for r in reports] == list(FILTERS) and reports[0].n_in == 32
     assert reports[-1].n_in - reports[-1].removed == res.kept
-    assert "20 mm" in reports[1].reason
+    assert "15 mm" in reports[1].reason and "40 mm" in reports[1].reason
     back = Candidates.load_npz(paths["candidates"])
     np.testing.assert_array_equal(back.obj_quat, res.candidates.obj_quat)
 
