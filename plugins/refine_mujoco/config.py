@@ -46,10 +46,12 @@ class MujocoRefineConfig(StageConfig):
             neighbouring finger sink 0.02-0.3 mm into another under the virtual springs, which
             the 0.01 mm self-penetration filter rejects (measured on thin YCB objects, Allegro
             fingertip: 5 of 95 validated at the model's solref, 17 of 106 with 0.004 s and the
-            0.1 mm margin below; neutral on the whole set: 127/255 vs 122/243).
-        self_contact_margin_m: hand–hand contact margin while refining (MuJoCo takes the larger
-            margin of a geom pair, so hand–object pairs keep ``contact_margin_m``); 0.3 mm and
-            more turn self-penetration failures into missing-contact ones.
+            margin below; neutral on the whole set: 127/255 vs 122/243).
+        self_contact_margin_m: margin given to every hand geom while refining. MuJoCo adds the
+            two geoms' margins of a pair, so hand–hand pairs get twice this (0.2 mm) and
+            hand–object pairs ``contact_margin_m`` plus this (1.1 mm with the defaults; the
+            measurements above ran so). Hand geom margins of 0.2 mm and more (hand–hand pairs
+            0.4 mm and more) turn self-penetration failures into missing-contact ones.
 
     Filters, in the order they run:
 

@@ -265,7 +265,8 @@ class Refiner:
             model.geom_solref[hand_geoms] = cfg.self_contact_solref
             model.geom_solmix[obj] = 1e6
         if cfg.self_contact_margin_m > 0:
-            # a pair's margin is the larger of its two geoms': hand–object keeps the object's
+            # MuJoCo adds a pair's two geom margins: hand–hand pairs get 2x this, hand–object
+            # pairs contact_margin_m + this
             model.geom_margin[hand_geoms] = np.maximum(
                 model.geom_margin[hand_geoms], cfg.self_contact_margin_m
             )

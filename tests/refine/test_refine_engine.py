@@ -163,3 +163,34 @@ def test_squeeze_closes_the_contact_margin(allegro: Any) -> None:
     for ln in links:
         assert shut[ln] < 3e-4, (ln, shut[ln])
         assert kept[ln] > grasp[ln] - 3e-4, (ln, kept[ln])
+
+
+def test_hand_hand_contacts_are_stiff_while_hand_object_contacts_keep_their_settings(
+    allegro: Any, allegro_refiner: Refiner
+) -> None:
+    import mujoco
+
+    cfg = allegro_refiner.config
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.0005)  # inside the 1 mm margin
+    out = _refine(allegro_refiner, case)
+    b = allegro_refiner.scene_for(case.object_id, case.pieces)
+    m, d = b.scene.model, b.data
+    hand = np.asarray(b.scene.hand_geom_ids)
+    assert np.allclose(m.geom_solref[hand], cfg.self_contact_solref)
+    assert np.all(m.geom_margin[hand] >= cfg.self_contact_margin_m)
+    # At the start pose the fingertips are 0.5 mm from the sphere: the hand–object contacts
+    # MuJoCo detects carry the object's solref (not the hand's stiff one) and the sum of the
+    # two geoms' margins.
+    b.scene.set_object_pose(d, case.T_world_obj)
+    b.scene.set_hand(d, out.start.root_pose, out.start.qpos)
+    mujoco.mj_forward(m, d)
+    obj = set(np.asarray(b.scene.object_geom_ids).tolist())
+    pairs = [
+        d.contact[k]
+        for k in range(d.ncon)
+        if (int(d.contact[k].geom[0]) in obj) != (int(d.contact[k].geom[1]) in obj)
+    ]
+    assert pairs
+    for c in pairs:
+        assert np.allclose(c.solref, cfg.contact_solref, atol=1e-6)
+        assert abs(c.includemargin - (cfg.contact_margin_m + cfg.self_contact_margin_m)) < 1e-9
