@@ -18,9 +18,10 @@ the alignment put it. How one attempt runs:
    before each outer step the velocities are zeroed and the position actuators' targets are set
    to the current joints (they damp, they do not pull back). Gravity off, frictionless contacts
    (condim 1), pyramidal cone.
-4. **Margin.** Hand–object contacts have a 1 mm margin with gap 0, so a contact is *active*
-   1 mm before touch: MuJoCo repels the hand before it penetrates and the contact distances end
-   in about [0, 2 mm].
+4. **Margin.** Hand–object contacts have a ≈1 mm margin with gap 0 (``contact_margin_m`` on the
+   object plus the hand geoms' ``self_contact_margin_m``: MuJoCo adds a pair's margins), so a
+   contact is *active* before touch: MuJoCo repels the hand before it penetrates and the contact
+   distances end in about [0, 2 mm]. Hand–hand pairs get twice the hand geoms' margin.
 5. **Early stop** once no contact got closer to its target by more than ``early_stop_m`` (0.1 mm)
    in an outer step and nothing penetrates.
 
