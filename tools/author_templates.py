@@ -46,56 +46,35 @@ def sphere_template(
     notes="",
     spread=1.0,
     lateral=(0.0, 1.0, 0.0),
+    thumb=None,
+    opposition=0.0,
 ):  # type: ignore[no-untyped-def]
     """Pads on a sphere: each pad's IK target is its mid-range position projected on the sphere.
     ``spread`` > 1 pushes the targets apart along the ``lateral`` axis (root frame) first, so that
-    neighbouring fingertips keep clear of each other."""
+    neighbouring fingertips keep clear of each other.
+
+    On a sphere larger than ~5 cm the projection leaves every pad on one cap (the thumb's
+    normal ~80° from opposing the fingers'), which no low-friction contact set balances:
+    ``opposition`` in [0, 1] blends the direction of the ``thumb`` keypoint's target from its
+    projection towards the antipode of the other pads' mean direction."""
     hand = load_hand(hand_name)
     c = np.asarray(centre, float)
     a = np.asarray(lateral, float) / np.linalg.norm(lateral)
     q0 = _mid(hand)
-    targets = {}
+    unit = {}
     for k in keypoints:
         p = _kp_root(hand, q0, k)
         p = p + (spread - 1.0) * float((p - c) @ a) * a
-        targets[k] = c + radius * (p - c) / np.linalg.norm(p - c)
+        unit[k] = (p - c) / np.linalg.norm(p - c)
+    if thumb is not None and opposition > 0:
+        fingers = sum(unit[k] for k in keypoints if k != thumb)
+        fingers = fingers / np.linalg.norm(fingers)
+        blended = (1.0 - opposition) * unit[thumb] - opposition * fingers
+        unit[thumb] = blended / np.linalg.norm(blended)
+    targets = {k: c + radius * u for k, u in unit.items()}
     q, residual = solve_keypoint_ik(hand, targets, q0, iterations=400)
     towards = {k: c for k in keypoints}
     return _finish(hand, grasp_type, name, q, keypoints, towards, residual, notes)
-
-
-def opposed_sphere_template(
-    hand_name: str,
-    grasp_type: str,
-    name: str,
-    finger_keypoints: list[str],
-    thumb_keypoint: str,
-    centre,
-    radius,
-    opposition=0.5,
-    notes="",
-):  # type: ignore[no-untyped-def]
-    """Pads on a large sphere with the thumb turned towards the fingers.
-
-    Projecting the mid-range pads on a sphere larger than ~5 cm leaves every pad on one cap
-    (the thumb's normal ~80° from opposing the fingers'), which no low-friction contact set
-    balances. Here the thumb's target direction is blended, by ``opposition`` in [0, 1], from
-    its projection towards the antipode of the fingers' mean direction."""
-    hand = load_hand(hand_name)
-    c = np.asarray(centre, float)
-    q0 = _mid(hand)
-    unit = {}
-    for k in [*finger_keypoints, thumb_keypoint]:
-        d = _kp_root(hand, q0, k) - c
-        unit[k] = d / np.linalg.norm(d)
-    fingers = sum(unit[k] for k in finger_keypoints)
-    fingers = fingers / np.linalg.norm(fingers)
-    thumb = (1.0 - opposition) * unit[thumb_keypoint] - opposition * fingers
-    unit[thumb_keypoint] = thumb / np.linalg.norm(thumb)
-    targets = {k: c + radius * u for k, u in unit.items()}
-    q, residual = solve_keypoint_ik(hand, targets, q0, iterations=400)
-    keypoints = [*finger_keypoints, thumb_keypoint]
-    return _finish(hand, grasp_type, name, q, keypoints, {k: c for k in keypoints}, residual, notes)
 
 
 def cylinder_template(
@@ -191,27 +170,27 @@ TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
     ),
     # Objects larger than the 5.5 cm sphere (measured: on YCB at half-diagonals >= 0.11 m the three
     # templates above left no alignment candidate, mostly by the low-friction quality filter).
-    "allegro/fingertip_xl": lambda: opposed_sphere_template(
+    "allegro/fingertip_xl": lambda: sphere_template(
         "allegro",
         "fingertip",
         "fingertip_xl",
-        ALLEGRO_TIPS[:3],
-        ALLEGRO_TIPS[3],
+        ALLEGRO_TIPS,
         (0.105, 0.0, 0.0),
         0.065,
+        "four fingertip pads on a virtual sphere of radius 6.5 cm, thumb turned to oppose the fingers",
+        thumb="th_tip_pad",
         opposition=0.6,
-        notes="four fingertip pads on a virtual sphere of radius 6.5 cm, thumb turned to oppose the fingers",
     ),
-    "allegro/fingertip_xxl": lambda: opposed_sphere_template(
+    "allegro/fingertip_xxl": lambda: sphere_template(
         "allegro",
         "fingertip",
         "fingertip_xxl",
-        ALLEGRO_TIPS[:3],
-        ALLEGRO_TIPS[3],
+        ALLEGRO_TIPS,
         (0.11, 0.0, 0.0),
         0.08,
+        "four fingertip pads on a virtual sphere of radius 8 cm, thumb turned to oppose the fingers",
+        thumb="th_tip_pad",
         opposition=0.5,
-        notes="four fingertip pads on a virtual sphere of radius 8 cm, thumb turned to oppose the fingers",
     ),
     "shadow/fingertip_large": lambda: sphere_template(
         "shadow",
