@@ -208,9 +208,11 @@ def shape(
         collision_weight: push out of the object and apart from other links.
         balance_weight: pull of the mean contact direction (towards the centre or axis) to
             zero, so that the contacts surround the object (spheres and cylinders).
-        limit_margin: radians each shaped joint is pushed to keep from its limits (0: none). A
-            thumb shaped against three of its limits at once cannot move in refinement: the
-            first Allegro 7/8/14 templates lost every attempt to "thumb does not touch".
+        limit_margin: radians each shaped joint is pushed to keep from its limits (0: none).
+            The first Allegro 7/8/14 templates had the thumb on three limits at once and lost
+            most attempts to "thumb does not touch"; with 0.15 rad, 8 went from 0/18 to 2/18
+            validated on six objects, 14 stayed at 3-4 of ~28 and 7 at 0 (its thumb still stops
+            short for a reason not found yet).
         limit_weight: weight of that push (per radian, against mm of distance).
         notes: the template's notes.
     """
