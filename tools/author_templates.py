@@ -192,6 +192,33 @@ TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
         thumb="th_tip_pad",
         opposition=0.5,
     ),
+    # Round objects at half-diagonals 0.17-0.20 m (spheres of 10-12 cm radius) had no alignment
+    # candidate with the 8 cm template: its contacts cannot span them, and a cap grasp fails the
+    # low-friction quality filter. These two open the hand to its reach, the sphere touching the palm.
+    "allegro/fingertip_xxxl": lambda: sphere_template(
+        "allegro",
+        "fingertip",
+        "fingertip_xxxl",
+        ALLEGRO_TIPS,
+        (0.0111 + 0.105, 0.0, 0.0),
+        0.105,
+        "four fingertip pads spread on a virtual sphere of radius 10.5 cm that touches the palm, thumb turned "
+        "to oppose the fingers",
+        thumb="th_tip_pad",
+        opposition=0.5,
+    ),
+    "allegro/fingertip_xxxxl": lambda: sphere_template(
+        "allegro",
+        "fingertip",
+        "fingertip_xxxxl",
+        ALLEGRO_TIPS,
+        (0.0111 + 0.12, 0.0, 0.0),
+        0.12,
+        "four fingertip pads spread on a virtual sphere of radius 12 cm that touches the palm, thumb turned "
+        "to oppose the fingers",
+        thumb="th_tip_pad",
+        opposition=0.5,
+    ),
     "shadow/fingertip_large": lambda: sphere_template(
         "shadow",
         "fingertip",

@@ -41,6 +41,8 @@ def test_align_cli_writes_candidates_summary_and_mcap(tmp_path: Path, demo_objec
         "fingertip_wide",
         "fingertip_xl",
         "fingertip_xxl",
+        "fingertip_xxxl",
+        "fingertip_xxxxl",
     ]
     with np.load(out / "candidates.npz") as c:
         assert len(c["obj_pos"]) == summary["kept"]

@@ -28,6 +28,8 @@ BUNDLED = {
         "fingertip_large",
         "fingertip_xl",
         "fingertip_xxl",
+        "fingertip_xxxl",
+        "fingertip_xxxxl",
         "fingertip_box",
     },
     "shadow": {"1_large_diameter", "6_prismatic_4_finger"},
