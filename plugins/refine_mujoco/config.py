@@ -102,8 +102,11 @@ class MujocoRefineConfig(StageConfig):
             2 mm) 16 palm-stays pre-grasps ended 1.0-2.0 mm clear, and 11 of them validate when
             re-validated; of 22 that ended below 1 mm (13 with a link inside), 12 validate.
         squeeze_gain: the QP contact forces (λ = 1 N total) are multiplied by this before they
-            are mapped to joint torques (the reference code uses 10; 15 validated best of
-            5-30 on a six-object YCB subset: GSR 0.38 at 10, 0.56 at 15, 0.56 at 20, 0.53 at 30).
+            are mapped to joint torques (the reference code uses 10). On MuJoCo 4.1, Allegro
+            fingertip grasps on 18 YCB objects x 0.05/0.11/0.17 x 8 attempts x 2 epochs validated
+            GSR 0.51 at 15, 0.61 at 22, 0.55 at 30, 0.42 at 40, 0.39 at 60: past ~30 the squeeze
+            itself turns the object (the first pull's rotation failures triple). On MuJoCo 4.0 a
+            six-object subset had given 0.38 at 10, 0.56 at 15, 0.56 at 20, 0.53 at 30.
         squeeze_steps: MuJoCo steps (contacts off) to let the squeeze targets settle.
         squeeze_close_gaps: the squeeze targets first close each found contact's measured gap
             (the refinement's ≈1 mm margin) through the contact Jacobians, then add the force
@@ -149,7 +152,7 @@ class MujocoRefineConfig(StageConfig):
     pregrasp_retreat_tilts_deg: tuple[float, ...] = (45.0, 90.0)
     pregrasp_palm_stays: bool = True
     pregrasp_palm_clearance_m: float = Field(0.001, ge=0)
-    squeeze_gain: float = Field(15.0, ge=0)
+    squeeze_gain: float = Field(22.0, ge=0)
     squeeze_steps: int = Field(300, ge=1)
     squeeze_close_gaps: bool = True
     squeeze_close_damping_m: float = Field(0.01, gt=0)
