@@ -105,7 +105,9 @@ class MujocoRefineConfig(StageConfig):
             are mapped to joint torques (the reference code uses 10). On MuJoCo 4.1, Allegro
             fingertip grasps on 18 YCB objects x 0.05/0.11/0.17 x 8 attempts x 2 epochs validated
             GSR 0.51 at 15, 0.61 at 22, 0.55 at 30, 0.42 at 40, 0.39 at 60: past ~30 the squeeze
-            itself turns the object (the first pull's rotation failures triple). On MuJoCo 4.0 a
+            itself turns the object (the first pull's rotation failures triple). The full protocol
+            (6 scales x 20 attempts) gave 950/1688 (0.563) at 22 against 920/1648 (0.558) at 15:
+            the reduced set overstated the gain. On MuJoCo 4.0 a
             six-object subset had given 0.38 at 10, 0.56 at 15, 0.56 at 20, 0.53 at 30.
         squeeze_steps: MuJoCo steps (contacts off) to let the squeeze targets settle.
         squeeze_close_gaps: the squeeze targets first close each found contact's measured gap
