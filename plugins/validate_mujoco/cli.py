@@ -1,7 +1,8 @@
 """``dexonomy validate``: re-judge grasps with the MuJoCo validator.
 
-GRASPS is a run folder of ours (``dexonomy synth``; every attempt that has its three poses is
-validated again, e.g. at another friction) or a folder / files in the DexGraspBench format
+GRASPS is a run folder of ours (``dexonomy synth``; every attempt that reached the run's
+validation is validated again, e.g. at another friction; ``--include-rejected`` also takes the
+attempts that a refinement filter rejected after they had their three poses) or a folder / files in the DexGraspBench format
 (``graspdata/<object>/<scale>/<i>.npy``, e.g. from BODex, DexGraspNet or the reference code).
 """
 
@@ -20,6 +21,11 @@ def validate_command(
     ),
     friction: str = typer.Option("normal", "--friction", help="normal (0.6/0.02) or hard (0.3/0.002)."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+    include_rejected: bool = typer.Option(
+        False,
+        "--include-rejected",
+        help="A run: also validate attempts a refinement filter rejected (they have poses, the run never validated them).",
+    ),
 ) -> None:
     """Validate grasps under the six-force protocol (PROTOCOL.md) and write the verdicts."""
     import json
@@ -30,7 +36,9 @@ def validate_command(
 
     console = Console()
     if len(grasps) == 1 and (grasps[0] / "dataset" / "manifest.json").is_file():
-        verdicts = validate_run(grasps[0], out, friction=friction, jobs=jobs)
+        verdicts = validate_run(
+            grasps[0], out, friction=friction, jobs=jobs, include_rejected=include_rejected
+        )
     else:
         if not hand:
             raise ConfigError("DexGraspBench files do not say which hand they are for", "pass --hand NAME")
@@ -53,8 +61,14 @@ def validate_command(
         )
 
 
-def validate_run(run_dir: Path, out: Path, *, friction: str, jobs: int) -> list[bool]:
-    """Validate every attempt of a run that has its three poses; write validation.jsonl."""
+def validate_run(
+    run_dir: Path, out: Path, *, friction: str, jobs: int, include_rejected: bool = False
+) -> list[bool]:
+    """Validate again the attempts of a run that reached its validation; write validation.jsonl.
+
+    Re-judging a run at another friction must judge the grasps the run itself judged: an attempt
+    a refinement filter rejected (pre-grasp clearance, quality, penetration) keeps its three poses
+    in the dataset but is skipped unless ``include_rejected``."""
     import json
     import os
 
@@ -73,8 +87,13 @@ def validate_run(run_dir: Path, out: Path, *, friction: str, jobs: int) -> list[
         )
     ds = load_run(run_dir)
     jobs_list = []
+    rejected = 0
     for g in ds.grasps():
         if g.pregrasp is None or g.grasp is None or g.squeeze is None:
+            continue
+        failed = g.failed_stage
+        if failed is not None and failed.stage != "validate" and not include_rejected:
+            rejected += 1
             continue
         jobs_list.append(
             ValidationJob(
@@ -103,6 +122,7 @@ def validate_run(run_dir: Path, out: Path, *, friction: str, jobs: int) -> list[
                 "run": str(run_dir),
                 "friction": friction,
                 "validated": len(ok),
+                "skipped_rejected_by_refinement": rejected,
                 "successes": int(sum(ok)),
                 "success_rate": (sum(ok) / len(ok)) if ok else None,
             },
