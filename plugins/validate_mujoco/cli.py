@@ -2,8 +2,9 @@
 
 GRASPS is a run folder of ours (``dexonomy synth``; every attempt that reached the run's
 validation is validated again, e.g. at another friction; ``--include-rejected`` also takes the
-attempts that a refinement filter rejected after they had their three poses) or a folder / files in the DexGraspBench format
-(``graspdata/<object>/<scale>/<i>.npy``, e.g. from BODex, DexGraspNet or the reference code).
+attempts that a refinement filter rejected after they had their three poses) or a folder /
+files in the DexGraspBench format (``graspdata/<object>/<scale>/<i>.npy``, e.g. from BODex,
+DexGraspNet or the reference code).
 """
 
 from __future__ import annotations
@@ -91,8 +92,7 @@ def validate_run(
     for g in ds.grasps():
         if g.pregrasp is None or g.grasp is None or g.squeeze is None:
             continue
-        failed = g.failed_stage
-        if failed is not None and failed.stage != "validate" and not include_rejected:
+        if g.validation is None and not include_rejected:  # posed, then rejected by a refinement filter
             rejected += 1
             continue
         jobs_list.append(
