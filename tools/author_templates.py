@@ -138,6 +138,27 @@ def _finish(hand, grasp_type, name, q, keypoints, towards, residual, notes):  # 
 
 
 ALLEGRO_TIPS = ["ff_tip_pad", "mf_tip_pad", "rf_tip_pad", "th_tip_pad"]
+PALM_X = 0.0111
+"""x of the Allegro palm surface (root frame; the palm faces +x, fingers point +z, index at +y)."""
+
+
+def allegro_palm_sphere(name: str, radius: float) -> tuple[GraspTemplate, str]:
+    """Allegro fingertip pads spread on a virtual sphere of ``radius`` that touches the palm, the
+    thumb turned to oppose the fingers (round objects too large for the hand's other spans)."""
+    return sphere_template(
+        "allegro",
+        "fingertip",
+        name,
+        ALLEGRO_TIPS,
+        (PALM_X + radius, 0.0, 0.0),
+        radius,
+        f"four fingertip pads spread on a virtual sphere of radius {radius * 100:g} cm that touches the palm, "
+        "thumb turned to oppose the fingers",
+        thumb="th_tip_pad",
+        opposition=0.5,
+    )
+
+
 SHADOW_TIPS = ["rh_ffdistal_pad", "rh_mfdistal_pad", "rh_rfdistal_pad", "rh_lfdistal_pad", "rh_thdistal_pad"]
 
 TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
@@ -195,30 +216,8 @@ TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
     # Round objects at half-diagonals 0.17-0.20 m (spheres of 10-12 cm radius) had no alignment
     # candidate with the 8 cm template: its contacts cannot span them, and a cap grasp fails the
     # low-friction quality filter. These two open the hand to its reach, the sphere touching the palm.
-    "allegro/fingertip_xxxl": lambda: sphere_template(
-        "allegro",
-        "fingertip",
-        "fingertip_xxxl",
-        ALLEGRO_TIPS,
-        (0.0111 + 0.105, 0.0, 0.0),
-        0.105,
-        "four fingertip pads spread on a virtual sphere of radius 10.5 cm that touches the palm, thumb turned "
-        "to oppose the fingers",
-        thumb="th_tip_pad",
-        opposition=0.5,
-    ),
-    "allegro/fingertip_xxxxl": lambda: sphere_template(
-        "allegro",
-        "fingertip",
-        "fingertip_xxxxl",
-        ALLEGRO_TIPS,
-        (0.0111 + 0.12, 0.0, 0.0),
-        0.12,
-        "four fingertip pads spread on a virtual sphere of radius 12 cm that touches the palm, thumb turned "
-        "to oppose the fingers",
-        thumb="th_tip_pad",
-        opposition=0.5,
-    ),
+    "allegro/fingertip_xxxl": lambda: allegro_palm_sphere("fingertip_xxxl", 0.105),
+    "allegro/fingertip_xxxxl": lambda: allegro_palm_sphere("fingertip_xxxxl", 0.12),
     "shadow/fingertip_large": lambda: sphere_template(
         "shadow",
         "fingertip",

@@ -28,7 +28,7 @@ REPO = Path(__file__).resolve().parents[2]
 if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
-from tools.author_templates import _finish  # noqa: E402
+from tools.author_templates import PALM_X, _finish  # noqa: E402
 
 OUT_ROOT = REPO / "taxonomy" / "templates"
 MU = (0.6, 0.02)
@@ -453,8 +453,6 @@ def _fingers(prefixes: Sequence[str], links: Sequence[str]) -> list[str]:
     return [f"{p}_{link}_pad" for p in prefixes for link in links]
 
 
-PALM_X = 0.0111
-"""x of the Allegro palm surface (root frame; the palm faces +x, fingers point +z, index at +y)."""
 FINGERS3 = ["ff", "mf", "rf"]
 
 
