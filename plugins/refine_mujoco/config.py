@@ -107,8 +107,8 @@ class MujocoRefineConfig(StageConfig):
             GSR 0.51 at 15, 0.61 at 22, 0.55 at 30, 0.42 at 40, 0.39 at 60: past ~30 the squeeze
             itself turns the object (the first pull's rotation failures triple). The full protocol
             (6 scales x 20 attempts) gave 950/1688 (0.563) at 22 against 920/1648 (0.558) at 15:
-            the reduced set overstated the gain. On MuJoCo 4.0 a
-            six-object subset had given 0.38 at 10, 0.56 at 15, 0.56 at 20, 0.53 at 30.
+            the reduced set overstated the gain. On MuJoCo 4.0 a six-object subset had given
+            0.38 at 10, 0.56 at 15, 0.56 at 20, 0.53 at 30.
         squeeze_steps: MuJoCo steps (contacts off) to let the squeeze targets settle.
         squeeze_close_gaps: the squeeze targets first close each found contact's measured gap
             (the refinement's ≈1 mm margin) through the contact Jacobians, then add the force
