@@ -334,6 +334,10 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
         writer.close()
         for sink in sinks:
             sink.close()
+        for stage in (aligner, refiner, validator, evolver):
+            close = getattr(stage, "close", None)  # optional for stages not built on BaseStage
+            if callable(close):
+                close()
 
     summary = summarise_run(out)
     summary["seconds_total"] = time.perf_counter() - started

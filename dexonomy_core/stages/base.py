@@ -328,5 +328,9 @@ class BaseStage(abc.ABC, Generic[In, Out]):
     def run(self, batch: In) -> StageResult[Out]:
         """Process one batch."""
 
+    def close(self) -> None:
+        """Release what the stage keeps between batches (worker processes, devices); the
+        synthesis loop calls it once at the end of a run. Default: nothing to release."""
+
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.kind}:{self.name}, {self.config!r})"

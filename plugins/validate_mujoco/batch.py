@@ -6,12 +6,16 @@ processes. Each process keeps the hands and scenes it has built, and jobs are gr
 (hand, object, scale) before being split into chunks, so a scene is compiled about once per
 worker. A job whose input is broken (missing object, wrong vector length) gets a failed
 outcome with ``filter == "input"``; the batch goes on.
+
+A run validates object-scale after object-scale: :class:`ValidationPool` keeps the worker
+processes (and the hands they loaded) for all of them instead of starting a pool per call.
 """
 
 from __future__ import annotations
 
 import math
 import os
+from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -51,12 +55,18 @@ class ValidationJob:
 
 
 class ValidatorCache:
-    """Hands and validators built so far in this process, keyed by (hand, object, scale)."""
+    """Hands and validators built so far in this process, keyed by (hand, object, scale).
 
-    def __init__(self, config: MujocoValidateConfig) -> None:
+    Hands are kept; validators (a compiled scene each) are kept for the ``max_scenes`` most
+    recently used scenes, so a long run's memory does not grow with its object-scales (jobs
+    come grouped by scene, a run visits one object-scale after another).
+    """
+
+    def __init__(self, config: MujocoValidateConfig, max_scenes: int = 8) -> None:
         self.config = config
+        self.max_scenes = max(1, max_scenes)
         self._hands: dict[str, Any] = {}
-        self._validators: dict[tuple[str, str, float], GraspValidator] = {}
+        self._validators: OrderedDict[tuple[str, str, float], GraspValidator] = OrderedDict()
         self.scenes_built = 0
 
     def hand(self, name: str) -> Any:
@@ -67,16 +77,19 @@ class ValidatorCache:
         return self._hands[name]
 
     def validator(self, key: tuple[str, str, float]) -> GraspValidator:
-        if key not in self._validators:
-            from dexonomy_core.sim.scene import load_convex_pieces
+        if key in self._validators:
+            self._validators.move_to_end(key)
+            return self._validators[key]
+        from dexonomy_core.sim.scene import load_convex_pieces
 
-            hand_name, folder, scale = key
-            pieces = load_convex_pieces(folder, scale)
-            self._validators[key] = GraspValidator(
-                scene_for(self.hand(hand_name), pieces, self.config), self.config
-            )
-            self.scenes_built += 1
-        return self._validators[key]
+        hand_name, folder, scale = key
+        pieces = load_convex_pieces(folder, scale)
+        validator = GraspValidator(scene_for(self.hand(hand_name), pieces, self.config), self.config)
+        self._validators[key] = validator
+        self.scenes_built += 1
+        while len(self._validators) > self.max_scenes:
+            self._validators.popitem(last=False)
+        return validator
 
     def run(self, job: ValidationJob) -> ValidationOutcome:
         """Validate one job; a broken input becomes a failed outcome (``filter == "input"``)."""
@@ -112,6 +125,53 @@ def _chunks(jobs: Sequence[ValidationJob], n_workers: int) -> list[list[int]]:
     return out
 
 
+class ValidationPool:
+    """Worker processes for many :func:`validate_jobs` calls with one config.
+
+    Started on first use, kept until :meth:`close` (or the end of a ``with`` block): each
+    worker loads a hand once and keeps its recent scenes, so validating a run unit by unit costs
+    one pool start-up, not one per unit. Workers fork from a forkserver that has imported MuJoCo
+    and this module once (cheap to start, and safe beside threads such as Warp's in the
+    parent); spawn where forkserver is unavailable.
+    """
+
+    def __init__(self, config: MujocoValidateConfig, n_workers: int) -> None:
+        self.config = config
+        self.n_workers = max(1, int(n_workers))
+        self._executor: Any = None
+
+    def executor(self) -> Any:
+        if self._executor is None:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            methods = multiprocessing.get_all_start_methods()
+            ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+            if ctx.get_start_method() == "forkserver":
+                ctx.set_forkserver_preload(
+                    ["mujoco", "dexonomy_plugins.validate_mujoco.batch", "dexonomy_core.hand"]
+                )
+            self._executor = ProcessPoolExecutor(
+                max_workers=self.n_workers,
+                mp_context=ctx,
+                initializer=_init_worker,
+                initargs=(self.config.model_dump_json(),),
+            )
+        return self._executor
+
+    def close(self) -> None:
+        """Stop the workers (idempotent)."""
+        if self._executor is not None:
+            self._executor.shutdown(wait=True, cancel_futures=True)
+            self._executor = None
+
+    def __enter__(self) -> ValidationPool:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
 def validate_jobs(
     jobs: Sequence[ValidationJob],
     config: MujocoValidateConfig | None = None,
@@ -119,21 +179,26 @@ def validate_jobs(
     n_jobs: int | None = None,
     progress: Callable[[int], None] | None = None,
     cache: ValidatorCache | None = None,
+    pool: ValidationPool | None = None,
 ) -> list[ValidationOutcome]:
     """Validate ``jobs``, in this process (``n_jobs == 1``) or in worker processes.
 
     Args:
         jobs: the grasps.
-        config: protocol and speed-up settings (default: the protocol, normal friction).
-        n_jobs: worker processes (default ``config.jobs``); 1 runs here.
+        config: protocol and speed-up settings (default: the protocol, normal friction; the
+            pool's config when ``pool`` is given).
+        n_jobs: worker processes (default ``config.jobs``, or the pool's size); 1 runs here.
         progress: called with the number of grasps finished since the last call.
         cache: validators to reuse when running in this process.
+        pool: worker processes to reuse (kept open afterwards); default: a pool for this call.
 
     Returns:
         One outcome per job, in the order of ``jobs``.
     """
-    config = config or MujocoValidateConfig()
-    n_workers = max(1, int(n_jobs or config.jobs))
+    config = config or (pool.config if pool else MujocoValidateConfig())
+    if pool is not None and pool.config != config:
+        raise ValueError("validate_jobs: the pool was started with another config")
+    n_workers = max(1, int(n_jobs or (pool.n_workers if pool else config.jobs)))
     if n_workers == 1 or len(jobs) <= 1:
         cache = cache or ValidatorCache(config)
         outcomes = []
@@ -143,29 +208,22 @@ def validate_jobs(
                 progress(1)
         return outcomes
 
-    import multiprocessing
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures import as_completed
 
     results: list[ValidationOutcome | None] = [None] * len(jobs)
     chunks = _chunks(jobs, n_workers)
-    # forkserver: workers fork from a clean server that has imported MuJoCo and this module
-    # once (cheap to start, and safe beside threads such as Warp's in the parent); spawn where
-    # it is unavailable.
-    methods = multiprocessing.get_all_start_methods()
-    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
-    if ctx.get_start_method() == "forkserver":
-        ctx.set_forkserver_preload(["mujoco", "dexonomy_plugins.validate_mujoco.batch", "dexonomy_core.hand"])
-    with ProcessPoolExecutor(
-        max_workers=min(n_workers, len(chunks)),
-        mp_context=ctx,
-        initializer=_init_worker,
-        initargs=(config.model_dump_json(),),
-    ) as pool:
-        futures = {pool.submit(_run_chunk, [jobs[i] for i in idx]): idx for idx in chunks}
+    own = pool is None
+    workers = pool or ValidationPool(config, min(n_workers, len(chunks)))
+    try:
+        executor = workers.executor()
+        futures = {executor.submit(_run_chunk, [jobs[i] for i in idx]): idx for idx in chunks}
         for fut in as_completed(futures):
             idx = futures[fut]
             for i, outcome in zip(idx, fut.result(), strict=True):
                 results[i] = outcome
             if progress:
                 progress(len(idx))
+    finally:
+        if own:
+            workers.close()
     return [r for r in results if r is not None]

@@ -8,7 +8,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from dexonomy_plugins.validate_mujoco.batch import ValidationJob, ValidatorCache, validate_jobs
+from dexonomy_plugins.validate_mujoco.batch import (
+    ValidationJob,
+    ValidationPool,
+    ValidatorCache,
+    validate_jobs,
+)
 from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from dexonomy_plugins.validate_mujoco.engine import ValidationOutcome
 
@@ -33,6 +38,20 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
     def __init__(self, config: Any = None) -> None:
         super().__init__(config)
         self._cache = ValidatorCache(self.config)
+        self._pool: ValidationPool | None = None
+
+    def close(self) -> None:
+        """Stop the worker processes kept for this stage's batches."""
+        if self._pool is not None:
+            self._pool.close()
+            self._pool = None
+
+    def _workers(self) -> ValidationPool | None:
+        """The stage's worker processes (``jobs > 1``), started on first use and kept for the
+        following batches: a run calls the stage once per object-scale."""
+        if self.config.jobs > 1 and self._pool is None:
+            self._pool = ValidationPool(self.config, self.config.jobs)
+        return self._pool
 
     def _job(self, r: RefinedGrasp) -> ValidationJob:
         if r.pregrasp is None or r.grasp is None or r.squeeze is None:
@@ -77,7 +96,13 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 jobs.append(self._job(r))
             except ConfigError as exc:
                 outcomes[r.id] = ValidationOutcome(success=False, reason=str(exc), filter="input")
-        for job, outcome in zip(jobs, validate_jobs(jobs, self.config, cache=self._cache), strict=True):
+        for job, outcome in zip(
+            jobs,
+            validate_jobs(
+                jobs, self.config, cache=self._cache, pool=self._workers() if len(jobs) > 1 else None
+            ),
+            strict=True,
+        ):
             outcomes[job.id] = outcome
         kept: list[Grasp] = []
         drops: list[Drop] = []

@@ -188,3 +188,40 @@ class TestMujocoValidateConformance(StageConformance):
     def make_input(self):
         g = _conformance_world()["grasp"]
         return [refined("holds", g), refined("no_squeeze", {**g, "squeeze": g["grasp"]})]
+
+
+def test_stage_keeps_its_worker_processes_across_batches(cube_folder, grasps):
+    """A run calls the stage once per object-scale: the workers (and the hands they loaded)
+    must live across those calls, give the in-process verdicts, and stop on close()."""
+    batch = [refined(name, g) for name, g in grasps.items()]
+    here = MujocoValidateStage({"objects_dir": str(cube_folder.parent)}).run(batch)
+    stage = MujocoValidateStage({"objects_dir": str(cube_folder.parent), "jobs": 2})
+    try:
+        first = stage.run(batch)
+        assert stage._pool is not None
+        workers = set(stage._pool.executor()._processes)
+        second = stage.run(batch)
+        assert set(stage._pool.executor()._processes) == workers and len(workers) == 2
+    finally:
+        stage.close()
+    assert stage._pool is None
+    for result in (first, second):
+        assert [g.id for g in result.output] == [g.id for g in here.output] == ["holds"]
+        assert {d.id: d.reason for d in result.drops} == {d.id: d.reason for d in here.drops}
+
+
+def test_validator_cache_keeps_only_the_recent_scenes(cube_folder, grasps):
+    from dexonomy_plugins.validate_mujoco.batch import ValidatorCache
+
+    g = grasps["holds"]
+    cache = ValidatorCache(MujocoValidateConfig(), max_scenes=1)
+    jobs = [
+        ValidationJob(
+            "a", "allegro", str(cube_folder), s, g["obj_pose"], g["pregrasp"], g["grasp"], g["squeeze"]
+        )
+        for s in (SCALE, SCALE * 1.01, SCALE)
+    ]
+    outcomes = [cache.run(job) for job in jobs]
+    assert cache.scenes_built == 3  # the first scene was dropped for the second, then rebuilt
+    assert outcomes[0].success and outcomes[2].success
+    assert outcomes[0].reason == outcomes[2].reason
