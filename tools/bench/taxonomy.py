@@ -3,13 +3,16 @@ Grasp Synthesis for the GRASP Taxonomy").
 
     python tools/bench/taxonomy.py --hand shadow [--types all] [--objects-dir out/objects/ycb]
         [--only ID,...] [--scales 0.05,0.08] [--attempts 4] [--epochs 1] [--friction normal,hard]
-        [--jobs N] [--json out/bench/taxonomy.json] [--align JSON] [--refine JSON] [--tag NAME]
+        [--jobs N] [--parallel N] [--json out/bench/taxonomy.json] [--align JSON] [--refine JSON]
+        [--tag NAME]
 
 ``--align`` / ``--refine`` take a JSON object of stage settings that override the defaults (an
 ablation or a comparison in the same session); they are printed with the protocol and give the
 runs a different folder name (``--tag``).
 
-One ``dexonomy synth`` run per grasp type (so every type gets its share of attempts), resumable.
+One ``dexonomy synth`` run per grasp type (so every type gets its share of attempts), resumable;
+``--parallel N`` runs N types at a time in their own processes (a many-core machine: each run's
+alignment and refinement use one core, ``--jobs`` its validation processes).
 Prints per-type GSR / OSR / CLN and the group rows (power / intermediate / precision) beside the
 paper's (normal 24.2 / 23.0 / 36.0 %, hard 12.8 / 6.6 / 11.4 %, CLN power 9.1). The full protocol
 is long on 2 cores: pass a reduced ``--only/--scales/--attempts``; the protocol that ran is
@@ -43,6 +46,7 @@ def main() -> None:
     ap.add_argument("--epochs", type=int, default=1)
     ap.add_argument("--friction", default="normal")
     ap.add_argument("--jobs", type=int, default=None)
+    ap.add_argument("--parallel", type=int, default=1, help="grasp types synthesised at a time (processes)")
     ap.add_argument("--device", default="cpu", help="Warp device of the alignment (cpu or cuda)")
     ap.add_argument("--json", default="out/bench/taxonomy.json")
     ap.add_argument("--align", default="{}", help="JSON object of alignment settings to override")
@@ -55,7 +59,7 @@ def main() -> None:
 
     from dexonomy_core.cli.align import parse_scales
     from dexonomy_core.hand import load_hand
-    from dexonomy_core.synth import SynthConfig, synthesize
+    from dexonomy_core.synth import SynthConfig
     from dexonomy_core.taxonomy import resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
 
@@ -70,6 +74,7 @@ def main() -> None:
         results[friction] = {}
         groups: dict[str, list[int]] = {}
         cln_power: list[float] = []
+        configs = []
         for t in types:
             tag = f"{args.hand}_{t.slug}_{friction}_a{args.attempts}_e{args.epochs}_s{len(scales)}{args.tag}"
             values = dict(
@@ -79,7 +84,9 @@ def main() -> None:
             )  # fmt: skip
             if args.jobs:
                 values["jobs"] = args.jobs
-            s = synthesize(SynthConfig(**values))
+            configs.append(SynthConfig(**values))
+        summaries = _run_all(configs, args.parallel)
+        for t, s in zip(types, summaries, strict=True):
             results[friction][t.slug] = s
             g = groups.setdefault(t.group or "-", [0, 0])
             g[0] += s["attempts"]
@@ -134,6 +141,20 @@ def main() -> None:
         },
     )
     print(f"wrote {out}")
+
+
+def _run_all(configs: list, parallel: int) -> list[dict]:
+    """Synthesise every config, ``parallel`` at a time (spawned processes: no state shared with
+    this one, Warp's CUDA context included); summaries in the order of ``configs``."""
+    from dexonomy_core.synth import synthesize
+
+    if parallel <= 1:
+        return [synthesize(c) for c in configs]
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=parallel, mp_context=multiprocessing.get_context("spawn")) as pool:
+        return list(pool.map(synthesize, configs))
 
 
 if __name__ == "__main__":
