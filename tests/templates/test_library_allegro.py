@@ -49,8 +49,10 @@ def test_the_library_covers_the_goal(library) -> None:
     types = {t.grasp_type for t in _typed(library)}
     assert len(types) >= MIN_TYPES, sorted(types)
     assert set(library.names()) >= FINGERTIP
-    for t in _typed(library):
-        assert t.name == resolve_grasp_type(t.grasp_type).slug  # one template per type, named by slug
+    for t in _typed(library):  # the type's template, named by its slug, or a variant ``<slug>_<what>``
+        slug = resolve_grasp_type(t.grasp_type).slug
+        assert t.name == slug or t.name.startswith(slug + "_"), t.name
+    assert {t.grasp_type for t in _typed(library)} <= set(library.names())
 
 
 def test_every_template_passes_its_checks(hand, library) -> None:

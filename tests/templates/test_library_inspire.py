@@ -27,7 +27,15 @@ HAND = "inspire"
 MIN_TYPES = 8
 
 # template -> {finger or "palm": why it differs from grasp_types.yaml}
-DIFFERENCES: dict[str, dict[str, str]] = {}  # none today: every shipped template agrees
+_SMALL_DIAMETER_THUMB = (
+    "the thumb tip closes over the fingers (the taxonomy's abducted thumb); the reference annotation "
+    "has no thumb contact, and with the thumb swung aside the Inspire's grasp turned under the pulls "
+    "of validation (0 of 30 validated on YCB)"
+)
+DIFFERENCES: dict[str, dict[str, str]] = {
+    "2_small_diameter": {"thumb": _SMALL_DIAMETER_THUMB},
+    "2_small_diameter_r2": {"thumb": _SMALL_DIAMETER_THUMB},
+}
 
 
 @pytest.fixture(scope="module")
@@ -43,8 +51,10 @@ def library(hand):
 def test_the_library_covers_the_goal(library) -> None:
     types = {t.grasp_type for t in library}
     assert len(types) >= MIN_TYPES, sorted(types)
-    for t in library:
-        assert t.name == resolve_grasp_type(t.grasp_type).slug
+    for t in library:  # the type's template, named by its slug, or a variant ``<slug>_<what>``
+        slug = resolve_grasp_type(t.grasp_type).slug
+        assert t.name == slug or t.name.startswith(slug + "_"), t.name
+    assert types <= set(library.names())  # every variant beside its type's main template
 
 
 def test_every_template_satisfies_the_equality_constraints(hand, library) -> None:

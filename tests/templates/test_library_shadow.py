@@ -35,7 +35,13 @@ NOT_SHIPPED: dict[str, str] = {}  # every type ships
 
 # template -> {finger or "palm": why it differs from grasp_types.yaml} (report-only rows of
 # ``templates check``, pinned here so a change is noticed).
+_LIGHT_TOOL_PALM = (
+    "palm opposition as in the taxonomy (the reference annotation has no palm contact): a handle held "
+    "off the palm by the fingers alone turned or slid out under the pulls of validation (0 of 25 on YCB)"
+)
 DIFFERENCES: dict[str, dict[str, str]] = {
+    "5_light_tool": {"palm": _LIGHT_TOOL_PALM},
+    "5_light_tool_thumb_far": {"palm": _LIGHT_TOOL_PALM},
     "12_precision_disk": {
         "palm": "a precision (pad-opposition) grasp: the disk is held by the five pads and the thumb "
         "middle phalanx clear of the palm, as Feix draws it; the reference annotation adds the palm",
@@ -92,8 +98,10 @@ def test_the_library_covers_every_type_or_says_why_not(library) -> None:
     assert shipped | set(NOT_SHIPPED) == slugs, sorted(slugs - shipped - set(NOT_SHIPPED))
     assert not shipped & set(NOT_SHIPPED)
     assert len(shipped) >= GOAL - len(NOT_SHIPPED)
-    for t in _typed(library):
-        assert t.name == resolve_grasp_type(t.grasp_type).slug  # one template per type, named by slug
+    for t in _typed(library):  # the type's template, named by its slug, or a variant ``<slug>_<what>``
+        slug = resolve_grasp_type(t.grasp_type).slug
+        assert t.name == slug or t.name.startswith(slug + "_"), t.name
+    assert {t.grasp_type for t in _typed(library)} <= set(library.names())
 
 
 def test_every_template_passes_its_checks(hand, library) -> None:

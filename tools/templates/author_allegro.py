@@ -529,6 +529,15 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         [*WRAP, "th_tip_pad", "th_distal_pad", "palm_centre"],
         "palm, three phalanges of index, middle and ring and the thumb's distal links round a virtual cylinder of radius 4 cm",
     ),
+    # The 4 cm wrap alone got 2 alignment candidates on YCB at 0.05 / 0.08 and none validated;
+    # round a 5 cm cylinder, 7 of 14 on 0.05-0.14 (a 6 cm one found no candidate).
+    "1_large_diameter_r5": _make(
+        "1_large_diameter",
+        _cyl(0.05),
+        [*WRAP, "th_tip_pad", "th_distal_pad", "palm_centre"],
+        "palm, three phalanges of index, middle and ring and the thumb's distal links round a virtual cylinder of radius 5 cm",
+        name="1_large_diameter_r5",
+    ),
     "2_small_diameter": _make(
         "2_small_diameter",
         _cyl(0.015, z=-0.02),

@@ -125,13 +125,16 @@ def _make(
     clear: Sequence[str] = (),
     sides: Sequence[str] = (),
     posture_weight: float = 0.1,
+    name: str | None = None,
 ) -> Callable[[], Result]:
+    """``name``: the template's file name when it is a variant (default: the slug)."""
+
     def make() -> Result:
         hand = _inspire()
         r = shape(
             hand,
             slug,
-            slug,
+            name or slug,
             obj,
             touch,
             actuated_shaping(hand, start or _a()),
@@ -173,13 +176,21 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         [*WRAP, "thumb_distal_pad", "thumb_intermediate_pad", "palm_distal"],
         "palm, both links of the four fingers and the thumb round a virtual cylinder of radius 3.5 cm",
     ),
+    # The thumb closes over the fingers (abducted thumb, as in the taxonomy's picture): with the
+    # thumb swung aside the object is held by the fingers alone and turns under the ±x pulls of
+    # validation (0 of 30 validated on YCB at 0.05 / 0.08; with the thumb 9 of 22).
     "2_small_diameter": _make(
         "2_small_diameter",
         _cyl(0.015, y=-0.12),
-        [*WRAP, "palm_distal"],
-        "palm and both links of the four fingers round a virtual cylinder of radius 1.5 cm; thumb swung aside",
-        start=_a(yaw=0.0, pitch=0.0),
-        clear=["thumb_distal_pad", "thumb_intermediate_pad"],
+        [*WRAP, "thumb_distal_pad", "palm_distal"],
+        "palm, both links of the four fingers and the thumb tip round a virtual cylinder of radius 1.5 cm",
+    ),
+    "2_small_diameter_r2": _make(
+        "2_small_diameter",
+        _cyl(0.02, y=-0.12),
+        [*WRAP, "thumb_distal_pad", "palm_distal"],
+        "palm, both links of the four fingers and the thumb tip round a virtual cylinder of radius 2 cm",
+        name="2_small_diameter_r2",
     ),
     "3_medium_wrap": _make(
         "3_medium_wrap",
