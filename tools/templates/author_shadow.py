@@ -725,29 +725,33 @@ _spec(
     q_init={**_curl(ALL4, 1.0, 1.0, 0.7), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
     notes="palm and fingers round a virtual 2.5 cm-radius bar, the adducted thumb pad on its far side",
 )
+
+
 # Light Tool touches the palm (palm opposition, as in the taxonomy), though the reference
 # annotation has no palm contact: a handle held off the palm by the fingers alone validated 0 of
 # 25 on YCB (it turns 50-80 degrees or slides out under the first pull); with the palm 17 of 28.
-_LIGHT_TOOL_HANDLE = Cylinder((0.0, -0.028, 0.075), (1, 0, 0), 0.015, half_length=0.1)
-_spec(
-    slug="5_light_tool",
-    shape=_LIGHT_TOOL_HANDLE,
-    ik={
-        **dict.fromkeys(_pads(ALL4, "proximal middle distal")),
-        "rh_thdistal_pad": Radial((0, -1, -1), 0.065),
-    },
-    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_palm"],
-    q_init={**_curl(ALL4, 1.2, 1.2, 0.8), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
-    notes="palm and the four fingers round a virtual 1.5 cm-radius handle, the adducted thumb pad on it beyond the index",
+def _light_tool(name: str, thumb: Radial, notes: str) -> None:
+    """A Light Tool template: palm and the four fingers round a 1.5 cm handle, thumb at ``thumb``."""
+    _spec(
+        slug="5_light_tool",
+        name=name,
+        shape=Cylinder((0.0, -0.028, 0.075), (1, 0, 0), 0.015, half_length=0.1),
+        ik={**dict.fromkeys(_pads(ALL4, "proximal middle distal")), "rh_thdistal_pad": thumb},
+        contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_palm"],
+        q_init={**_curl(ALL4, 1.2, 1.2, 0.8), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
+        notes=notes,
+    )
+
+
+_light_tool(
+    "5_light_tool",
+    Radial((0, -1, -1), 0.065),
+    "palm and the four fingers round a virtual 1.5 cm-radius handle, the adducted thumb pad on it beyond the index",
 )
-_spec(
-    slug="5_light_tool",
-    name="5_light_tool_thumb_far",
-    shape=_LIGHT_TOOL_HANDLE,
-    ik={**dict.fromkeys(_pads(ALL4, "proximal middle distal")), "rh_thdistal_pad": Radial((0, -1, 0), 0.08)},
-    contacts=[*_links(ALL4, "proximal middle distal"), "rh_thdistal", "rh_palm"],
-    q_init={**_curl(ALL4, 1.2, 1.2, 0.8), "rh_THJ4": 0.5, "rh_THJ5": 0.3, "rh_THJ1": 0.5},
-    notes="as 5_light_tool, the thumb pad further out along the handle, on its far side",
+_light_tool(
+    "5_light_tool_thumb_far",
+    Radial((0, -1, 0), 0.08),
+    "as 5_light_tool, the thumb pad further out along the handle, on its far side",
 )
 _spec(
     slug="15_fixed_hook",
