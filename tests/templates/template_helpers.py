@@ -1,4 +1,4 @@
-"""Geometry shared by the template-library tests."""
+"""Geometry and naming checks shared by the template-library tests."""
 
 from __future__ import annotations
 
@@ -15,3 +15,14 @@ def aim_point(points: np.ndarray, normals: np.ndarray) -> np.ndarray:
         A += P
         b += P @ p
     return np.linalg.solve(A, b)
+
+
+def assert_named_by_their_types(templates, names) -> None:  # type: ignore[no-untyped-def]
+    """Each template is its type's main one, named by the type's slug, or a variant
+    ``<slug>_<what>``; and every type that has templates has its main one among ``names``."""
+    from dexonomy_core.taxonomy import resolve_grasp_type
+
+    for t in templates:
+        slug = resolve_grasp_type(t.grasp_type).slug
+        assert t.name == slug or t.name.startswith(slug + "_"), t.name
+    assert {t.grasp_type for t in templates} <= set(names)

@@ -11,11 +11,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from template_helpers import aim_point
+from template_helpers import aim_point, assert_named_by_their_types
 
 from dexonomy_core.hand import load_hand
 from dexonomy_core.quality import grasp_quality
-from dexonomy_core.taxonomy import resolve_grasp_type
 from dexonomy_core.templates import (
     TemplateLibrary,
     check_template,
@@ -51,10 +50,7 @@ def library(hand):
 def test_the_library_covers_the_goal(library) -> None:
     types = {t.grasp_type for t in library}
     assert len(types) >= MIN_TYPES, sorted(types)
-    for t in library:  # the type's template, named by its slug, or a variant ``<slug>_<what>``
-        slug = resolve_grasp_type(t.grasp_type).slug
-        assert t.name == slug or t.name.startswith(slug + "_"), t.name
-    assert types <= set(library.names())  # every variant beside its type's main template
+    assert_named_by_their_types(library, library.names())
 
 
 def test_every_template_satisfies_the_equality_constraints(hand, library) -> None:

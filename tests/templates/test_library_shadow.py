@@ -15,10 +15,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from template_helpers import assert_named_by_their_types
 
 from dexonomy_core.hand import load_hand
 from dexonomy_core.quality import grasp_quality
-from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_type
+from dexonomy_core.taxonomy import default_taxonomy
 from dexonomy_core.templates import (
     TemplateLibrary,
     check_template,
@@ -98,10 +99,7 @@ def test_the_library_covers_every_type_or_says_why_not(library) -> None:
     assert shipped | set(NOT_SHIPPED) == slugs, sorted(slugs - shipped - set(NOT_SHIPPED))
     assert not shipped & set(NOT_SHIPPED)
     assert len(shipped) >= GOAL - len(NOT_SHIPPED)
-    for t in _typed(library):  # the type's template, named by its slug, or a variant ``<slug>_<what>``
-        slug = resolve_grasp_type(t.grasp_type).slug
-        assert t.name == slug or t.name.startswith(slug + "_"), t.name
-    assert {t.grasp_type for t in _typed(library)} <= set(library.names())
+    assert_named_by_their_types(_typed(library), library.names())
 
 
 def test_every_template_passes_its_checks(hand, library) -> None:
