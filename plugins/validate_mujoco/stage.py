@@ -47,8 +47,8 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
             self._pool = None
 
     def _workers(self) -> ValidationPool | None:
-        """The stage's worker processes (``jobs > 1``), started on first use and kept for the
-        following batches: a run calls the stage once per object-scale."""
+        """The stage's worker processes (``jobs > 1``; their processes start when a batch first
+        needs them) kept for the following batches: a run calls the stage once per object-scale."""
         if self.config.jobs > 1 and self._pool is None:
             self._pool = ValidationPool(self.config, self.config.jobs)
         return self._pool
@@ -96,13 +96,9 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 jobs.append(self._job(r))
             except ConfigError as exc:
                 outcomes[r.id] = ValidationOutcome(success=False, reason=str(exc), filter="input")
-        for job, outcome in zip(
-            jobs,
-            validate_jobs(
-                jobs, self.config, cache=self._cache, pool=self._workers() if len(jobs) > 1 else None
-            ),
-            strict=True,
-        ):
+        # validate_jobs runs a batch of one here; the pool's processes start only when needed
+        verdicts = validate_jobs(jobs, self.config, cache=self._cache, pool=self._workers())
+        for job, outcome in zip(jobs, verdicts, strict=True):
             outcomes[job.id] = outcome
         kept: list[Grasp] = []
         drops: list[Drop] = []
