@@ -530,7 +530,8 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         "palm, three phalanges of index, middle and ring and the thumb's distal links round a virtual cylinder of radius 4 cm",
     ),
     # The 4 cm wrap alone got 2 alignment candidates on YCB at 0.05 / 0.08 and none validated;
-    # round a 5 cm cylinder, 7 of 14 on 0.05-0.14 (a 6 cm one found no candidate).
+    # round a 5 cm cylinder, 7 of 14 on 0.05-0.14 (a 6 cm one found no candidate); with the
+    # finer Allegro skeleton, 4 of 8 at 0.11 / 0.14.
     "1_large_diameter_r5": _make(
         "1_large_diameter",
         _cyl(0.05),
