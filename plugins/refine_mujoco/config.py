@@ -17,7 +17,15 @@ class MujocoRefineConfig(StageConfig):
         k_normal: N/m, virtual spring along the object normal at each contact's target point,
             pulling the hand point (fixed in its link) toward the object point (fixed in the
             world).
-        k_tangent: N/m, the same spring's stiffness across the normal.
+        k_tangent: N/m, the same spring's stiffness across the normal. The position actuators
+            hold each outer step's start joints, so a link closes a fraction of its remaining gap
+            per outer step, growing with the springs: at 500 / 100 N/m many links stopped 2-3 mm
+            short of the object (the early stop sees them converging) and failed the 2 mm contact
+            check. Re-refining the same candidates (YCB, 0.05/0.08, 2 attempts; Shadow 33 types /
+            Inspire 15 / Allegro 12) passed 148 / 58 / 25 at 500 / 100 N/m against 201 / 71 / 32 at
+            3000 / 600; end to end, with ``relax_outer_steps`` and ``max_penetration_m`` below:
+            Allegro fingertip (18 YCB x 0.05/0.11/0.17 x 8 attempts x 2 epochs) 214 -> 227
+            validated, OSR 70 -> 81 %, PD and SPD 0.
         palm_contact_gain: factor on both springs of contacts on the hand's palm links. The palm
             moves only with the root, which is heavy and held by the weld, while the finger
             springs pull the other way: at 1 a Shadow 2_small_diameter palm stayed 7-13 mm
@@ -40,6 +48,10 @@ class MujocoRefineConfig(StageConfig):
             (False: fixed in the world from the start, as in the paper, so the hand cannot drift).
         early_stop_m: stop once no contact got closer to its target by more than this during an
             outer step and nothing penetrates.
+        relax_outer_steps: at most this many outer steps with the springs off after the loop,
+            while a link is inside the object: the stiff springs can press a link through the
+            margin, and the contacts then push it back out (without them, 3 of 217 validated
+            Allegro fingertip grasps above had PD 0.002-0.1 mm).
         root_weld_solref: ``[timeconst s, dampratio]`` of the soft weld that holds the hand's
             free root to a mocap body at its start pose (the root yields a little to the forces).
         hold_actuators: keep the position actuators on with their targets reset to the current
@@ -66,7 +78,8 @@ class MujocoRefineConfig(StageConfig):
             penetration only (the alignment's skeleton filter removes severe ones).
         joint_limit_tol: radians (metres for a prismatic joint) a joint may exceed its range;
             joints within it are clipped into the range, beyond it the attempt is rejected.
-        max_penetration_m: deepest hand–object penetration allowed at the grasp pose.
+        max_penetration_m: deepest hand–object penetration allowed at the grasp pose (0.01 mm:
+            the paper's PD is 0).
         max_self_penetration_m: deepest hand–hand penetration allowed at the grasp pose (0.01 mm:
             the paper's SPD is 0; at 1 mm, 21 of 458 YCB successes had SPD up to 0.9 mm).
         contact_distance_m: a link touches the object when its signed distance is below this;
@@ -120,8 +133,8 @@ class MujocoRefineConfig(StageConfig):
         scene_cache: compiled scenes (one per object-scale) kept in memory.
     """
 
-    k_normal: float = Field(500.0, ge=0)
-    k_tangent: float = Field(100.0, ge=0)
+    k_normal: float = Field(3000.0, ge=0)
+    k_tangent: float = Field(600.0, ge=0)
     palm_contact_gain: float = Field(20.0, gt=0)
     outer_steps: int = Field(20, ge=1)
     substeps: int = Field(10, ge=1)
@@ -132,6 +145,7 @@ class MujocoRefineConfig(StageConfig):
     joint_limit_solref: tuple[float, float] | None = (0.004, 1.0)
     recompute_targets: bool = False
     early_stop_m: float = Field(1e-4, ge=0)
+    relax_outer_steps: int = Field(5, ge=0)
     root_weld_solref: tuple[float, float] = (0.02, 1.0)
     hold_actuators: bool = True
     hand_self_collision: bool = True
@@ -140,7 +154,7 @@ class MujocoRefineConfig(StageConfig):
 
     max_start_penetration_m: float = Field(0.01, ge=0)
     joint_limit_tol: float = Field(0.03, ge=0)
-    max_penetration_m: float = Field(1e-4, ge=0)
+    max_penetration_m: float = Field(1e-5, ge=0)
     max_self_penetration_m: float = Field(1e-5, ge=0)
     contact_distance_m: float = Field(0.002, gt=0)
     quality_threshold: float = Field(1e-3, gt=0)

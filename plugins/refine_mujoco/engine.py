@@ -8,7 +8,7 @@ the alignment put it. How one attempt runs:
    and then **fixed in the world** (``recompute_targets=False``, the paper's choice: the hand
    cannot drift along the surface); ``recompute_targets=True`` recomputes it every outer step.
 2. **Virtual forces.** ``f_i = k_n ((p_o - p_h)·n) n + k_t (the rest of p_o - p_h)`` with ``n``
-   the object's outward normal at ``p_o`` (500 N/m and 100 N/m by default), mapped to generalised
+   the object's outward normal at ``p_o`` (3000 N/m and 600 N/m by default), mapped to generalised
    forces ``τ = Σ J_i^T f_i`` with ``J_i`` the (3, nv) point Jacobian of ``p_h`` on its link
    (``mj_jac``), written to ``qfrc_applied`` before every step (``mj_step1`` / ``mj_step2``, so
    the Jacobians are those of the current pose). The root's six free-joint columns take their
@@ -23,7 +23,8 @@ the alignment put it. How one attempt runs:
    contact is *active* before touch: MuJoCo repels the hand before it penetrates and the contact
    distances end in about [0, 2 mm]. Hand–hand pairs get twice the hand geoms' margin.
 5. **Early stop** once no contact got closer to its target by more than ``early_stop_m`` (0.1 mm)
-   in an outer step and nothing penetrates.
+   in an outer step and nothing penetrates; then, while a link is inside the object, up to
+   ``relax_outer_steps`` outer steps with the springs off let the contacts push it back out.
 
 Filters (in order, each with a one-line reason): joint limits (clipped within ``joint_limit_tol``,
 rejected beyond), hand–object penetration (MuJoCo ``mj_geomDistance`` between every hand
@@ -568,6 +569,15 @@ class Refiner:
             if improved <= cfg.early_stop_m and self._hand_object_min_dist(b) >= -cfg.max_penetration_m:
                 break
         d.qfrc_applied[:] = 0.0
+        # Stiff springs can press a link through the margin: let the contacts push it back out.
+        for _relax in range(cfg.relax_outer_steps):
+            if self._hand_object_min_dist(b) >= 0.0:
+                break
+            self._reset_outer(b)
+            for _ in range(cfg.substeps):
+                mujoco.mj_step(m, d)
+                steps += 1
+            mujoco.mj_forward(m, d)
         d.qvel[:] = 0.0
         out.steps = steps
         out.target_distances = prev

@@ -2,7 +2,7 @@
 
     python tools/bench/fingertip.py [--objects-src ../shared/objects/ycb] [--objects-dir out/objects/ycb]
         [--scales 0.05,0.08,0.11,0.14,0.17,0.20] [--attempts 20] [--epochs 2] [--friction normal,hard]
-        [--only ID,...] [--jobs N] [--json out/bench/fingertip.json]
+        [--only ID,...] [--jobs N] [--json out/bench/fingertip.json] [--align JSON] [--refine JSON] [--tag T]
 
 Prepares the objects once (cached), runs ``dexonomy synth`` per friction setting in a run folder
 of its own (resumable), and prints the metrics next to the paper's (GSR 60.5 %, OSR 96.5 %,
@@ -60,7 +60,13 @@ def main() -> None:
     ap.add_argument("--device", default="cpu")
     ap.add_argument("--no-evolve", action="store_true")
     ap.add_argument("--json", default="out/bench/fingertip.json")
+    ap.add_argument("--align", default="{}", help="JSON object of alignment settings to override")
+    ap.add_argument("--refine", default="{}", help="JSON object of refinement settings to override")
+    ap.add_argument("--tag", default="", help="suffix of the run folders (runs with other settings)")
     args = ap.parse_args()
+    import json
+
+    overrides = {"align": json.loads(args.align), "refine": json.loads(args.refine)}
 
     from dexonomy_core.cli.align import parse_scales
     from dexonomy_core.objects.batch import prepare_batch
@@ -74,13 +80,15 @@ def main() -> None:
     only = [x for x in args.only.split(",")] if args.only else None
     rows, results = [], {}
     for friction in args.friction.split(","):
-        tag = f"{args.hand}_{args.type}_{friction}_a{args.attempts}_e{args.epochs}_s{len(scales)}" + (
-            "_noevo" if args.no_evolve else ""
+        tag = (
+            f"{args.hand}_{args.type}_{friction}_a{args.attempts}_e{args.epochs}_s{len(scales)}"
+            + ("_noevo" if args.no_evolve else "")
+            + args.tag
         )
         values = dict(
             hand=args.hand, types=args.type, objects_dir=args.objects_dir, out=str(Path(args.runs_dir) / tag),
             scales=scales, attempts=args.attempts, epochs=args.epochs, friction=friction, device=args.device,
-            objects=only, evolve=not args.no_evolve, sinks=[],
+            objects=only, evolve=not args.no_evolve, sinks=[], **overrides,
         )  # fmt: skip
         if args.jobs:
             values["jobs"] = args.jobs
@@ -103,7 +111,7 @@ def main() -> None:
         rows.append([friction, "attempts", summary["attempts"], "-", "-", ""])
         rows.append([friction, "attempts_per_second", summary.get("attempts_per_second"), 323.4, "-", ""])
         rows.append([friction, "validated_per_second", summary.get("validated_per_second"), "-", "-", ""])
-    protocol = f"{args.hand} {args.type}, objects {only or 'all'} of {args.objects_src or args.objects_dir}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs, alignment on {args.device}"
+    protocol = f"{args.hand} {args.type}, objects {only or 'all'} of {args.objects_src or args.objects_dir}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs, alignment on {args.device}, overrides {overrides}"
     print_table(
         f"fingertip benchmark ({protocol})", ["friction", "metric", "ours", "paper", "goal", "met"], rows
     )
@@ -112,6 +120,7 @@ def main() -> None:
         {
             "bench": "fingertip",
             "protocol": protocol,
+            "overrides": overrides,
             "prepare_seconds": prep_s,
             "results": results,
             "paper": PAPER,
