@@ -208,3 +208,16 @@ def test_retreat_directions_back_away_from_the_palm() -> None:
     np.testing.assert_allclose(tilt[1:9], 45.0, atol=1e-9)
     np.testing.assert_allclose(tilt[9:], 90.0, atol=1e-9)
     assert len({tuple(np.round(d, 9)) for d in dirs}) == 17
+
+
+def test_relax_pushes_a_pressed_link_back_out(allegro: Any) -> None:
+    """Springs stiff enough to press links through the 1 mm margin leave them inside the object
+    unless the springs-off relax steps let the contacts push them back out."""
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.003)
+    stiff = dict(k_normal=30000.0, k_tangent=6000.0, max_penetration_m=1.0)
+    pressed = _refine(Refiner(allegro, dict(stiff, relax_outer_steps=0)), case)
+    relaxed = _refine(Refiner(allegro, dict(stiff, relax_outer_steps=5)), case)
+    assert pressed.penetration > 1e-3
+    assert relaxed.penetration <= 1e-5
+    assert min(_link_distances(allegro, relaxed.grasp, case).values()) >= -1e-4
+    assert relaxed.steps > pressed.steps
