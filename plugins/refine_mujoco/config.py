@@ -80,8 +80,10 @@ class MujocoRefineConfig(StageConfig):
             joints within it are clipped into the range, beyond it the attempt is rejected.
         max_penetration_m: deepest hand–object penetration allowed at the grasp pose (0.01 mm:
             the paper's PD is 0).
-        max_self_penetration_m: deepest hand–hand penetration allowed at the grasp pose (0.01 mm:
-            the paper's SPD is 0; at 1 mm, 21 of 458 YCB successes had SPD up to 0.9 mm).
+        max_self_penetration_m: deepest hand–hand penetration allowed at the grasp pose (0: the
+            paper's SPD is 0; at 1 mm, 21 of 458 YCB successes had SPD up to 0.9 mm, and at
+            0.01 mm with the stiffer springs one of 1128 in the full Allegro fingertip protocol
+            had 0.005 mm).
         contact_distance_m: a link touches the object when its signed distance is below this;
             every required-contact group needs one touching link.
         quality_threshold: grasp-quality QP residual (λ = 1 N, caps 1 N per contact, torques
@@ -155,7 +157,7 @@ class MujocoRefineConfig(StageConfig):
     max_start_penetration_m: float = Field(0.01, ge=0)
     joint_limit_tol: float = Field(0.03, ge=0)
     max_penetration_m: float = Field(1e-5, ge=0)
-    max_self_penetration_m: float = Field(1e-5, ge=0)
+    max_self_penetration_m: float = Field(0.0, ge=0)
     contact_distance_m: float = Field(0.002, gt=0)
     quality_threshold: float = Field(1e-3, gt=0)
     quality_friction: tuple[float, float] = (0.6, 0.02)
