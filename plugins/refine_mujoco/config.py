@@ -49,9 +49,11 @@ class MujocoRefineConfig(StageConfig):
         early_stop_m: stop once no contact got closer to its target by more than this during an
             outer step and nothing penetrates.
         relax_outer_steps: at most this many outer steps with the springs off after the loop,
-            while a link is inside the object: the stiff springs can press a link through the
-            margin, and the contacts then push it back out (without them, 3 of 217 validated
-            Allegro fingertip grasps above had PD 0.002-0.1 mm).
+            while a link is inside the object or inside another link: the stiff springs can press
+            a link through the margin or into a neighbouring finger, and the contacts then push
+            it back out (without them, 3 of 217 validated Allegro fingertip grasps above had PD
+            0.002-0.1 mm, and 15 of 92 Allegro per-type refinements failed on hand-hand
+            penetration of 0.03-0.5 mm, mostly ``mf_tip``-``rf_distal``; with them 1 did).
         root_weld_solref: ``[timeconst s, dampratio]`` of the soft weld that holds the hand's
             free root to a mocap body at its start pose (the root yields a little to the forces).
         hold_actuators: keep the position actuators on with their targets reset to the current

@@ -23,8 +23,9 @@ the alignment put it. How one attempt runs:
    contact is *active* before touch: MuJoCo repels the hand before it penetrates and the contact
    distances end in about [0, 2 mm]. Hand–hand pairs get twice the hand geoms' margin.
 5. **Early stop** once no contact got closer to its target by more than ``early_stop_m`` (0.1 mm)
-   in an outer step and nothing penetrates; then, while a link is inside the object, up to
-   ``relax_outer_steps`` outer steps with the springs off let the contacts push it back out.
+   in an outer step and nothing penetrates; then, while a link is inside the object or another
+   link, up to ``relax_outer_steps`` outer steps with the springs off let the contacts push it
+   back out.
 
 Filters (in order, each with a one-line reason): joint limits (clipped within ``joint_limit_tol``,
 rejected beyond), hand–object penetration (MuJoCo ``mj_geomDistance`` between every hand
@@ -384,6 +385,11 @@ class Refiner:
             return math.inf
         return float(d.contact.dist[: d.ncon][pair].min())
 
+    def _contact_min_dist(self, b: _SceneBundle) -> float:
+        """Smallest signed distance over every active contact, hand–object and hand–hand (inf if none)."""
+        d = b.data
+        return float(d.contact.dist[: d.ncon].min()) if d.ncon else math.inf
+
     # ------------------------------------------------------------------ measurements
 
     def link_distances(self, b: _SceneBundle, distmax: float = 0.05) -> dict[str, tuple[float, np.ndarray]]:
@@ -569,9 +575,10 @@ class Refiner:
             if improved <= cfg.early_stop_m and self._hand_object_min_dist(b) >= -cfg.max_penetration_m:
                 break
         d.qfrc_applied[:] = 0.0
-        # Stiff springs can press a link through the margin: let the contacts push it back out.
+        # Stiff springs can press a link through the margin or into a neighbouring finger: let
+        # the contacts push it back out.
         for _relax in range(cfg.relax_outer_steps):
-            if self._hand_object_min_dist(b) >= 0.0:
+            if self._contact_min_dist(b) >= 0.0:
                 break
             self._reset_outer(b)
             for _ in range(cfg.substeps):
