@@ -373,22 +373,17 @@ class Refiner:
         normal[ok] = delta[ok] / norm[ok, None] * np.sign(dist[ok])[:, None]
         return p_o, normal, dist
 
-    def _hand_object_min_dist(self, b: _SceneBundle) -> float:
-        """Smallest signed distance over the active hand–object contacts (inf if none)."""
+    def _min_contact_dist(self, b: _SceneBundle, hand_hand: bool = False) -> float:
+        """Smallest signed distance over the active hand–object contacts, and the hand–hand ones
+        too with ``hand_hand`` (inf if none)."""
         d = b.data
         if d.ncon == 0:
             return math.inf
-        geom = d.contact.geom[: d.ncon]
-        is_obj = np.isin(geom, b.scene.object_geom_ids)
-        pair = is_obj[:, 0] ^ is_obj[:, 1]
-        if not pair.any():
-            return math.inf
-        return float(d.contact.dist[: d.ncon][pair].min())
-
-    def _contact_min_dist(self, b: _SceneBundle) -> float:
-        """Smallest signed distance over every active contact, hand–object and hand–hand (inf if none)."""
-        d = b.data
-        return float(d.contact.dist[: d.ncon].min()) if d.ncon else math.inf
+        dist = d.contact.dist[: d.ncon]
+        if not hand_hand:
+            is_obj = np.isin(d.contact.geom[: d.ncon], b.scene.object_geom_ids)
+            dist = dist[is_obj[:, 0] ^ is_obj[:, 1]]
+        return float(dist.min()) if len(dist) else math.inf
 
     # ------------------------------------------------------------------ measurements
 
@@ -572,13 +567,13 @@ class Refiner:
             now = np.linalg.norm(p_o - p_h, axis=1)
             improved = float(np.max(prev - now))
             prev = now
-            if improved <= cfg.early_stop_m and self._hand_object_min_dist(b) >= -cfg.max_penetration_m:
+            if improved <= cfg.early_stop_m and self._min_contact_dist(b) >= -cfg.max_penetration_m:
                 break
         d.qfrc_applied[:] = 0.0
         # Stiff springs can press a link through the margin or into a neighbouring finger: let
         # the contacts push it back out.
         for _relax in range(cfg.relax_outer_steps):
-            if self._contact_min_dist(b) >= 0.0:
+            if self._min_contact_dist(b, hand_hand=True) >= 0.0:
                 break
             self._reset_outer(b)
             for _ in range(cfg.substeps):
@@ -842,7 +837,7 @@ class Refiner:
                         d.qpos[a : a + 7] = root0
                         d.qvel[b.root_dofs] = 0.0
                 mujoco.mj_forward(m, d)
-                if self._hand_object_min_dist(b) >= cfg.pregrasp_margin_m:
+                if self._min_contact_dist(b) >= cfg.pregrasp_margin_m:
                     break
         finally:
             m.geom_margin[obj] = b.object_margin
