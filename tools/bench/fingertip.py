@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import print_table, write_json
+from _common import add_override_args, overrides_of, print_table, write_json
 
 REPO = Path(__file__).resolve().parents[2]
 PAPER = {
@@ -60,13 +60,9 @@ def main() -> None:
     ap.add_argument("--device", default="cpu")
     ap.add_argument("--no-evolve", action="store_true")
     ap.add_argument("--json", default="out/bench/fingertip.json")
-    ap.add_argument("--align", default="{}", help="JSON object of alignment settings to override")
-    ap.add_argument("--refine", default="{}", help="JSON object of refinement settings to override")
-    ap.add_argument("--tag", default="", help="suffix of the run folders (runs with other settings)")
+    add_override_args(ap)
     args = ap.parse_args()
-    import json
-
-    overrides = {"align": json.loads(args.align), "refine": json.loads(args.refine)}
+    overrides = overrides_of(args)
 
     from dexonomy_core.cli.align import parse_scales
     from dexonomy_core.objects.batch import prepare_batch

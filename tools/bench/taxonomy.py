@@ -26,7 +26,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from _common import print_table, write_json
+from _common import add_override_args, overrides_of, print_table, write_json
 
 PAPER = {
     "normal": {"power": 0.242, "intermediate": 0.230, "precision": 0.360},
@@ -49,13 +49,9 @@ def main() -> None:
     ap.add_argument("--parallel", type=int, default=1, help="grasp types synthesised at a time (processes)")
     ap.add_argument("--device", default="cpu", help="Warp device of the alignment (cpu or cuda)")
     ap.add_argument("--json", default="out/bench/taxonomy.json")
-    ap.add_argument("--align", default="{}", help="JSON object of alignment settings to override")
-    ap.add_argument("--refine", default="{}", help="JSON object of refinement settings to override")
-    ap.add_argument("--tag", default="", help="suffix of the run folders (runs with other settings)")
+    add_override_args(ap)
     args = ap.parse_args()
-    import json
-
-    overrides = {"align": json.loads(args.align), "refine": json.loads(args.refine)}
+    overrides = overrides_of(args)
 
     from dexonomy_core.cli.align import parse_scales
     from dexonomy_core.hand import load_hand
