@@ -16,16 +16,16 @@ class MujocoRefineConfig(StageConfig):
     Attributes:
         k_normal: N/m, virtual spring along the object normal at each contact's target point,
             pulling the hand point (fixed in its link) toward the object point (fixed in the
-            world).
-        k_tangent: N/m, the same spring's stiffness across the normal. The position actuators
-            hold each outer step's start joints, so a link closes a fraction of its remaining gap
-            per outer step, growing with the springs: at 500 / 100 N/m many links stopped 2-3 mm
-            short of the object (the early stop sees them converging) and failed the 2 mm contact
-            check. Re-refining the same candidates (YCB, 0.05/0.08, 2 attempts; Shadow 33 types /
+            world). The position actuators hold each outer step's start joints, so a link closes
+            a fraction of its remaining gap per outer step, growing with the springs: at 500 /
+            100 N/m many links stopped 2-3 mm short of the object (the early stop sees them
+            converging) and failed the 2 mm contact check. Re-refining the same candidates (YCB, 0.05/0.08, 2 attempts; Shadow 33 types /
             Inspire 15 / Allegro 12) passed 148 / 58 / 25 at 500 / 100 N/m against 201 / 71 / 32 at
             3000 / 600; end to end, with ``relax_outer_steps`` and ``max_penetration_m`` below:
             Allegro fingertip (18 YCB x 0.05/0.11/0.17 x 8 attempts x 2 epochs) 214 -> 227
             validated, OSR 70 -> 81 %, PD and SPD 0.
+        k_tangent: N/m, the same spring's stiffness across the normal (a fifth of ``k_normal`` in
+            the measurements above).
         palm_contact_gain: factor on both springs of contacts on the hand's palm links. The palm
             moves only with the root, which is heavy and held by the weld, while the finger
             springs pull the other way: at 1 a Shadow 2_small_diameter palm stayed 7-13 mm
