@@ -52,6 +52,15 @@ CASES: dict[str, CaseSpec] = {
         (0.075, 0.007, 0.00174),
         0.04716,
     ),
+    # The tripod's joints with the ring fingertip added: pulled onto the sphere beside the middle
+    # fingertip, the ring finger presses into the middle one (the hand–hand relax case).
+    "allegro_quadpod_sphere": CaseSpec(
+        "allegro",
+        ("ff_tip_pad", "mf_tip_pad", "rf_tip_pad", "th_tip_pad"),
+        (-0.288, 0.868, 0.33, 0.858, -0.288, 0.52, 1.118, 0.325, -0.078, 0.677, 0.762, 0.367, 0.786, 0.312, 1.06, 0.126),
+        (0.075, 0.007, 0.00174),
+        0.04716,
+    ),
     "allegro_pinch_box": CaseSpec(
         "allegro",
         ("ff_tip_pad", "th_tip_pad"),

@@ -221,3 +221,18 @@ def test_relax_pushes_a_pressed_link_back_out(allegro: Any) -> None:
     assert relaxed.penetration <= 1e-5
     assert min(_link_distances(allegro, relaxed.grasp, case).values()) >= -1e-4
     assert relaxed.steps > pressed.steps
+
+
+def test_relax_separates_fingers_pressed_together(allegro: Any) -> None:
+    """With the ring fingertip pulled onto the sphere beside the middle one, the springs press
+    the two fingers into each other; the relax steps let the hand–hand contact push them apart,
+    so the grasp passes the hand–hand limit of 0 (it fails it without the relax)."""
+    case = make_case("allegro_quadpod_sphere", allegro, gap_m=0.003)
+    pressed = _refine(Refiner(allegro, dict(relax_outer_steps=0)), case)
+    assert pressed.filter == "self_penetration", pressed.reason
+    assert pressed.self_penetration > 1e-4
+    assert "mf_tip–rf_distal" in pressed.reason
+    relaxed = _refine(Refiner(allegro, {}), case)
+    assert relaxed.passed, relaxed.reason
+    assert relaxed.self_penetration <= 1e-9
+    assert min(_link_distances(allegro, relaxed.grasp, case).values()) >= -1e-4
