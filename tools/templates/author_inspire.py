@@ -221,11 +221,16 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         start=_a(ring=1.4, pinky=1.4),
         clear=["palm_distal", "palm_centre"],
     ),
+    # Both links of every finger, as the taxonomy has it for #11 (I/M/R/L d m, T d m): the index
+    # and little proximal links reach a sphere only from a radius of 5 cm (the fingers cannot
+    # spread). Against the distal-links-only template of radius 4 cm on YCB at 0.05 / 0.08 / 0.11
+    # x 4 attempts x 2 epochs: 64 validated of 124 candidates (was 64 of 128), OSR 52 % (46 %),
+    # CLN 7.2 (6.0).
     "11_power_sphere": _make(
         "11_power_sphere",
-        _sph(0.04, y=-0.12, x=PALM_X - 0.045),
-        [*TIPS, "thumb_distal_pad", "thumb_intermediate_pad"],
-        "the four fingers' distal links and the thumb round a virtual sphere of radius 4 cm close to the palm",
+        _sph(0.05, y=-0.12, x=PALM_X - 0.053),
+        [*WRAP, "thumb_distal_pad", "thumb_intermediate_pad"],
+        "both links of the four fingers and the thumb round a virtual sphere of radius 5 cm close to the palm",
         move=((1, 0, 0), (0, 1, 0), (0, 0, 1)),
     ),
     "13_precision_sphere": _make(

@@ -3,29 +3,41 @@ schema_version: 1
 hand: inspire
 type: 11_power_sphere
 joint_units: rad
-joints: {thumb_proximal_yaw_joint: 1.307999, thumb_proximal_pitch_joint: 0.095127, index_proximal_joint: 0.515415,
-  middle_proximal_joint: 0.413867, ring_proximal_joint: 0.436096, pinky_proximal_joint: 0.59669, thumb_intermediate_joint: 0.126899,
-  thumb_distal_joint: 0.06345, index_intermediate_joint: 0.502947, middle_intermediate_joint: 0.3949, ring_intermediate_joint: 0.418552,
-  pinky_intermediate_joint: 0.589422}
+joints: {thumb_proximal_yaw_joint: 1.221329, thumb_proximal_pitch_joint: 0.036024, index_proximal_joint: 0.373267,
+  middle_proximal_joint: 0.245032, ring_proximal_joint: 0.259902, pinky_proximal_joint: 0.412551, thumb_intermediate_joint: 0.048056,
+  thumb_distal_joint: 0.024028, index_intermediate_joint: 0.351703, middle_intermediate_joint: 0.215261, ring_intermediate_joint: 0.231083,
+  pinky_intermediate_joint: 0.3935}
 contacts:
+- link: index_proximal
+  point: [-0.00665, 0.028064, -0.011408]
+  normal: [-0.911888, 0.098215, -0.398515]
 - link: index_intermediate
-  point: [-0.004232, 0.025722, -0.009032]
-  normal: [-0.816137, -0.053886, -0.57534]
+  point: [-0.004223, 0.020975, -0.008545]
+  normal: [-0.866331, -0.052616, -0.496692]
+- link: middle_proximal
+  point: [-0.008132, 0.019385, -0.009819]
+  normal: [-0.986302, 0.143128, -0.081989]
 - link: middle_intermediate
-  point: [-0.004912, 0.018857, -0.006185]
+  point: [-0.00434, 0.009091, -0.006214]
   normal: [-0.987089, -0.057397, -0.149536]
+- link: ring_proximal
+  point: [-0.007943, 0.020487, -0.00189]
+  normal: [-0.977368, 0.131343, 0.165836]
 - link: ring_intermediate
-  point: [-0.004612, 0.020495, -0.002505]
-  normal: [-0.962425, -0.056818, 0.265535]
+  point: [-0.00424, 0.01066, -0.003442]
+  normal: [-0.980091, -0.058312, 0.189795]
+- link: pinky_proximal
+  point: [-0.006345, 0.029925, -0.000368]
+  normal: [-0.854439, 0.082261, 0.512998]
 - link: pinky_intermediate
-  point: [-0.002866, 0.028781, -8.9e-05]
-  normal: [-0.670138, -0.008116, 0.742192]
+  point: [-0.003292, 0.023022, -0.000932]
+  normal: [-0.85378, -0.031499, 0.51968]
 - link: thumb_distal
-  point: [0.004521, 0.009586, -0.001514]
+  point: [0.002683, 0.008246, -0.001739]
   normal: [-0.568052, 0.708874, 0.418109]
 - link: thumb_intermediate
-  point: [0.013024, 0.012558, -0.002812]
-  normal: [-0.338752, 0.86587, 0.368125]
+  point: [0.009944, 0.011103, -0.00224]
+  normal: [-0.335869, 0.851996, 0.401614]
 n_evo: 0
-notes: the four fingers' distal links and the thumb round a virtual sphere of radius 4 cm close to the palm; shaped
+notes: both links of the four fingers and the thumb round a virtual sphere of radius 5 cm close to the palm; shaped
   on the 6 actuated joints, coupled joints from the mimic equalities
