@@ -259,18 +259,15 @@ TEMPLATES: dict[str, Callable[[], Result]] = {
         move=((1, 0, 0), (0, 1, 0), (0, 0, 1)),
         clear=["palm_distal", "palm_centre"],
     ),
+    # Every link the taxonomy lists for #26 (palm, I/M/R/L d m p, T d m): like #11, the index
+    # and little proximal links need a 5 cm sphere. Against the 4 cm template without those two
+    # links on YCB at 0.05 / 0.08 / 0.11 x 4 attempts x 2 epochs: 63 validated of 98 candidates
+    # (was 29 of 49), OSR 48 % (20 %), CLN 7.4 (7.2).
     "26_sphere_4_finger": _make(
         "26_sphere_4_finger",
-        _sph(0.04, y=-0.12),
-        [
-            *_pads(["middle", "ring"], ["proximal", "intermediate"]),
-            *_pads(["index", "pinky"], ["intermediate"]),
-            "thumb_distal_pad",
-            "thumb_intermediate_pad",
-            "palm_distal",
-        ],
-        "palm, both links of middle and ring, the distal links of index and little (the fingers cannot spread) "
-        "and the thumb round a virtual sphere of radius 4 cm",
+        _sph(0.05, y=-0.12),
+        [*WRAP, "thumb_distal_pad", "thumb_intermediate_pad", "palm_distal"],
+        "palm, both links of the four fingers and the thumb round a virtual sphere of radius 5 cm",
         move=((1, 0, 0), (0, 1, 0), (0, 0, 1)),
     ),
     "28_sphere_3_finger": _make(

@@ -3,39 +3,44 @@ schema_version: 1
 hand: inspire
 type: 26_sphere_4_finger
 joint_units: rad
-joints: {thumb_proximal_yaw_joint: 1.270263, thumb_proximal_pitch_joint: 0.121494, index_proximal_joint: 0.533442,
-  middle_proximal_joint: 0.407244, ring_proximal_joint: 0.423651, pinky_proximal_joint: 0.591638, thumb_intermediate_joint: 0.162073,
-  thumb_distal_joint: 0.081037, index_intermediate_joint: 0.522127, middle_intermediate_joint: 0.387854, ring_intermediate_joint: 0.40531,
-  pinky_intermediate_joint: 0.584047}
+joints: {thumb_proximal_yaw_joint: 1.191293, thumb_proximal_pitch_joint: 0.04246, index_proximal_joint: 0.379052,
+  middle_proximal_joint: 0.253414, ring_proximal_joint: 0.267015, pinky_proximal_joint: 0.41638, thumb_intermediate_joint: 0.056641,
+  thumb_distal_joint: 0.028321, index_intermediate_joint: 0.357858, middle_intermediate_joint: 0.224179, ring_intermediate_joint: 0.238651,
+  pinky_intermediate_joint: 0.397574}
 contacts:
+- link: index_proximal
+  point: [-0.006655, 0.028025, -0.011405]
+  normal: [-0.911888, 0.098215, -0.398515]
+- link: index_intermediate
+  point: [-0.004198, 0.021263, -0.008621]
+  normal: [-0.866331, -0.052616, -0.496692]
 - link: middle_proximal
-  point: [-0.008, 0.02023, -0.00993]
-  normal: [-0.986284, 0.143126, -0.082215]
+  point: [-0.008115, 0.019497, -0.009834]
+  normal: [-0.986302, 0.143128, -0.081989]
 - link: middle_intermediate
-  point: [-0.004602, 0.013565, -0.0062]
+  point: [-0.004374, 0.009675, -0.006212]
   normal: [-0.987089, -0.057397, -0.149536]
 - link: ring_proximal
-  point: [-0.007808, 0.021363, -0.001785]
-  normal: [-0.977367, 0.131343, 0.165837]
+  point: [-0.00794, 0.020506, -0.001887]
+  normal: [-0.977368, 0.131343, 0.165836]
 - link: ring_intermediate
-  point: [-0.004285, 0.014848, -0.002551]
-  normal: [-0.971657, -0.058242, 0.22911]
-- link: index_intermediate
-  point: [-0.004093, 0.02203, -0.008884]
-  normal: [-0.816138, -0.053886, -0.57534]
+  point: [-0.004267, 0.011111, -0.003442]
+  normal: [-0.980091, -0.058312, 0.189795]
+- link: pinky_proximal
+  point: [-0.006363, 0.029783, -0.000375]
+  normal: [-0.854439, 0.082261, 0.512998]
 - link: pinky_intermediate
-  point: [-0.002904, 0.024528, -0.000379]
-  normal: [-0.734353, -0.039649, 0.677609]
+  point: [-0.003293, 0.023146, -0.000925]
+  normal: [-0.85378, -0.031499, 0.51968]
 - link: thumb_distal
-  point: [0.002949, 0.00844, -0.001706]
+  point: [0.002901, 0.008405, -0.001712]
   normal: [-0.568052, 0.708874, 0.418109]
 - link: thumb_intermediate
-  point: [0.010848, 0.011438, -0.002194]
-  normal: [-0.328105, 0.829986, 0.451077]
+  point: [0.01006, 0.011133, -0.002206]
+  normal: [-0.328105, 0.829986, 0.451076]
 - link: hand_base_link
-  point: [-0.0161, -0.1281, 0.000942]
-  normal: [-0.707079, -0.707135, 0.0]
+  point: [-0.0161, -0.1281, 0.001743]
+  normal: [-0.707084, -0.70713, 0.0]
 n_evo: 0
-notes: palm, both links of middle and ring, the distal links of index and little (the fingers cannot spread) and
-  the thumb round a virtual sphere of radius 4 cm; shaped on the 6 actuated joints, coupled joints from the mimic
-  equalities
+notes: palm, both links of the four fingers and the thumb round a virtual sphere of radius 5 cm; shaped on the 6
+  actuated joints, coupled joints from the mimic equalities
