@@ -19,7 +19,9 @@ from dexonomy_core.records.alignment import AlignmentCandidate
 from dexonomy_core.records.base import Record, RecordError, array, record, records
 
 DIRECTIONS = ("+x", "-x", "+y", "-y", "+z", "-z")
-"""The six external-force directions of validation, in the order of every (6,) array."""
+"""The six external-force directions of validation, in the order of every (6,) array: the axes of
+the validation's world, which for our own grasps is the object's frame (the validate stage poses
+each grasp there, as the reference does)."""
 
 
 @dataclass(frozen=True, eq=False)

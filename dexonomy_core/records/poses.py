@@ -78,3 +78,12 @@ def quat_angle(q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
     """Rotation angle (radians, in [0, π]) between ``(..., 4)`` unit quaternions."""
     dot = np.abs(np.sum(np.asarray(q1, dtype=np.float64) * np.asarray(q2, dtype=np.float64), axis=-1))
     return 2.0 * np.arccos(np.clip(dot, 0.0, 1.0))
+
+
+def qpos_in_object_frame(T_world_obj: np.ndarray, qpos: np.ndarray) -> np.ndarray:
+    """A hand configuration ``(..., 7 + n)`` (root pose in the world, then the n joints) with
+    its root pose re-expressed in the object's frame: the same grasp with the object at the
+    origin in its own orientation (:data:`IDENTITY_POSE`)."""
+    qpos = np.asarray(qpos, dtype=np.float64)
+    root = pose_multiply(pose_inverse(T_world_obj), qpos[..., :7])
+    return np.concatenate([root, qpos[..., 7:]], axis=-1)

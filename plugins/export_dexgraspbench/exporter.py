@@ -6,19 +6,26 @@ Layout: ``<out>/graspdata/<object_id>/<config>/<i>.npy``, one file per grasp, ea
 =================  ========================  ======================================================
 ``obj_path``       str                       absolute path of the prepared object folder
 ``obj_scale``      float                     metres per normalised unit
-``obj_pose``       (7,) float64              object position (m) + quaternion w,x,y,z in the world
+``obj_pose``       (7,) float64              object position (m) + quaternion w,x,y,z in the world:
+                                             always the identity (below)
 ``pregrasp_qpos``  (7 + n,) float64          hand root pose (world pose of the root body's frame,
 ``grasp_qpos``                               m + quat wxyz) then the n joints in MuJoCo order
 ``squeeze_qpos``
 =================  ========================  ======================================================
 
+The grasps are written in the object's frame (the object at the origin in its own orientation,
+the hand around it), the frame our validator uses
+(:meth:`dexonomy_plugins.validate_mujoco.batch.ValidationJob.in_object_frame`): DexGraspBench
+pushes along the world axes, so it then pushes every grasp the way ours did.
+
 ``<config>`` is ``scale011`` for scale 0.11 (hundredths, three digits); a scale that is not a
 whole number of hundredths is written ``scale_0.0850`` (four decimals). ``i`` counts 0, 1, ...
 per folder in dataset order. ``<out>/export.json`` maps each file back to its grasp id.
 
-The dataset stores exactly these quantities (``T_world_obj``, each pose's ``root_pose`` and
-``qpos`` in ``joint_names`` = MuJoCo order), so the export copies them;
-when the hand can be loaded the joint order is checked against the MuJoCo model's.
+The dataset stores these quantities in its own world (``T_world_obj``, each pose's
+``root_pose`` and ``qpos`` in ``joint_names`` = MuJoCo order); the export moves the root poses
+into the object's frame and copies the joints; when the hand can be loaded the joint order is
+checked against the MuJoCo model's.
 """
 
 from __future__ import annotations
@@ -33,6 +40,7 @@ from typing import Any
 import numpy as np
 
 from dexonomy_core.dataset import DatasetError, RunDataset, load_run
+from dexonomy_core.records.poses import IDENTITY_POSE, qpos_in_object_frame
 
 KEYS = ("obj_path", "obj_scale", "obj_pose", "pregrasp_qpos", "grasp_qpos", "squeeze_qpos")
 """The keys of every exported file, exactly."""
@@ -177,11 +185,14 @@ def export_dexgraspbench(
         data = {
             "obj_path": str(resolved[oid]),
             "obj_scale": scale,
-            "obj_pose": np.array(cols["T_world_obj"][i], dtype=np.float64),
+            "obj_pose": IDENTITY_POSE.copy(),
             **{
-                f"{label}_qpos": np.concatenate(
-                    [cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]]
-                ).astype(np.float64)
+                f"{label}_qpos": qpos_in_object_frame(
+                    np.asarray(cols["T_world_obj"][i], dtype=np.float64),
+                    np.concatenate([cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]]).astype(
+                        np.float64
+                    ),
+                )
                 for label in ("pregrasp", "grasp", "squeeze")
             },
         }

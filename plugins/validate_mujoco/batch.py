@@ -25,6 +25,7 @@ from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from dexonomy_plugins.validate_mujoco.engine import GraspValidator, ValidationOutcome, scene_for
 
 from dexonomy_core.errors import DexonomyError
+from dexonomy_core.records.poses import IDENTITY_POSE, qpos_in_object_frame
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,40 @@ class ValidationJob:
     pregrasp: np.ndarray
     grasp: np.ndarray
     squeeze: np.ndarray
+
+    @classmethod
+    def in_object_frame(
+        cls,
+        id: str,
+        hand: str,
+        object_folder: str,
+        scale: float,
+        T_world_obj: np.ndarray,
+        pregrasp: np.ndarray,
+        grasp: np.ndarray,
+        squeeze: np.ndarray,
+    ) -> ValidationJob:
+        """The job of a grasp of our records, posed in the object's frame: the object at the
+        origin in its own orientation, the hand around it (each (7 + n,) as above, in the world
+        of ``T_world_obj``).
+
+        The six external forces act along the world axes, so the frame decides which way they
+        push. The reference validates in the object's frame (it keeps each object at its
+        canonical pose and poses the hand), so the forces push along the object's axes, a
+        different direction for every grasp relative to the hand. Our records keep the hand
+        root near the world origin instead: validated there, every grasp would be pushed along
+        the same hand axes, one of them straight out of the palm.
+        """
+        return cls(
+            id,
+            hand,
+            object_folder,
+            scale,
+            IDENTITY_POSE.copy(),
+            qpos_in_object_frame(T_world_obj, pregrasp),
+            qpos_in_object_frame(T_world_obj, grasp),
+            qpos_in_object_frame(T_world_obj, squeeze),
+        )
 
     @property
     def scene_key(self) -> tuple[str, str, float]:

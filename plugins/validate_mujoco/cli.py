@@ -96,15 +96,15 @@ def validate_run(
             rejected += 1
             continue
         jobs_list.append(
-            ValidationJob(
-                id=g.id,
-                hand=g.hand,
-                object_folder=str(Path(objects_dir) / g.object_id),
-                scale=float(g.object_scale),
-                obj_pose=np.asarray(g.T_world_obj),
-                pregrasp=np.concatenate([g.pregrasp.root_pose, g.pregrasp.qpos]),
-                grasp=np.concatenate([g.grasp.root_pose, g.grasp.qpos]),
-                squeeze=np.concatenate([g.squeeze.root_pose, g.squeeze.qpos]),
+            ValidationJob.in_object_frame(
+                g.id,
+                g.hand,
+                str(Path(objects_dir) / g.object_id),
+                float(g.object_scale),
+                np.asarray(g.T_world_obj),
+                np.concatenate([g.pregrasp.root_pose, g.pregrasp.qpos]),
+                np.concatenate([g.grasp.root_pose, g.grasp.qpos]),
+                np.concatenate([g.squeeze.root_pose, g.squeeze.qpos]),
             )
         )
     cfg = MujocoValidateConfig(friction=friction, jobs=jobs)

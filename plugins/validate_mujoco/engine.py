@@ -2,7 +2,9 @@
 
 Protocol (PROTOCOL.md, paper §IV-D): a free 0.1 kg object, the hand root moved kinematically
 (a mocap body) and its joints driven by position actuators along pre-grasp → grasp → squeeze;
-then, from that state, an external force of ``mass × 9.8`` N along each of ±x, ±y, ±z for 2 s.
+then, from that state, an external force of ``mass × 9.8`` N along each of the world's ±x, ±y,
+±z for 2 s (the stage and ``dexonomy validate RUN`` pose each grasp in its object's frame first,
+as the reference does: :meth:`~dexonomy_plugins.validate_mujoco.batch.ValidationJob.in_object_frame`).
 The grasp succeeds iff, in every direction and at every step while the force acts, the object
 origin stays within 5 cm of its initial position and its orientation within 15° of the
 initial one. A hand–object penetration deeper than 1 cm at any of the three poses fails the

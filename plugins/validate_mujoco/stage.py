@@ -76,15 +76,15 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
         def vec(pose: Any) -> np.ndarray:
             return np.concatenate([pose.root_pose, np.asarray(pose.qpos)[order]])
 
-        return ValidationJob(
-            id=r.id,
-            hand=r.hand,
-            object_folder=str(Path(self.config.objects_dir) / r.object_id),
-            scale=r.scale,
-            obj_pose=np.asarray(r.T_world_obj),
-            pregrasp=vec(r.pregrasp),
-            grasp=vec(r.grasp),
-            squeeze=vec(r.squeeze),
+        return ValidationJob.in_object_frame(
+            r.id,
+            r.hand,
+            str(Path(self.config.objects_dir) / r.object_id),
+            r.scale,
+            np.asarray(r.T_world_obj),
+            vec(r.pregrasp),
+            vec(r.grasp),
+            vec(r.squeeze),
         )
 
     def run(self, batch: Sequence[RefinedGrasp]) -> StageResult[list[Grasp]]:

@@ -12,6 +12,7 @@ from dexonomy_plugins.export_dexgraspbench import KEYS, config_dirname, export_d
 from factory import make_grasp
 
 from dexonomy_core.dataset import DatasetError, DatasetWriter, UnitKey, load_run
+from dexonomy_core.records.poses import pose_multiply
 
 
 def _objects(root: Path, *names: str) -> Path:
@@ -61,12 +62,16 @@ def test_files_have_exactly_the_protocol_keys_shapes_and_dtypes(tmp_path: Path) 
         assert Path(data["obj_path"]) == (tmp_path / "objects" / g.object_id).resolve()
         assert isinstance(data["obj_scale"], float) and data["obj_scale"] == g.object_scale
         assert data["obj_pose"].dtype == np.float64 and data["obj_pose"].shape == (7,)
-        np.testing.assert_array_equal(data["obj_pose"], g.T_world_obj)
+        # the object's frame: the object at the origin, the hand where it is relative to it
+        np.testing.assert_array_equal(data["obj_pose"], [0, 0, 0, 1, 0, 0, 0])
         for label in ("pregrasp", "grasp", "squeeze"):
             v = data[f"{label}_qpos"]
             assert v.dtype == np.float64 and v.shape == (7 + 16,)
             pose = getattr(g, label)
-            np.testing.assert_array_equal(v, np.concatenate([pose.root_pose, pose.qpos]))
+            np.testing.assert_allclose(
+                pose_multiply(g.T_world_obj, v[:7]), pose.root_pose, atol=1e-12, err_msg=label
+            )
+            np.testing.assert_array_equal(v[7:], pose.qpos)
     index = json.loads((out / "export.json").read_text())
     assert index["count"] == 3 and index["files"]["graspdata/mug/scale011/0.npy"] == "a10"
 
@@ -118,8 +123,6 @@ def test_round_trip_export_read_back_revalidate_same_verdicts(tmp_path: Path) ->
     write_object_folder(objects, "cube", [box_vertices(edge) / scale])
     g = allegro_box_grasp(hand, edge=edge)
     # a world pose that is not the identity for hand and object alike: a frame error cannot hide
-    from dexonomy_core.records.poses import pose_multiply
-
     T = np.array([0.3, -0.2, 0.5, math.cos(0.4), 0.0, math.sin(0.4), 0.0])
     away = g["obj_pose"].copy()
     away[0] += 0.15

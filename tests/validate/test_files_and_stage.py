@@ -225,3 +225,35 @@ def test_validator_cache_keeps_only_the_recent_scenes(cube_folder, grasps):
     assert cache.scenes_built == 3  # the first scene was dropped for the second, then rebuilt
     assert outcomes[0].success and outcomes[2].success
     assert outcomes[0].reason == outcomes[2].reason
+
+
+def test_stage_pushes_along_the_object_axes_in_any_world_frame(cube_folder, grasps):
+    """The stage validates in the object's frame, as the reference does: turning the whole
+    world (object and hand together) changes no displacement, while forces along the world
+    axes would push the turned grasp other ways."""
+    from dexonomy_core.records.poses import pose_multiply
+
+    g = grasps["holds"]
+    T = np.array([0.1, 0.2, -0.3, math.cos(0.6), 0.6 * math.sin(0.6), 0.0, 0.8 * math.sin(0.6)])
+
+    def turned(v):
+        return np.concatenate([pose_multiply(T, v[:7]), v[7:]])
+
+    g_turned = {
+        "obj_pose": pose_multiply(T, g["obj_pose"]),
+        **{k: turned(g[k]) for k in ("pregrasp", "grasp", "squeeze")},
+    }
+    full = {"stop_on_failure": False, "early_exit": False}
+    stage = MujocoValidateStage({"objects_dir": str(cube_folder.parent), **full})
+    ours = [stage.run([refined(name, x)]).output[0].validation for name, x in (("a", g), ("b", g_turned))]
+    same_world = np.max(np.abs(ours[0].displacement - ours[1].displacement))
+    np.testing.assert_allclose(ours[0].rotation, ours[1].rotation, atol=1e-3)
+    jobs = [
+        ValidationJob(
+            n, "allegro", str(cube_folder), SCALE, x["obj_pose"], x["pregrasp"], x["grasp"], x["squeeze"]
+        )
+        for n, x in (("a", g), ("b", g_turned))
+    ]
+    world = validate_jobs(jobs, MujocoValidateConfig(**full))
+    world_axes = np.max(np.abs(world[0].displacement - world[1].displacement))
+    assert same_world < 1e-9 and world_axes > 2e-5
