@@ -188,10 +188,8 @@ def export_dexgraspbench(
             "obj_pose": IDENTITY_POSE.copy(),
             **{
                 f"{label}_qpos": qpos_in_object_frame(
-                    np.asarray(cols["T_world_obj"][i], dtype=np.float64),
-                    np.concatenate([cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]]).astype(
-                        np.float64
-                    ),
+                    cols["T_world_obj"][i],
+                    np.concatenate([cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]]),
                 )
                 for label in ("pregrasp", "grasp", "squeeze")
             },

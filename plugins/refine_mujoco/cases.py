@@ -14,7 +14,7 @@ scale (metres per unit) that restores their size, like prepared objects.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -52,15 +52,6 @@ CASES: dict[str, CaseSpec] = {
         (0.075, 0.007, 0.00174),
         0.04716,
     ),
-    # The tripod's joints with the ring fingertip added: pulled onto the sphere beside the middle
-    # fingertip, the ring finger presses into the middle one (the hand–hand relax case).
-    "allegro_quadpod_sphere": CaseSpec(
-        "allegro",
-        ("ff_tip_pad", "mf_tip_pad", "rf_tip_pad", "th_tip_pad"),
-        (-0.288, 0.868, 0.33, 0.858, -0.288, 0.52, 1.118, 0.325, -0.078, 0.677, 0.762, 0.367, 0.786, 0.312, 1.06, 0.126),
-        (0.075, 0.007, 0.00174),
-        0.04716,
-    ),
     "allegro_pinch_box": CaseSpec(
         "allegro",
         ("ff_tip_pad", "th_tip_pad"),
@@ -80,6 +71,11 @@ CASES: dict[str, CaseSpec] = {
         0.02374,
     ),
 }  # fmt: skip
+# The tripod with the ring fingertip added: pulled onto the sphere beside the middle fingertip,
+# the ring finger presses into the middle one (the hand–hand relax case).
+CASES["allegro_quadpod_sphere"] = replace(
+    CASES["allegro_tripod_sphere"], keypoints=("ff_tip_pad", "mf_tip_pad", "rf_tip_pad", "th_tip_pad")
+)
 """The cases by name."""
 
 
