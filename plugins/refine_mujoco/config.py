@@ -118,6 +118,13 @@ class MujocoRefineConfig(StageConfig):
             palm open little: in the Shadow and Allegro normal per-type runs (YCB, H100, at
             2 mm) 16 palm-stays pre-grasps ended 1.0-2.0 mm clear, and 11 of them validate when
             re-validated; of 22 that ended below 1 mm (13 with a link inside), 12 validate.
+        pregrasp_palm_fallback: where the fingers of a palm-stays pre-grasp cannot open that
+            clear (the proximal phalanges lie over a flat face or a long object), the whole hand
+            backs out instead, as for a grasp without a palm contact (push, then retreat), and
+            must clear ``pregrasp_margin_m``. Shadow 10_power_disk, 37 refined grasps rejected
+            for a palm-stays clearance below 1 mm (proximal links 0.2-8.6 mm inside the object)
+            re-given the backed-out pre-grasp: all cleared 20 mm, 29 validate at normal friction
+            and 6 at hard (with their rejected pre-grasp: 7 and 2).
         squeeze_gain: the QP contact forces (λ = 1 N total) are multiplied by this before they
             are mapped to joint torques (the reference code uses 10). On MuJoCo 4.1, Allegro
             fingertip grasps on 18 YCB objects x 0.05/0.11/0.17 x 8 attempts x 2 epochs validated
@@ -172,6 +179,7 @@ class MujocoRefineConfig(StageConfig):
     pregrasp_retreat_tilts_deg: tuple[float, ...] = (45.0, 90.0)
     pregrasp_palm_stays: bool = True
     pregrasp_palm_clearance_m: float = Field(0.001, ge=0)
+    pregrasp_palm_fallback: bool = True
     squeeze_gain: float = Field(22.0, ge=0)
     squeeze_steps: int = Field(300, ge=1)
     squeeze_close_gaps: bool = True

@@ -47,7 +47,9 @@ Outputs:
   (``pregrasp_retreat_tilts_deg``). A template with a palm contact instead keeps the root at
   the grasp pose and opens only the fingers (``pregrasp_palm_stays``; the other links must
   clear ``pregrasp_palm_clearance_m``): the validator then closes the fingers round an object
-  already at the palm instead of sweeping them into it on the way in.
+  already at the palm instead of sweeping them into it on the way in. Where the fingers cannot
+  open that clear (proximal phalanges over a flat face), the whole hand backs out as above
+  (``pregrasp_palm_fallback``).
 * **squeeze** (contact-aware, METHOD §4): the QP contact forces (×``squeeze_gain``) on the object
   become hand joint torques ``τ = Σ J_i^T F_i`` at the hand-side contact points; the actuator
   forces ``u`` that produce them solve ``Mᵀ u ≈ τ`` in least squares (``M`` = actuator moment
@@ -670,6 +672,16 @@ class Refiner:
         mujoco.mj_forward(m, d)
         palm_stays = cfg.pregrasp_palm_stays and bool(palm.intersection(links))
         out.pregrasp, out.pregrasp_clearance = self._pregrasp(b, palm_stays)
+        palm_short = palm_stays and not out.pregrasp_clearance >= cfg.pregrasp_palm_clearance_m
+        if palm_short and cfg.pregrasp_palm_fallback:
+            # the links next to the palm could not open clear of the object (a flat face or a
+            # long object over the proximal phalanges): back the whole hand out instead
+            stayed = out.pregrasp_clearance
+            d.qpos[:] = grasp_qpos
+            d.qvel[:] = 0.0
+            mujoco.mj_forward(m, d)
+            out.pregrasp, out.pregrasp_clearance = self._pregrasp(b, False)
+            palm_stays = False
         if palm_stays:
             need, what = (
                 cfg.pregrasp_palm_clearance_m,
@@ -678,6 +690,8 @@ class Refiner:
         else:
             need = cfg.pregrasp_margin_m - cfg.pregrasp_tolerance_m
             what = f"{cfg.pregrasp_margin_m * 1e3:g} mm (tolerance {cfg.pregrasp_tolerance_m * 1e3:g} mm)"
+            if palm_short:
+                what += f"; with the palm staying it was {stayed * 1e3:.1f} mm"
         if not out.pregrasp_clearance >= need:
             return self._fail(
                 out,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -236,3 +237,45 @@ def test_relax_separates_fingers_pressed_together(allegro: Any) -> None:
     assert relaxed.passed, relaxed.reason
     assert relaxed.self_penetration <= 1e-9
     assert min(_link_distances(allegro, relaxed.grasp, case).values()) >= -1e-4
+
+
+def test_palm_grasp_whose_fingers_cannot_open_clear_backs_the_hand_out(shadow: Any) -> None:
+    """Shadow 10_power_disk on the puck it was shaped around (tools/templates/author_shadow.py:
+    4.2 cm radius, 3.6 cm thick, on the palm): with the palm staying, opening the fingers
+    leaves the proximal phalanges inside the puck's face; the hand backs out instead and the
+    grasp validates from there."""
+    import trimesh
+    from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
+    from dexonomy_plugins.validate_mujoco.engine import GraspValidator, scene_for
+
+    from dexonomy_core.hand.kinematics import matrix_to_quat_wxyz
+    from dexonomy_core.templates import TemplateLibrary
+
+    template = TemplateLibrary(shadow).get("10_power_disk")
+    puck = trimesh.creation.cylinder(radius=0.042, height=0.036, sections=48)
+    turn = trimesh.geometry.align_vectors([0.0, 0.0, 1.0], [0.0, 1.0, 0.0])[:3, :3]
+    obj = SimpleNamespace(
+        pieces=[np.asarray(puck.vertices)], T_world_obj=np.r_[0.006, -0.03, 0.096, matrix_to_quat_wxyz(turn)]
+    )
+
+    def refine(fallback: bool) -> Any:
+        refiner = Refiner(shadow, {"pregrasp_palm_fallback": fallback})
+        return refiner.refine(template, obj.T_world_obj, obj.pieces, key="puck", torque_length=0.042)
+
+    stayed = refine(False)
+    assert stayed.filter == "pregrasp" and "(the palm stays)" in stayed.reason
+    palm = set(shadow.description.palm_links)
+    stuck = {
+        ln: d for ln, d in _link_distances(shadow, stayed.pregrasp, obj).items() if ln not in palm and d < 0
+    }
+    assert any(ln.endswith("proximal") for ln in stuck), stuck
+
+    out = refine(True)
+    assert out.passed, out.reason
+    assert out.grasp == stayed.grasp and out.squeeze == stayed.squeeze  # only the pre-grasp differs
+    assert min(_link_distances(shadow, out.pregrasp, obj).values()) >= 0.019  # palm included
+    config = MujocoValidateConfig(friction="normal")
+    validator = GraspValidator(scene_for(shadow, obj.pieces, config), config)
+    poses = [np.r_[p.root_pose, p.qpos] for p in (out.pregrasp, out.grasp, out.squeeze)]
+    verdict = validator.validate(obj.T_world_obj, *poses)
+    assert verdict.success, verdict.reason
