@@ -672,11 +672,10 @@ class Refiner:
         mujoco.mj_forward(m, d)
         palm_stays = cfg.pregrasp_palm_stays and bool(palm.intersection(links))
         out.pregrasp, out.pregrasp_clearance = self._pregrasp(b, palm_stays)
-        palm_short = palm_stays and not out.pregrasp_clearance >= cfg.pregrasp_palm_clearance_m
-        if palm_short and cfg.pregrasp_palm_fallback:
+        stayed = out.pregrasp_clearance if palm_stays else None  # clearance with the palm staying
+        if stayed is not None and not stayed >= cfg.pregrasp_palm_clearance_m and cfg.pregrasp_palm_fallback:
             # the links next to the palm could not open clear of the object (a flat face or a
             # long object over the proximal phalanges): back the whole hand out instead
-            stayed = out.pregrasp_clearance
             d.qpos[:] = grasp_qpos
             d.qvel[:] = 0.0
             mujoco.mj_forward(m, d)
@@ -690,7 +689,7 @@ class Refiner:
         else:
             need = cfg.pregrasp_margin_m - cfg.pregrasp_tolerance_m
             what = f"{cfg.pregrasp_margin_m * 1e3:g} mm (tolerance {cfg.pregrasp_tolerance_m * 1e3:g} mm)"
-            if palm_short:
+            if stayed is not None:
                 what += f"; with the palm staying it was {stayed * 1e3:.1f} mm"
         if not out.pregrasp_clearance >= need:
             return self._fail(
