@@ -71,12 +71,12 @@ CASES: dict[str, CaseSpec] = {
         0.02374,
     ),
 }  # fmt: skip
+"""The cases by name."""
 # The tripod with the ring fingertip added: pulled onto the sphere beside the middle fingertip,
 # the ring finger presses into the middle one (the hand–hand relax case).
 CASES["allegro_quadpod_sphere"] = replace(
     CASES["allegro_tripod_sphere"], keypoints=("ff_tip_pad", "mf_tip_pad", "rf_tip_pad", "th_tip_pad")
 )
-"""The cases by name."""
 
 
 @dataclass

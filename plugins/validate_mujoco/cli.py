@@ -102,9 +102,9 @@ def validate_run(
                 str(Path(objects_dir) / g.object_id),
                 float(g.object_scale),
                 np.asarray(g.T_world_obj),
-                np.concatenate([g.pregrasp.root_pose, g.pregrasp.qpos]),
-                np.concatenate([g.grasp.root_pose, g.grasp.qpos]),
-                np.concatenate([g.squeeze.root_pose, g.squeeze.qpos]),
+                g.pregrasp.as_qpos(),
+                g.grasp.as_qpos(),
+                g.squeeze.as_qpos(),
             )
         )
     cfg = MujocoValidateConfig(friction=friction, jobs=jobs)

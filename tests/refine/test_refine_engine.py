@@ -276,6 +276,6 @@ def test_palm_grasp_whose_fingers_cannot_open_clear_backs_the_hand_out(shadow: A
     assert min(_link_distances(shadow, out.pregrasp, obj).values()) >= 0.019  # palm included
     config = MujocoValidateConfig(friction="normal")
     validator = GraspValidator(scene_for(shadow, obj.pieces, config), config)
-    poses = [np.r_[p.root_pose, p.qpos] for p in (out.pregrasp, out.grasp, out.squeeze)]
+    poses = [p.as_qpos() for p in (out.pregrasp, out.grasp, out.squeeze)]
     verdict = validator.validate(obj.T_world_obj, *poses)
     assert verdict.success, verdict.reason
