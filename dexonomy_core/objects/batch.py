@@ -23,6 +23,7 @@ from dexonomy_core.objects import folder as layout
 from dexonomy_core.objects.cache import cached_info, file_sha256, is_up_to_date, params_hash
 from dexonomy_core.objects.mesh_io import MESH_SUFFIXES
 from dexonomy_core.objects.prepare import PrepareParams, base_object_id, clash_suffix
+from dexonomy_core.workers import exit_with_parent
 
 
 @dataclass(frozen=True)
@@ -150,6 +151,7 @@ def run_job(
 def _init_worker() -> None:
     for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(var, "1")
+    exit_with_parent()  # a killed batch leaves no CoACD running on
 
 
 def prepare_batch(

@@ -26,6 +26,7 @@ from dexonomy_plugins.validate_mujoco.engine import GraspValidator, ValidationOu
 
 from dexonomy_core.errors import DexonomyError
 from dexonomy_core.records.poses import IDENTITY_POSE, qpos_in_object_frame
+from dexonomy_core.workers import exit_with_parent
 
 
 @dataclass(frozen=True)
@@ -140,6 +141,7 @@ _WORKER: ValidatorCache | None = None
 
 def _init_worker(config_json: str) -> None:
     global _WORKER
+    exit_with_parent()  # a killed run leaves no chunk of validations running on
     _WORKER = ValidatorCache(MujocoValidateConfig.model_validate_json(config_json))
 
 

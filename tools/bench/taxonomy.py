@@ -149,7 +149,13 @@ def _run_all(configs: list, parallel: int) -> list[dict]:
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
-    with ProcessPoolExecutor(max_workers=parallel, mp_context=multiprocessing.get_context("spawn")) as pool:
+    from dexonomy_core.workers import exit_with_parent
+
+    with ProcessPoolExecutor(
+        max_workers=parallel,
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=exit_with_parent,  # a killed bench leaves no run going on
+    ) as pool:
         return list(pool.map(synthesize, configs))
 
 
