@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import multiprocessing
 import os
 import signal
 import subprocess
@@ -20,17 +21,30 @@ PARENT = textwrap.dedent(
     import multiprocessing, sys, time
     from dexonomy_core.workers import exit_with_parent
 
-    def worker(watch):
+    def worker(watch, ready):
         if watch:
             exit_with_parent(poll_seconds=0.1)
+        ready.set()
         time.sleep(120)  # a long job
 
-    if __name__ == "__main__":
-        ctx = multiprocessing.get_context("spawn")
-        procs = [ctx.Process(target=worker, args=(w,)) for w in (True, False)]
+    if __name__ == "__main__" and sys.argv[1] == "popen":  # children not made by multiprocessing
+        import subprocess
+        code = (
+            "import sys, time; from dexonomy_core.workers import exit_with_parent; "
+            "exit_with_parent(0.1) if sys.argv[1] == '1' else None; print(flush=True); time.sleep(120)"
+        )
+        procs = [subprocess.Popen([sys.executable, "-c", code, w], stdout=subprocess.PIPE) for w in "10"]
+        for p in procs:
+            p.stdout.readline()
+        print(procs[0].pid, procs[1].pid, flush=True)
+        time.sleep(120)
+    elif __name__ == "__main__":
+        ctx = multiprocessing.get_context(sys.argv[1])
+        ready = [ctx.Event(), ctx.Event()]
+        procs = [ctx.Process(target=worker, args=(w, r)) for w, r in zip((True, False), ready)]
         for p in procs:
             p.start()
-        time.sleep(1.0)  # the watched worker has started its watch
+        assert all(r.wait(60) for r in ready)
         print(procs[0].pid, procs[1].pid, flush=True)
         time.sleep(120)
     """
@@ -46,10 +60,14 @@ def _running(pid: int) -> bool:
     return state not in ("Z", "X")
 
 
-def test_a_worker_that_watches_its_parent_ends_when_the_parent_is_killed(tmp_path: Path) -> None:
+@pytest.mark.parametrize(
+    "method",
+    [m for m in ("spawn", "forkserver") if m in multiprocessing.get_all_start_methods()] + ["popen"],
+)
+def test_a_worker_that_watches_its_parent_ends_when_the_parent_is_killed(tmp_path: Path, method: str) -> None:
     script = tmp_path / "parent.py"
     script.write_text(PARENT)
-    parent = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    parent = subprocess.Popen([sys.executable, str(script), method], stdout=subprocess.PIPE, text=True)
     assert parent.stdout is not None
     watched, unwatched = (int(x) for x in parent.stdout.readline().split())
     try:
