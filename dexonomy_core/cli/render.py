@@ -27,8 +27,12 @@ def _check_gl() -> str:
 
 
 def templates_render_command(
-    name: str = typer.Argument(..., help="Template name (file stem) or a grasp-type id (all its templates)."),
-    hand: str = typer.Option(..., "--hand", help="The hand."),
+    name: str = typer.Argument(
+        ..., help="Template name (file stem), a grasp-type id (all its templates), or a template .yaml file."
+    ),
+    hand: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--hand", help="The hand (default: the one a template file names)."
+    ),
     out: Path = typer.Option(..., "--out", help="Folder for the PNGs (<hand>_<template>.png)."),
     width: int = typer.Option(640, "--width", help="Image width, pixels."),
     height: int = typer.Option(480, "--height", help="Image height, pixels."),
@@ -38,9 +42,15 @@ def templates_render_command(
     ),
 ) -> None:
     """A PNG of each template: the hand at the template joints, contacts (red) and normals (orange)."""
+    from dexonomy_core.errors import ConfigError
     from dexonomy_core.hand import load_hand
     from dexonomy_core.render import render_templates
+    from dexonomy_core.templates import read_template_file
 
+    if hand is None:
+        if not (Path(name).suffix in (".yaml", ".yml") and Path(name).is_file()):
+            raise ConfigError(f"no --hand for {name!r}", "give --hand, or the path of a template file")
+        hand = read_template_file(Path(name)).hand
     backend = _check_gl()
     loaded = load_hand(hand)
     for path, seconds in render_templates(loaded, name, out, _style(width, height, shadows), sheet=sheet):

@@ -7,9 +7,15 @@ template folder a plugin registers); see :mod:`dexonomy_core.templates` for the 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 import typer
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from dexonomy_core.hand import LoadedHand
+    from dexonomy_core.records import GraspTemplate
 
 templates_app = typer.Typer(help="List, show, check and author grasp templates.", no_args_is_help=True)
 
@@ -125,6 +131,58 @@ def check_command(
         raise typer.Exit(1)
 
 
+_CONTACTS_HELP = (
+    "Comma-separated contacts: LINK (on its pad, facing --towards), LINK:KEYPOINT, "
+    "LINK@x,y,z (explicit point, link frame, metres; normal from the link's surface) or LINK@x,y,z/nx,ny,nz."
+)
+_IK_HELP = (
+    "Shape the grasp with inverse kinematics (mink) from the given joints: 'NAME=x,y,z;...', NAME a "
+    "keypoint (or a link: its origin), the target in the root frame, metres."
+)
+_TOWARDS_HELP = "x,y,z (root frame, m): the point the pads face; default the hand's grasp centre."
+
+
+def _point(text: str | None, option: str) -> np.ndarray | None:
+    import numpy as np
+
+    from dexonomy_core.errors import ConfigError
+
+    if text is None:
+        return None
+    try:
+        v = np.array([float(x) for x in text.split(",")])
+    except ValueError:
+        v = np.array([])
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise ConfigError(f"{option} {text!r} is not x,y,z", "three numbers in metres, e.g. 0.1,0,0.02")
+    return v
+
+
+def _shape_joints(loaded: LoadedHand, joints: dict[str, float], ik: str | None) -> dict[str, float]:
+    from dexonomy_core.templates.authoring import parse_ik_targets, solve_ik
+
+    if ik is None:
+        return joints
+    solved, residual = solve_ik(loaded, joints, parse_ik_targets(ik))
+    typer.echo("IK: " + ", ".join(f"{k} within {v * 1e3:.2f} mm" for k, v in residual.items()))
+    return {**joints, **solved}
+
+
+def _check_and_write(loaded: LoadedHand, template: GraspTemplate, out: Path, notes: str = "") -> None:
+    from dexonomy_core.templates import check_template, template_to_yaml
+
+    results = check_template(loaded, template)
+    for r in results:
+        typer.echo(f"{'ok  ' if r.ok else 'FAIL'} {r.check} {r.subject}: {r.detail}")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(out.name + ".tmp")
+    tmp.write_text(template_to_yaml(template, notes=notes))
+    tmp.replace(out)
+    typer.echo(f"wrote {out}")
+    if any(not r.ok for r in results):
+        raise typer.Exit(1)
+
+
 @templates_app.command("new")
 def new_command(
     hand: str = typer.Option(..., "--hand", help="The hand."),
@@ -132,102 +190,95 @@ def new_command(
     qpos: str = typer.Option(
         ..., "--qpos", help="A YAML/JSON file of joint angles by name, or 'name=value,...'."
     ),
-    contacts: str = typer.Option(
-        ..., "--contacts", help="Comma-separated links (or link:keypoint) that carry contacts."
-    ),
+    contacts: str = typer.Option(..., "--contacts", help=_CONTACTS_HELP),
     out: Path = typer.Option(..., "--out", help="The template file to write (<slug>[_<variant>].yaml)."),
     degrees: bool = typer.Option(False, "--degrees", help="--qpos values are in degrees."),
-    towards: str | None = typer.Option(
-        None,
-        "--towards",
-        help="x,y,z (root frame, m): the point the pads face; default the hand's grasp centre.",
-    ),
+    ik: Optional[str] = typer.Option(None, "--ik", help=_IK_HELP),  # noqa: UP045
+    towards: Optional[str] = typer.Option(None, "--towards", help=_TOWARDS_HELP),  # noqa: UP045
+    notes: str = typer.Option("", "--notes", help="A line on how the template was made."),
     force: bool = typer.Option(False, "--force", help="Overwrite an existing file."),
 ) -> None:
-    """Author a template: each named contact is placed on its link's pad facing the grasp
-    centre (or a keypoint), checked, and written out with explicit points and normals."""
-    import math
-
-    import numpy as np
-    import yaml
-
+    """Author a template: joints by name (optionally shaped by IK), contacts on pads facing the
+    grasp centre, on keypoints or at explicit points; checked, and written out with explicit
+    points and normals."""
     from dexonomy_core.errors import ConfigError
     from dexonomy_core.hand import load_hand
-    from dexonomy_core.records import Contact, GraspTemplate, required_groups_from_contacts
-    from dexonomy_core.taxonomy import resolve_grasp_type
-    from dexonomy_core.templates import check_template, place_contact_on_pad, template_to_yaml
+    from dexonomy_core.templates.authoring import (
+        build_template,
+        full_joints,
+        make_contacts,
+        parse_contacts,
+        parse_joint_values,
+    )
 
     loaded = load_hand(hand)
-    gtype = resolve_grasp_type(grasp_type)
     if out.exists() and not force:
-        raise ConfigError(f"{out} exists", "pass --force to overwrite it")
-    if Path(qpos).is_file():
-        raw = yaml.safe_load(Path(qpos).read_text())
-    else:
-        try:
-            raw = {
-                k.strip(): float(v) for k, v in (item.split("=") for item in qpos.split(",") if item.strip())
-            }
-        except ValueError:
-            raise ConfigError(
-                f"--qpos {qpos!r} is neither a file nor name=value pairs", "e.g. --qpos ffj1=0.5,ffj2=0.4"
-            ) from None
-    if not isinstance(raw, dict):
-        raise ConfigError("--qpos must give joint angles by name", "a mapping joint: angle")
-    scale = math.pi / 180 if degrees else 1.0
-    unknown = [j for j in raw if j not in loaded.joint_names]
-    if unknown:
-        raise ConfigError(
-            f"--qpos: unknown joint(s) {', '.join(unknown)}", f"valid joints: {', '.join(loaded.joint_names)}"
-        )
-    model = loaded.model
-    joints = {}
-    for j in loaded.joint_names:
-        jid = model.joint(j).id
-        if j in raw:
-            joints[j] = float(raw[j]) * scale
-        else:  # a joint not given rests at 0, moved into its range
-            joints[j] = float(np.clip(0.0, *model.jnt_range[jid])) if model.jnt_limited[jid] else 0.0
-    centre = None if towards is None else np.array([float(x) for x in towards.split(",")])
-    keypoints = {k.name: k for k in loaded.description.keypoints}
-    made = []
-    for item in (c.strip() for c in contacts.split(",") if c.strip()):
-        link, _, kp = item.partition(":")
-        if link not in loaded.body_names:
-            from dexonomy_core.errors import UnknownNameError
+        raise ConfigError(f"{out} exists", "pass --force to overwrite it, or change it with `templates edit`")
+    specs = parse_contacts(contacts)
+    joints = _shape_joints(loaded, full_joints(loaded, parse_joint_values(qpos, loaded, degrees)), ik)
+    made = make_contacts(loaded, joints, specs, _point(towards, "--towards"))
+    _check_and_write(loaded, build_template(loaded, grasp_type, out.stem, joints, made), out, notes)
 
-            raise UnknownNameError("link", link, [b for b in loaded.body_names if b != "world"])
-        if kp:
-            if kp not in keypoints or keypoints[kp].link != link:
-                raise ConfigError(
-                    f"--contacts: no keypoint {kp!r} on {link}",
-                    "valid: " + ", ".join(k for k, v in keypoints.items() if v.link == link),
-                )
-            made.append(
-                Contact(
-                    link=link,
-                    point=np.asarray(keypoints[kp].point),
-                    normal=np.asarray(keypoints[kp].normal),
-                    keypoint=kp,
-                )
-            )
-        else:
-            point, normal = place_contact_on_pad(loaded, joints, link, centre)
-            made.append(Contact(link=link, point=np.asarray(point), normal=np.asarray(normal)))
-    fingers = {f.name: list(f.links) for f in loaded.description.fingers}
-    template = GraspTemplate(
-        hand=loaded.name,
-        grasp_type=gtype.slug,
-        name=out.stem,
-        joints=joints,
-        contacts=tuple(made),
-        required_groups=required_groups_from_contacts(made, fingers, list(loaded.description.palm_links)),
+
+@templates_app.command("edit")
+def edit_command(
+    template_file: Path = typer.Argument(..., help="The template file (written back in place unless --out)."),
+    qpos: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--qpos", help="Joint angles to change (a file, or 'name=value,...'); the others stay."
+    ),
+    degrees: bool = typer.Option(False, "--degrees", help="--qpos values are in degrees."),
+    ik: Optional[str] = typer.Option(None, "--ik", help=_IK_HELP),  # noqa: UP045
+    contacts: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--contacts", help="Replace every contact. " + _CONTACTS_HELP
+    ),
+    add_contacts: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--add-contacts", help="Contacts to add (same forms as --contacts)."
+    ),
+    drop_contacts: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--drop-contacts", help="Comma-separated links whose contacts are removed."
+    ),
+    towards: Optional[str] = typer.Option(None, "--towards", help=_TOWARDS_HELP),  # noqa: UP045
+    notes: Optional[str] = typer.Option(None, "--notes", help="Replace the notes."),  # noqa: UP045
+    out: Optional[Path] = typer.Option(None, "--out", help="Write here instead of in place."),  # noqa: UP045
+) -> None:
+    """Change a template: joints, IK shaping, contacts replaced, added or dropped; the result is
+    checked and written back (contacts kept stay fixed on their links)."""
+    from dexonomy_core.errors import ConfigError, UnknownNameError
+    from dexonomy_core.templates import load_template, read_template_file
+    from dexonomy_core.templates.authoring import (
+        build_template,
+        make_contacts,
+        parse_contacts,
+        parse_joint_values,
     )
-    results = check_template(loaded, template)
-    for r in results:
-        typer.echo(f"{'ok  ' if r.ok else 'FAIL'} {r.check} {r.subject}: {r.detail}")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(template_to_yaml(template))
-    typer.echo(f"wrote {out}")
-    if any(not r.ok for r in results):
-        raise typer.Exit(1)
+
+    if not template_file.is_file():
+        raise ConfigError(f"{template_file} is not a file", "give the path of a template .yaml")
+    if contacts is not None and add_contacts is not None:
+        raise ConfigError("--contacts and --add-contacts together", "replace all (--contacts) or add some")
+    original = load_template(template_file)
+    from dexonomy_core.hand import load_hand
+
+    loaded = load_hand(original.hand)
+    joints = dict(original.joints)
+    if qpos is not None:
+        joints.update(parse_joint_values(qpos, loaded, degrees))
+    joints = _shape_joints(loaded, joints, ik)
+    centre = _point(towards, "--towards")
+    kept = [] if contacts is not None else list(original.contacts)
+    if drop_contacts is not None:
+        dropped = {s.strip() for s in drop_contacts.split(",") if s.strip()}
+        have = {c.link for c in kept}
+        for link in sorted(dropped - have):
+            raise UnknownNameError("contact link", link, sorted(have))
+        kept = [c for c in kept if c.link not in dropped]
+    new_specs = contacts if contacts is not None else add_contacts
+    if new_specs is not None:
+        kept += make_contacts(loaded, joints, parse_contacts(new_specs), centre)
+    if not kept:
+        raise ConfigError("the edit leaves the template without contacts", "keep or add at least one")
+    template = build_template(
+        loaded, original.grasp_type, original.name, joints, kept, n_evo=original.n_evo, parent=original.parent
+    )
+    text_notes = read_template_file(template_file).notes if notes is None else notes
+    _check_and_write(loaded, template, out or template_file, text_notes)

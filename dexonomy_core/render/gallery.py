@@ -65,17 +65,23 @@ def render_templates(
     style: RenderStyle | None = None,
     sheet: bool = True,
 ) -> list[tuple[Path, float]]:
-    """One PNG per template matching ``name_or_type``: ``out_dir/<hand>_<template>.png``, and
-    with two or more templates (and ``sheet``) a labelled sheet ``out_dir/<hand>_templates.png``.
+    """One PNG per template matching ``name_or_type`` (a library name or type id, or the path of
+    a template file): ``out_dir/<hand>_<template>.png``, and with two or more templates (and
+    ``sheet``) a labelled sheet ``out_dir/<hand>_templates.png``.
 
     Returns:
         (path, seconds to render and write) per template, then the sheet's if written.
     """
-    from dexonomy_core.templates import TemplateLibrary
+    from dexonomy_core.templates import TemplateLibrary, load_template
 
+    path = Path(name_or_type)
+    if path.suffix in (".yaml", ".yml") and path.is_file():
+        chosen = [load_template(path, hand)]
+    else:
+        chosen = TemplateLibrary(hand).resolve(name_or_type)
     out = []
     tiles = []
-    for t in TemplateLibrary(hand).resolve(name_or_type):
+    for t in chosen:
         started = time.perf_counter()
         image = render_template(hand, t, style)
         path = save_png(image, Path(out_dir) / f"{hand.name}_{t.name}.png")

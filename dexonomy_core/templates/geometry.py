@@ -124,6 +124,26 @@ def place_contact_on_pad(
     return [round(float(x), 6) for x in point], [round(float(x), 6) for x in normal / np.linalg.norm(normal)]
 
 
+def surface_normal_at(hand: LoadedHand, link: str, point_link: np.ndarray) -> tuple[list[float], float]:
+    """The outward normal of ``link``'s collision surface nearest to a point given in its frame.
+
+    Returns:
+        (normal (3,), unit, link frame; distance of the point from the surface, metres).
+
+    Raises:
+        TemplateError: the link has no collision geometry.
+    """
+    geom = _geometries(hand).get(link)
+    if geom is None or not geom.shapes:
+        raise TemplateError(
+            f"link {link!r} has no collision geometry to take a contact normal from",
+            "give the normal explicitly: LINK@x,y,z/nx,ny,nz",
+        )
+    p = np.asarray(point_link, float)[None]
+    normal = geom.gradient(p)[0]
+    return [round(float(x), 6) for x in normal / np.linalg.norm(normal)], float(abs(geom.sdf(p)[0]))
+
+
 @dataclass(frozen=True)
 class TemplateGeometry:
     """A template expressed in its hand's root frame (metres; normals out of the hand).

@@ -121,6 +121,41 @@ def test_templates_render_cli_writes_one_png_per_template(tmp_path: Path) -> Non
         assert img.shape == (150, 200, 3) and img.std() > 10
 
 
+def test_templates_render_takes_a_template_file_outside_the_library(tmp_path: Path) -> None:
+    """What an author renders right after `templates new`: the file names its hand."""
+    import shutil
+
+    from typer.testing import CliRunner
+
+    src = Path(__file__).resolve().parents[2] / "taxonomy/templates/allegro/fingertip_wide.yaml"
+    mine = tmp_path / "fingertip_mine.yaml"
+    shutil.copy(src, mine)
+    out = tmp_path / "renders"
+    result = CliRunner().invoke(
+        _app(), ["templates", "render", str(mine), "--out", str(out), "--width", "200", "--height", "150"]
+    )
+    assert result.exit_code == 0, result.output
+    assert [p.name for p in out.glob("*.png")] == ["allegro_fingertip_mine.png"]
+    ref = tmp_path / "ref"
+    CliRunner().invoke(
+        _app(),
+        [
+            "templates",
+            "render",
+            "fingertip_wide",
+            "--hand",
+            "allegro",
+            "--out",
+            str(ref),
+            "--width",
+            "200",
+            "--height",
+            "150",
+        ],
+    )
+    assert np.array_equal(_png(out / "allegro_fingertip_mine.png"), _png(ref / "allegro_fingertip_wide.png"))
+
+
 def test_template_markers_follow_the_template(allegro) -> None:
     from dexonomy_core.templates import TemplateLibrary
 
