@@ -12,8 +12,6 @@ from typing import TYPE_CHECKING, Optional
 import typer
 
 if TYPE_CHECKING:
-    import numpy as np
-
     from dexonomy_core.hand import LoadedHand
     from dexonomy_core.records import GraspTemplate
 
@@ -142,22 +140,6 @@ _IK_HELP = (
 _TOWARDS_HELP = "x,y,z (root frame, m): the point the pads face; default the hand's grasp centre."
 
 
-def _point(text: str | None, option: str) -> np.ndarray | None:
-    import numpy as np
-
-    from dexonomy_core.errors import ConfigError
-
-    if text is None:
-        return None
-    try:
-        v = np.array([float(x) for x in text.split(",")])
-    except ValueError:
-        v = np.array([])
-    if v.shape != (3,) or not np.all(np.isfinite(v)):
-        raise ConfigError(f"{option} {text!r} is not x,y,z", "three numbers in metres, e.g. 0.1,0,0.02")
-    return v
-
-
 def _shape_joints(loaded: LoadedHand, joints: dict[str, float], ik: str | None) -> dict[str, float]:
     from dexonomy_core.templates.authoring import parse_ik_targets, solve_ik
 
@@ -209,6 +191,7 @@ def new_command(
         make_contacts,
         parse_contacts,
         parse_joint_values,
+        parse_point,
     )
 
     loaded = load_hand(hand)
@@ -216,7 +199,9 @@ def new_command(
         raise ConfigError(f"{out} exists", "pass --force to overwrite it, or change it with `templates edit`")
     specs = parse_contacts(contacts)
     joints = _shape_joints(loaded, full_joints(loaded, parse_joint_values(qpos, loaded, degrees)), ik)
-    made = make_contacts(loaded, joints, specs, _point(towards, "--towards"))
+    made = make_contacts(
+        loaded, joints, specs, None if towards is None else parse_point(towards, "--towards")
+    )
     _check_and_write(loaded, build_template(loaded, grasp_type, out.stem, joints, made), out, notes)
 
 
@@ -244,12 +229,14 @@ def edit_command(
     """Change a template: joints, IK shaping, contacts replaced, added or dropped; the result is
     checked and written back (contacts kept stay fixed on their links)."""
     from dexonomy_core.errors import ConfigError, UnknownNameError
+    from dexonomy_core.hand import load_hand
     from dexonomy_core.templates import load_template, read_template_file
     from dexonomy_core.templates.authoring import (
         build_template,
         make_contacts,
         parse_contacts,
         parse_joint_values,
+        parse_point,
     )
 
     if not template_file.is_file():
@@ -257,14 +244,12 @@ def edit_command(
     if contacts is not None and add_contacts is not None:
         raise ConfigError("--contacts and --add-contacts together", "replace all (--contacts) or add some")
     original = load_template(template_file)
-    from dexonomy_core.hand import load_hand
-
     loaded = load_hand(original.hand)
     joints = dict(original.joints)
     if qpos is not None:
         joints.update(parse_joint_values(qpos, loaded, degrees))
     joints = _shape_joints(loaded, joints, ik)
-    centre = _point(towards, "--towards")
+    centre = None if towards is None else parse_point(towards, "--towards")
     kept = [] if contacts is not None else list(original.contacts)
     if drop_contacts is not None:
         dropped = {s.strip() for s in drop_contacts.split(",") if s.strip()}

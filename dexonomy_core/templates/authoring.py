@@ -134,20 +134,27 @@ def parse_contacts(text: str) -> list[ContactSpec]:
     return specs
 
 
+def parse_point(text: str, what: str) -> np.ndarray:
+    """``x,y,z`` -> (3,) finite floats; ``what`` names the input in the error."""
+    try:
+        vec = np.array([float(x) for x in text.split(",")])
+    except ValueError:
+        vec = np.array([])
+    if vec.shape != (3,) or not np.all(np.isfinite(vec)):
+        raise ConfigError(f"{what} {text!r} is not x,y,z", "three numbers in metres, e.g. 0.1,0,0.02")
+    return vec
+
+
 def parse_ik_targets(text: str) -> dict[str, np.ndarray]:
     """``NAME=x,y,z;NAME=x,y,z`` -> name -> (3,) metres, root frame."""
     targets = {}
     for item in (s.strip() for s in text.split(";") if s.strip()):
         name, sep, value = item.partition("=")
-        try:
-            vec = np.array([float(x) for x in value.split(",")])
-        except ValueError:
-            vec = np.array([])
-        if not sep or vec.shape != (3,) or not np.all(np.isfinite(vec)):
+        if not sep:
             raise ConfigError(
                 f"IK target {item!r} is not NAME=x,y,z", "e.g. th_tip_pad=0.09,0.02,0.06 (root frame, metres)"
             )
-        targets[name.strip()] = vec
+        targets[name.strip()] = parse_point(value, f"IK target {name.strip()}:")
     if not targets:
         raise ConfigError("no IK target given", "e.g. th_tip_pad=0.09,0.02,0.06 (root frame, metres)")
     return targets

@@ -154,7 +154,7 @@ def test_edit_changes_joints_and_contacts_and_keeps_the_rest(tmp_path: Path) -> 
         (["--contacts", "ff_tip@0.1,0,0"], "88.4 mm from the surface of ff_tip"),
         (["--contacts", "ff_tip", "--ik", "th_tip_pad=0.5,0,0"], "could not reach every target: th_tip_pad"),
         (["--contacts", "ff_tip", "--ik", "th_tip_padd=0.1,0,0"], "unknown keypoint or link 'th_tip_padd'"),
-        (["--contacts", "ff_tip", "--ik", "th_tip_pad=0.1,0"], "is not NAME=x,y,z"),
+        (["--contacts", "ff_tip", "--ik", "th_tip_pad=0.1,0"], "IK target th_tip_pad: '0.1,0' is not x,y,z"),
     ],
 )
 def test_new_says_what_is_wrong_with_its_input(tmp_path: Path, args: list[str], message: str) -> None:
