@@ -222,12 +222,16 @@ def edit_command(
     drop_contacts: Optional[str] = typer.Option(  # noqa: UP045
         None, "--drop-contacts", help="Comma-separated links whose contacts are removed."
     ),
-    towards: Optional[str] = typer.Option(None, "--towards", help=_TOWARDS_HELP),  # noqa: UP045
+    towards: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--towards", help=_TOWARDS_HELP.replace("default", "default the file's object_centre, else")
+    ),
     notes: Optional[str] = typer.Option(None, "--notes", help="Replace the notes."),  # noqa: UP045
     out: Optional[Path] = typer.Option(None, "--out", help="Write here instead of in place."),  # noqa: UP045
 ) -> None:
     """Change a template: joints, IK shaping, contacts replaced, added or dropped; the result is
     checked and written back (contacts kept stay fixed on their links)."""
+    import numpy as np
+
     from dexonomy_core.errors import ConfigError, UnknownNameError
     from dexonomy_core.hand import load_hand
     from dexonomy_core.templates import load_template, read_template_file
@@ -249,7 +253,12 @@ def edit_command(
     if qpos is not None:
         joints.update(parse_joint_values(qpos, loaded, degrees))
     joints = _shape_joints(loaded, joints, ik)
-    centre = None if towards is None else parse_point(towards, "--towards")
+    spec = read_template_file(template_file)
+    centre: np.ndarray | None
+    if towards is not None:
+        centre = parse_point(towards, "--towards")
+    else:  # new pad contacts face the file's virtual object, as its own pad contacts do
+        centre = None if spec.object_centre is None else np.asarray(spec.object_centre, float)
     kept = [] if contacts is not None else list(original.contacts)
     if drop_contacts is not None:
         dropped = {s.strip() for s in drop_contacts.split(",") if s.strip()}
@@ -265,5 +274,5 @@ def edit_command(
     template = build_template(
         loaded, original.grasp_type, original.name, joints, kept, n_evo=original.n_evo, parent=original.parent
     )
-    text_notes = read_template_file(template_file).notes if notes is None else notes
+    text_notes = spec.notes if notes is None else notes
     _check_and_write(loaded, template, out or template_file, text_notes)

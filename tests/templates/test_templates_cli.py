@@ -169,3 +169,24 @@ def test_new_says_what_is_wrong_with_its_input(tmp_path: Path, args: list[str], 
     assert proc.returncode == 2, proc.stdout + proc.stderr
     assert message in proc.stderr and "Traceback" not in proc.stderr
     assert not out.exists()
+
+
+def test_edit_places_new_pad_contacts_facing_the_files_object_centre(tmp_path: Path) -> None:
+    import numpy as np
+
+    from dexonomy_core.hand import load_hand
+    from dexonomy_core.templates import place_contact_on_pad
+
+    wide = _wide()
+    centre = [0.12, 0.03, 0.04]
+    wide["object_centre"] = centre
+    path = tmp_path / "fingertip_centred.yaml"
+    path.write_text(yaml.safe_dump(wide))
+    proc = _run("templates", "edit", str(path), "--drop-contacts", "rf_tip", "--add-contacts", "rf_tip")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    rf = yaml.safe_load(path.read_text())["contacts"][-1]
+    hand = load_hand("allegro")
+    facing, _ = place_contact_on_pad(hand, wide["joints"], "rf_tip", np.asarray(centre))
+    default, _ = place_contact_on_pad(hand, wide["joints"], "rf_tip")
+    np.testing.assert_allclose(rf["point"], facing, atol=1e-6)
+    assert np.linalg.norm(np.subtract(facing, default)) > 1e-3  # the centre made a difference
