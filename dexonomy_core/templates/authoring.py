@@ -106,11 +106,16 @@ def full_joints(hand: LoadedHand, given: Mapping[str, float]) -> dict[str, float
     return joints
 
 
+def _vec3(text: str) -> tuple[float, float, float]:
+    x, y, z = (float(v) for v in text.split(","))
+    return x, y, z
+
+
 def parse_contacts(text: str) -> list[ContactSpec]:
     """Contact items (see the module docstring); the whole text must parse."""
     specs: list[ContactSpec] = []
     pos = 0
-    text = text.strip()
+    text = re.sub(r"\s+", "", text)  # names and numbers hold no spaces: "ff_tip, mf_tip" is fine
     while pos < len(text):
         m = _CONTACT.match(text, pos)
         end = m.end() if m else pos
@@ -119,13 +124,12 @@ def parse_contacts(text: str) -> list[ContactSpec]:
                 f"contacts: cannot read {text[pos:]!r}",
                 "give LINK, LINK:KEYPOINT, LINK@x,y,z or LINK@x,y,z/nx,ny,nz, separated by commas",
             )
-        vec = lambda s: tuple(float(x) for x in s.split(","))  # noqa: E731
         specs.append(
             ContactSpec(
                 link=m["link"],
                 keypoint=m["kp"] or "",
-                point=vec(m["p"]) if m["p"] else None,  # type: ignore[arg-type]
-                normal=vec(m["n"]) if m["n"] else None,  # type: ignore[arg-type]
+                point=_vec3(m["p"]) if m["p"] else None,
+                normal=_vec3(m["n"]) if m["n"] else None,
             )
         )
         pos = end + 1
