@@ -94,6 +94,11 @@ class LoadedHand:
         return [self.model.body(i).name for i in range(self.model.nbody)]
 
     @property
+    def link_names(self) -> list[str]:
+        """The hand's bodies: every body but the world (MuJoCo body 0)."""
+        return self.body_names[1:]
+
+    @property
     def dof(self) -> int:
         """Number of hand joints (excluding the free joint)."""
         return len(self.joint_names)

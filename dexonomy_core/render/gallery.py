@@ -72,13 +72,10 @@ def render_templates(
     Returns:
         (path, seconds to render and write) per template, then the sheet's if written.
     """
-    from dexonomy_core.templates import TemplateLibrary, load_template
+    from dexonomy_core.templates import TemplateLibrary, load_template, template_file_path
 
-    path = Path(name_or_type)
-    if path.suffix in (".yaml", ".yml") and path.is_file():
-        chosen = [load_template(path, hand)]
-    else:
-        chosen = TemplateLibrary(hand).resolve(name_or_type)
+    path = template_file_path(name_or_type)
+    chosen = [load_template(path, hand)] if path else TemplateLibrary(hand).resolve(name_or_type)
     out = []
     tiles = []
     for t in chosen:

@@ -22,6 +22,7 @@ from dexonomy_core.templates.fileformat import (
     TemplateFile,
     load_template,
     read_template_file,
+    template_file_path,
     template_to_yaml,
 )
 from dexonomy_core.templates.geometry import (
@@ -43,6 +44,7 @@ __all__ = [
     "load_template",
     "place_contact_on_pad",
     "read_template_file",
+    "template_file_path",
     "template_geometry",
     "template_to_yaml",
 ]

@@ -193,7 +193,7 @@ def make_contacts(
     from dexonomy_core.templates.geometry import place_contact_on_pad, surface_normal_at
 
     keypoints = {k.name: k for k in hand.description.keypoints}
-    links = [b for b in hand.body_names if b != "world"]
+    links = hand.link_names
     made = []
     for spec in specs:
         if spec.link not in links:

@@ -71,6 +71,13 @@ class TemplateFile(_Strict):
         return v
 
 
+def template_file_path(name: str | Path) -> Path | None:
+    """``name`` as the path of an existing template file (``.yaml`` / ``.yml``), else None (a
+    library name or type id)."""
+    path = Path(name)
+    return path if path.suffix in (".yaml", ".yml") and path.is_file() else None
+
+
 def read_template_file(path: Path) -> TemplateFile:
     """Parse and validate a template YAML; every error names the file and the field.
 

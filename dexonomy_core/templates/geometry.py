@@ -19,6 +19,7 @@ from dexonomy_core.registries import CheckResult
 
 if TYPE_CHECKING:
     from dexonomy_core.hand import LoadedHand
+    from dexonomy_core.hand.checks import LinkGeometry
     from dexonomy_core.records import GraspTemplate
 
 CONTACT_TOLERANCE_M = 0.002
@@ -65,6 +66,20 @@ def _geometries(hand: LoadedHand):
     return geoms
 
 
+def _collision_geometry(hand: LoadedHand, link: str, purpose: str, fix: str | None = None) -> LinkGeometry:
+    """``link``'s collision geometry; TemplateError when it has none (the fix lists the links
+    that have some, unless given)."""
+    geoms = _geometries(hand)
+    geom = geoms.get(link)
+    if geom is None or not geom.shapes:
+        with_geometry = sorted(k for k, g in geoms.items() if g.shapes)
+        raise TemplateError(
+            f"link {link!r} has no collision geometry to {purpose}",
+            fix or f"use one of: {', '.join(with_geometry)}",
+        )
+    return geom
+
+
 def place_contact_on_pad(
     hand: LoadedHand, joints: Mapping[str, float], link: str, towards_root: np.ndarray | None = None
 ) -> tuple[list[float], list[float]]:
@@ -91,14 +106,7 @@ def place_contact_on_pad(
     """
     from dexonomy_core.hand.checks import surface_point
 
-    geoms = _geometries(hand)
-    geom = geoms.get(link)
-    if geom is None or not geom.shapes:
-        with_geometry = sorted(k for k, g in geoms.items() if g.shapes)
-        raise TemplateError(
-            f"link {link!r} has no collision geometry to place a contact on",
-            f"use one of: {', '.join(with_geometry)}",
-        )
+    geom = _collision_geometry(hand, link, "place a contact on")
     frames = link_frames_root(hand, joints)
     R, p = frames[link]
     centre_root = np.asarray(hand.description.grasp_centre if towards_root is None else towards_root, float)
@@ -133,12 +141,9 @@ def surface_normal_at(hand: LoadedHand, link: str, point_link: np.ndarray) -> tu
     Raises:
         TemplateError: the link has no collision geometry.
     """
-    geom = _geometries(hand).get(link)
-    if geom is None or not geom.shapes:
-        raise TemplateError(
-            f"link {link!r} has no collision geometry to take a contact normal from",
-            "give the normal explicitly: LINK@x,y,z/nx,ny,nz",
-        )
+    geom = _collision_geometry(
+        hand, link, "take a contact normal from", fix="give the normal explicitly: LINK@x,y,z/nx,ny,nz"
+    )
     p = np.asarray(point_link, float)[None]
     normal = geom.gradient(p)[0]
     return [round(float(x), 6) for x in normal / np.linalg.norm(normal)], float(abs(geom.sdf(p)[0]))

@@ -44,7 +44,7 @@ def solve_keypoint_ik(
     import mujoco
 
     keypoints = {k.name: k for k in hand.description.keypoints}
-    links = [b for b in hand.body_names if b != "world"]
+    links = hand.link_names
     unknown = [k for k in targets_root if k not in keypoints and k not in links]
     if unknown:
         raise TemplateError(
