@@ -131,6 +131,59 @@ def _versions() -> dict[str, str]:
 ProgressFn = Callable[[str, int, int], None]
 
 
+def _has_finished_units(out: Path) -> bool:
+    """Whether a run folder holds any committed or recoverable unit (a shard file)."""
+    from dexonomy_core.dataset.writer import dataset_dir
+
+    return any(dataset_dir(out).glob("shard-*.npz"))
+
+
+def _check_run_folder(out: Path, config: SynthConfig) -> None:
+    """Refuse a folder that holds another run's finished units.
+
+    A folder whose ``config.json`` differs but that has no finished unit yet (a run stopped
+    during its first unit) is taken over: nothing in it would be lost.
+
+    Raises:
+        ConfigError: ``out`` holds finished units of a run with another configuration.
+    """
+    config_path = out / "config.json"
+    if not config_path.exists():
+        return
+    try:
+        previous = json.loads(config_path.read_text()).get("synth")
+    except (OSError, json.JSONDecodeError, AttributeError):
+        previous = None
+    if previous == config.repeatable() or not _has_finished_units(out):
+        return
+    changed = sorted(
+        k for k in config.repeatable() if previous is None or previous.get(k) != config.repeatable()[k]
+    )
+    raise ConfigError(
+        f"{out} holds a run with another configuration (differs in: {', '.join(changed)})",
+        "use a new --out, or repeat the run with the same parameters to resume it",
+    )
+
+
+def _write_run_config(out: Path, record: dict[str, Any]) -> None:
+    """Write ``RUN_DIR/config.json`` (atomically) unless it already holds this run's."""
+    out.mkdir(parents=True, exist_ok=True)
+    config_path = out / "config.json"
+    if config_path.exists():
+        try:
+            if json.loads(config_path.read_text()).get("synth") == record["synth"]:
+                return
+        except (OSError, json.JSONDecodeError, AttributeError):
+            pass
+        # taken over (no finished unit, see _check_run_folder): drop the old run's manifest too
+        from dexonomy_core.dataset.writer import MANIFEST_NAME, dataset_dir
+
+        (dataset_dir(out) / MANIFEST_NAME).unlink(missing_ok=True)
+    tmp = config_path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(record, indent=2))
+    os.replace(tmp, config_path)
+
+
 def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[str, Any]:
     """Run (or resume) a synthesis and return its summary (also written to ``summary.json``).
 
@@ -151,25 +204,8 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
 
     started = time.perf_counter()
     out = Path(config.out)
-    out.mkdir(parents=True, exist_ok=True)
-    config_path = out / "config.json"
     record = {"synth": config.repeatable(), "versions": _versions()}
-    if config_path.exists():
-        previous = json.loads(config_path.read_text()).get("synth")
-        if previous != config.repeatable():
-            changed = sorted(
-                k
-                for k in config.repeatable()
-                if previous is None or previous.get(k) != config.repeatable()[k]
-            )
-            raise ConfigError(
-                f"{out} holds a run with another configuration (differs in: {', '.join(changed)})",
-                "use a new --out, or repeat the run with the same parameters to resume it",
-            )
-    else:
-        tmp = config_path.with_suffix(".json.tmp")
-        tmp.write_text(json.dumps(record, indent=2))
-        os.replace(tmp, config_path)
+    _check_run_folder(out, config)  # before loading anything: a mismatch is the cheapest error
 
     hand = load_hand(config.hand)
     types = resolve_grasp_types(config.types)
@@ -203,6 +239,8 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     evolver = None
     if config.evolve and f"evolve:{config.evolver}" in regs.stages:
         evolver = regs.stages.get_stage("evolve", config.evolver)(dict(config.evolve_config))
+
+    _write_run_config(out, record)  # the inputs are valid: the folder is now this run's
 
     meta = {
         "hand": hand.name,

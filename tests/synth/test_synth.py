@@ -106,6 +106,34 @@ def test_unknown_type_and_missing_templates_say_what_to_do(tmp_path: Path, demo_
         )
 
 
+def test_a_mistyped_first_command_does_not_block_the_corrected_one(
+    tmp_path: Path, demo_objects: Path
+) -> None:
+    """A run that fails on its inputs writes no config.json; a folder whose run stopped before its
+    first unit finished is taken over by a run with other parameters (nothing there to lose)."""
+    from dexonomy_core.errors import DexonomyError
+
+    out = tmp_path / "run"
+    with pytest.raises(DexonomyError, match="did you mean 'allegro'"):
+        synthesize(SynthConfig(**{**BASE, "hand": "alegro"}, objects_dir=str(demo_objects), out=str(out)))
+    with pytest.raises(DexonomyError, match="no prepared object"):
+        synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), objects=["sphre"], out=str(out)))
+    assert not (out / "config.json").exists(), "a run that never started must not claim the folder"
+    # a folder holding another run's config but no finished unit (killed during its first unit)
+    out.mkdir(exist_ok=True)
+    stale = SynthConfig(**{**BASE, "attempts": 9}, objects_dir=str(demo_objects), out=str(out))
+    (out / "config.json").write_text(json.dumps({"synth": stale.repeatable()}))
+    config = SynthConfig(**{**BASE, "epochs": 1}, objects_dir=str(demo_objects), out=str(out), sinks=[])
+    summary = synthesize(config)
+    assert summary["attempts_requested"] == 2 * 4
+    assert json.loads((out / "config.json").read_text())["synth"] == config.repeatable()
+    # once a unit is finished, another configuration is refused again
+    with pytest.raises(ConfigError, match=r"another configuration.*attempts"):
+        synthesize(
+            SynthConfig(**{**BASE, "epochs": 1, "attempts": 2}, objects_dir=str(demo_objects), out=str(out))
+        )
+
+
 def test_a_run_is_repeated_from_its_config(tmp_path: Path, demo_objects: Path) -> None:
     first = tmp_path / "first"
     synthesize(SynthConfig(**{**BASE, "epochs": 1}, objects_dir=str(demo_objects), out=str(first), sinks=[]))
