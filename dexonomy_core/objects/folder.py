@@ -335,6 +335,23 @@ def read_failures(objects_dir: str | os.PathLike[str]) -> list[dict[str, Any]]:
     return records
 
 
+def _prepare_hint(objects_dir: Path) -> str:
+    """What to run when ``objects_dir`` holds no prepared object: prepare the raw meshes it holds
+    into another folder, or some meshes into it."""
+    from dexonomy_core.objects.mesh_io import MESH_SUFFIXES
+
+    raw = objects_dir.is_dir() and any(
+        p.suffix.lower().lstrip(".") in MESH_SUFFIXES for p in objects_dir.rglob("*") if p.is_file()
+    )
+    if raw:
+        prepared = objects_dir.with_name(objects_dir.name + "_prepared")
+        return (
+            f"it holds raw meshes: prepare them first, `dexonomy objects prepare {objects_dir} --out {prepared}`, "
+            f"then pass --objects {prepared}"
+        )
+    return f"run `dexonomy objects prepare MESHES... --out {objects_dir}` first"
+
+
 def prepared_object_records(objects_dir: str | os.PathLike[str], only: str | None = None) -> list[Any]:
     """The prepared objects of a folder as :class:`~dexonomy_core.records.PreparedObject` records.
 
@@ -348,6 +365,9 @@ def prepared_object_records(objects_dir: str | os.PathLike[str], only: str | Non
     from dexonomy_core.records import PreparedObject
 
     found = list_prepared_objects(objects_dir)
+    if not found:
+        what = "holds no prepared object" if Path(objects_dir).is_dir() else "is no folder"
+        raise ObjectError(f"{objects_dir} {what}", _prepare_hint(Path(objects_dir)))
     if only:
         wanted = {x.strip() for x in only.split(",") if x.strip()}
         missing = wanted - {o.id for o in found}
@@ -357,11 +377,6 @@ def prepared_object_records(objects_dir: str | os.PathLike[str], only: str | Non
                 f"prepared: {', '.join(o.id for o in found)}",
             )
         found = [o for o in found if o.id in wanted]
-    if not found:
-        raise ObjectError(
-            f"{objects_dir} holds no prepared object",
-            "run `dexonomy objects prepare INPUT --out " + str(objects_dir) + "` first",
-        )
     return [
         PreparedObject(
             id=o.id,

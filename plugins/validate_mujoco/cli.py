@@ -36,6 +36,12 @@ def validate_command(
     from dexonomy_core.errors import ConfigError
 
     console = Console()
+    missing = [str(g) for g in grasps if not g.exists()]
+    if missing:
+        raise ConfigError(
+            f"no such file or folder: {', '.join(missing)}",
+            "pass a run folder of `dexonomy synth`, or DexGraspBench .npy files or folders",
+        )
     if len(grasps) == 1 and (grasps[0] / "dataset" / "manifest.json").is_file():
         verdicts = validate_run(
             grasps[0], out, friction=friction, jobs=jobs, include_rejected=include_rejected

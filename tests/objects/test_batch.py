@@ -114,6 +114,16 @@ def test_find_inputs_reports_missing_paths_and_empty_folders(tmp_path: Path):
     ]
 
 
+def test_a_folder_of_raw_meshes_passed_as_prepared_objects_says_to_prepare_it(inputs: Path, tmp_path: Path):
+    from dexonomy_core.errors import ObjectError
+
+    with pytest.raises(ObjectError, match="holds no prepared object") as raw:
+        layout.prepared_object_records(inputs, only="ball")
+    assert f"dexonomy objects prepare {inputs} --out {inputs}_prepared" in str(raw.value)
+    with pytest.raises(ObjectError, match="is no folder"):
+        layout.prepared_object_records(tmp_path / "missing")
+
+
 def test_million_faces_fast_variant(tmp_path: Path):
     sphere = trimesh.creation.icosphere(6, radius=0.05)  # 82k faces; the 1.3M-face case is slow below
     result = prepare_batch(

@@ -257,3 +257,14 @@ def test_stage_pushes_along_the_object_axes_in_any_world_frame(cube_folder, gras
     world = validate_jobs(jobs, MujocoValidateConfig(**full))
     world_axes = np.max(np.abs(world[0].displacement - world[1].displacement))
     assert same_world < 1e-9 and world_axes > 2e-5
+
+
+def test_cli_names_a_missing_input_instead_of_asking_for_a_hand(tmp_path, capsys):
+    from dexonomy_core.cli.app import main
+
+    with pytest.raises(SystemExit) as exit_:
+        main(["validate", str(tmp_path / "no_such_run"), "--out", str(tmp_path / "v")])
+    assert exit_.value.code != 0
+    err = capsys.readouterr().err
+    assert "no such file or folder" in err and "no_such_run" in err and "--hand" not in err
+    assert not (tmp_path / "v").exists()
