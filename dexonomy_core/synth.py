@@ -18,6 +18,7 @@ import contextlib
 import json
 import math
 import os
+import re
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -89,6 +90,13 @@ class SynthConfig(BaseModel):
         if not v or not all(math.isfinite(s) and s > 0 for s in v):
             raise ValueError("every scale must be a positive number of metres")
         return [float(s) for s in v]
+
+    @field_validator("device")
+    @classmethod
+    def _device(cls, v: str) -> str:
+        if not re.fullmatch(r"cpu|cuda(:\d+)?", v):
+            raise ValueError(f"device {v!r} is not cpu, cuda or cuda:N (a GPU is 'cuda')")
+        return v
 
     def repeatable(self) -> dict[str, Any]:
         """The fields that define the run's results (a resumed run must match them)."""

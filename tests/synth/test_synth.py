@@ -118,6 +118,14 @@ def test_a_mistyped_first_command_does_not_block_the_corrected_one(
         synthesize(SynthConfig(**{**BASE, "hand": "alegro"}, objects_dir=str(demo_objects), out=str(out)))
     with pytest.raises(DexonomyError, match="no prepared object"):
         synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), objects=["sphre"], out=str(out)))
+    from dexonomy_core.synth import load_config
+
+    with pytest.raises(ConfigError, match="device 'gpu' is not cpu, cuda or cuda:N"):
+        load_config({**BASE, "device": "gpu", "objects_dir": str(demo_objects), "out": str(out)})
+    assert (
+        load_config({**BASE, "device": "cuda:1", "objects_dir": str(demo_objects), "out": str(out)}).device
+        == "cuda:1"
+    )
     assert not (out / "config.json").exists(), "a run that never started must not claim the folder"
     # a folder holding another run's config but no finished unit (killed during its first unit)
     out.mkdir(exist_ok=True)
