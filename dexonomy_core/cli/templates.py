@@ -29,6 +29,33 @@ def _hands(hand: str | None) -> list[str]:
     return [hand] if hand else registries().hands.names()
 
 
+def _chosen_templates(name: str | None, hand: str | None) -> list[tuple[LoadedHand, list[GraspTemplate]]]:
+    """(hand, templates) pairs for a template name, a grasp-type id, or the path of a template
+    file (its hand from the file); every template of every hand (or of ``hand``) when ``name``
+    is None."""
+    from dexonomy_core.errors import ConfigError
+    from dexonomy_core.hand import load_hand
+    from dexonomy_core.templates import TemplateLibrary, load_template, read_template_file, template_file_path
+
+    path = template_file_path(name) if name else None
+    if name and path is None and Path(name).suffix in (".yaml", ".yml"):
+        raise ConfigError(f"no template file {name}", "check the path, or give a template name or type id")
+    if path is not None:
+        file_hand = read_template_file(path).hand
+        if hand and hand != file_hand:
+            raise ConfigError(
+                f"{path} is a template of {file_hand}, not {hand}", f"drop --hand or pass --hand {file_hand}"
+            )
+        loaded = load_hand(file_hand)
+        return [(loaded, [load_template(path, loaded)])]
+    out = []
+    for hand_name in _hands(hand):
+        loaded = load_hand(hand_name)
+        library = TemplateLibrary(loaded)
+        out.append((loaded, library.resolve(name) if name else list(library)))
+    return out
+
+
 @templates_app.command("list")
 def list_command(hand: Optional[str] = typer.Option(None, "--hand", help="Only this hand.")) -> None:  # noqa: UP045
     """Every template: hand, name, type, contacts, required groups, n_evo, file."""
@@ -58,38 +85,49 @@ def list_command(hand: Optional[str] = typer.Option(None, "--hand", help="Only t
 
 @templates_app.command("show")
 def show_command(
-    name: str = typer.Argument(..., help="Template name (file stem) or a grasp-type id."),
-    hand: str = typer.Option(..., "--hand", help="The hand."),
+    name: str = typer.Argument(..., help="Template name (file stem), a grasp-type id, or a template file."),
+    hand: Optional[str] = typer.Option(None, "--hand", help="The hand (a template file names its own)."),  # noqa: UP045
 ) -> None:
     """Joints (degrees) and contacts (link frame) of one template, and its contacts in the root frame."""
     import numpy as np
     from rich.console import Console
     from rich.table import Table
 
-    from dexonomy_core.hand import load_hand
-    from dexonomy_core.templates import TemplateLibrary, template_geometry
+    from dexonomy_core.errors import ConfigError
+    from dexonomy_core.templates import template_file_path, template_geometry
 
-    loaded = load_hand(hand)
+    if hand is None and template_file_path(name) is None:
+        raise ConfigError(f"no --hand for {name!r}", "give --hand, or the path of a template file")
     console = Console()
-    for t in TemplateLibrary(loaded).resolve(name):
-        geo = template_geometry(loaded, t)
-        console.print(
-            f"[bold]{t.name}[/bold]  hand {t.hand}  type {t.grasp_type}  n_evo {t.n_evo}  ({t.source})"
-        )
-        console.print("joints (deg): " + ", ".join(f"{k} {np.degrees(v):.1f}" for k, v in t.joints.items()))
-        table = Table()
-        for col in ("#", "link", "point (link, mm)", "normal (link)", "point (root, mm)", "normal (root)"):
-            table.add_column(col)
-        for i, c in enumerate(t.contacts):
-            table.add_row(
-                str(i),
-                c.link,
-                _vec(np.asarray(c.point) * 1000, 1),
-                _vec(c.normal, 3),
-                _vec(geo.contact_points[i] * 1000, 1),
-                _vec(geo.contact_normals[i], 3),
+    for loaded, templates in _chosen_templates(name, hand):
+        for t in templates:
+            geo = template_geometry(loaded, t)
+            console.print(
+                f"[bold]{t.name}[/bold]  hand {t.hand}  type {t.grasp_type}  n_evo {t.n_evo}  ({t.source})"
             )
-        console.print(table)
+            console.print(
+                "joints (deg): " + ", ".join(f"{k} {np.degrees(v):.1f}" for k, v in t.joints.items())
+            )
+            table = Table()
+            for col in (
+                "#",
+                "link",
+                "point (link, mm)",
+                "normal (link)",
+                "point (root, mm)",
+                "normal (root)",
+            ):
+                table.add_column(col)
+            for i, c in enumerate(t.contacts):
+                table.add_row(
+                    str(i),
+                    c.link,
+                    _vec(np.asarray(c.point) * 1000, 1),
+                    _vec(c.normal, 3),
+                    _vec(geo.contact_points[i] * 1000, 1),
+                    _vec(geo.contact_normals[i], 3),
+                )
+            console.print(table)
 
 
 def _vec(v, digits: int) -> str:
@@ -98,7 +136,9 @@ def _vec(v, digits: int) -> str:
 
 @templates_app.command("check")
 def check_command(
-    name: Optional[str] = typer.Argument(None, help="Template name or type id; all templates when omitted."),  # noqa: UP045
+    name: Optional[str] = typer.Argument(  # noqa: UP045
+        None, help="Template name, type id or template file; all templates when omitted."
+    ),
     hand: Optional[str] = typer.Option(None, "--hand", help="Only this hand."),  # noqa: UP045
 ) -> None:
     """Check templates: contacts within 2 mm of their links, normals outward, joint limits, no
@@ -106,15 +146,12 @@ def check_command(
     from rich.console import Console
     from rich.table import Table
 
-    from dexonomy_core.hand import load_hand
-    from dexonomy_core.templates import TemplateLibrary, check_template
+    from dexonomy_core.templates import check_template
 
     console = Console()
     failed = 0
-    for hand_name in _hands(hand):
-        loaded = load_hand(hand_name)
-        library = TemplateLibrary(loaded)
-        chosen = library.resolve(name) if name else list(library)
+    for loaded, chosen in _chosen_templates(name, hand):
+        hand_name = loaded.name
         for t in chosen:
             results = check_template(loaded, t)
             bad = [r for r in results if not r.ok]

@@ -163,7 +163,8 @@ def load_template(path: Path, hand: LoadedHand | None = None, *, name: str | Non
     contacts = []
     for i, c in enumerate(spec.contacts):
         if c.link not in bodies:
-            raise UnknownNameError("link", c.link, sorted(bodies - {"world"}), fix=None) from None
+            exc = UnknownNameError("link", c.link, sorted(bodies - {"world"}), fix=None)
+            raise TemplateError(f"{path}: field contacts.{i}.link: {exc.what}", exc.fix) from None
         if c.keypoint is not None:
             if c.keypoint not in keypoints:
                 valid = [k for k, v in keypoints.items() if v.link == c.link] or list(keypoints)

@@ -119,7 +119,10 @@ def _good(allegro) -> dict:
         (lambda d: d.update(colour="red"), "colour"),
         (lambda d: d["joints"].update(ffj9=0.1), "ffj9"),
         (lambda d: d["joints"].pop("ffj0"), "ffj0"),
-        (lambda d: d["contacts"][0].update(link="ff_tipp"), "ff_tipp"),
+        (
+            lambda d: d["contacts"][0].update(link="ff_tipp"),
+            r"fingertip_bad\.yaml: field contacts\.0\.link: unknown link 'ff_tipp' — did you mean 'ff_tip'",
+        ),
         (lambda d: d["contacts"][0].update(keypoint="nope", point=None, normal=None), "nope"),
         (lambda d: d["joints"].update(ffj1=float("nan")), "not finite"),
         (lambda d: d.update(type="2_small_diameter"), "file name says fingertip"),

@@ -58,6 +58,25 @@ def test_check_list_show() -> None:
     assert show.returncode == 0 and "th_tip" in show.stdout
 
 
+def test_check_and_show_take_a_template_file(tmp_path: Path) -> None:
+    """An author checks the file being written, not only library names; the hand is the file's."""
+    data = _wide()
+    mine = tmp_path / "fingertip_mine.yaml"
+    mine.write_text(yaml.safe_dump(data))
+    check = _run("templates", "check", str(mine))
+    assert check.returncode == 0 and "allegro/fingertip_mine: ok" in check.stdout, check.stdout + check.stderr
+    show = _run("templates", "show", str(mine))
+    assert show.returncode == 0 and "fingertip_mine" in show.stdout and "th_tip" in show.stdout
+    data["joints"]["ffj1"] = 3.0  # beyond its limit
+    mine.write_text(yaml.safe_dump(data))
+    bad = _run("templates", "check", str(mine))
+    assert bad.returncode == 1 and "FAIL" in bad.stdout
+    wrong_hand = _run("templates", "check", str(mine), "--hand", "shadow")
+    assert wrong_hand.returncode != 0 and "is a template of allegro, not shadow" in wrong_hand.stderr
+    missing = _run("templates", "check", str(tmp_path / "fingertip_none.yaml"))
+    assert missing.returncode != 0 and "no template file" in missing.stderr
+
+
 def _wide() -> dict:
     return yaml.safe_load(
         Path(__file__)
