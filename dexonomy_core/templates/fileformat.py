@@ -163,8 +163,10 @@ def load_template(path: Path, hand: LoadedHand | None = None, *, name: str | Non
     contacts = []
     for i, c in enumerate(spec.contacts):
         if c.link not in bodies:
-            exc = UnknownNameError("link", c.link, sorted(bodies - {"world"}), fix=None)
-            raise TemplateError(f"{path}: field contacts.{i}.link: {exc.what}", exc.fix) from None
+            unknown_link = UnknownNameError("link", c.link, sorted(bodies - {"world"}), fix=None)
+            raise TemplateError(
+                f"{path}: field contacts.{i}.link: {unknown_link.what}", unknown_link.fix
+            ) from None
         if c.keypoint is not None:
             if c.keypoint not in keypoints:
                 valid = [k for k, v in keypoints.items() if v.link == c.link] or list(keypoints)
