@@ -258,6 +258,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
         "versions": record["versions"],
         "attempts_per_object_scale": config.attempts,
         "object_scales": len(objects) * len(config.scales),
+        "units_planned": len(objects) * len(config.scales) * config.epochs,
         "attempts_requested": len(objects) * len(config.scales) * config.attempts,
         "attempts_requested_by_type": {s: len(objects) * len(config.scales) * config.attempts for s in slugs},
         "objects_dir": str(Path(config.objects_dir).resolve()),

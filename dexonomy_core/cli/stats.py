@@ -56,6 +56,10 @@ def render_summary(summary: dict[str, Any]) -> Any:
         ("validated / s", _fmt(summary["validated_per_second"])),
         ("peak RSS MB", _fmt(summary["peak_rss_mb"])),
     ]
+    done, planned = summary.get("units_finished"), summary.get("units_planned")
+    if done is not None and planned and done < planned:
+        # a run in progress (or stopped): per-request rates count the requests still to come
+        rows.insert(0, ("units finished (object-scale x epoch)", f"{done} of {planned} — not complete"))
     for name, value in rows:
         head.add_row(name, value)
     parts: list[Any] = [head]

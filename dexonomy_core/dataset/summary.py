@@ -279,12 +279,27 @@ def summarise_run(
         "seed": meta.get("seed"),
         "versions": dict(meta.get("versions") or {}),
         "per_type": per_type,
+        "units_finished": len(ds.units) if ds is not None else None,
+        "units_planned": meta.get("units_planned", _units_planned_from_config(ds, n_object_scales)),
         "objects_tried": len(tried),
         "objects_succeeded": len({objects[i] for i in ok_rows}),
         "failed_at": dict(Counter(str(s) for s in np.asarray(cols["failed_stage"]).astype(str) if s)),
         "contact_metrics_over": "successes",
     }
     return summary
+
+
+def _units_planned_from_config(ds: RunDataset | None, n_object_scales: int) -> int | None:
+    """Units a run plans (object-scales x epochs) from its ``config.json`` (runs whose dataset
+    meta predates ``units_planned``); None when unknown."""
+    if ds is None:
+        return None
+    config = ds.folder.parent / "config.json"
+    try:
+        epochs = int(json.loads(config.read_text())["synth"]["epochs"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+    return n_object_scales * epochs
 
 
 def _only(values: np.ndarray) -> str | None:

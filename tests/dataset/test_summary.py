@@ -123,3 +123,24 @@ def test_write_summary_is_strict_json(tmp_path: Path) -> None:
     path = write_summary(_run(tmp_path))
     data = json.loads(path.read_text())
     assert data["successes"] == 3 and path.name == "summary.json"
+
+
+def test_a_run_in_progress_says_how_many_units_are_finished(tmp_path: Path) -> None:
+    from rich.console import Console
+
+    from dexonomy_core.cli.stats import render_summary
+
+    run = _run(tmp_path)
+    manifest_path = next(run.rglob("manifest.json"))
+    manifest = json.loads(manifest_path.read_text())
+    manifest["meta"]["units_planned"] = 8  # 4 object-scales x 2 epochs, 4 of them finished
+    manifest_path.write_text(json.dumps(manifest))
+    s = summarise_run(run)
+    assert (s["units_finished"], s["units_planned"]) == (4, 8)
+    console = Console(width=120, record=True)
+    console.print(render_summary(s))
+    assert "4 of 8 — not complete" in console.export_text()
+    s["units_planned"] = 4
+    console = Console(width=120, record=True)
+    console.print(render_summary(s))
+    assert "not complete" not in console.export_text()

@@ -31,6 +31,7 @@ def test_synth_end_to_end(tmp_path: Path, demo_objects: Path) -> None:
     for key in SUMMARY_KEYS:
         assert key in summary, key
     assert summary["attempts_requested"] == 2 * 1 * 4
+    assert summary["units_finished"] == summary["units_planned"] == 2 * 1 * 2, "objects x scales x epochs"
     assert 0 < summary["attempts"] <= 8
     assert summary["successes"] >= 1, "a fingertip grasp of a sphere or a cylinder must validate"
     assert 0 <= summary["gsr"] <= 1 and summary["pd_max_mm"] == 0.0
