@@ -1,4 +1,4 @@
-"""Per-grasp contact metrics from the real collision geometry (PROTOCOL.md: CLN, CDC, PD, SPD).
+"""Per-grasp contact metrics from the real collision geometry (docs/protocol.md: CLN, CDC, PD, SPD).
 
 Evaluated at the grasp pose with coal signed distances between every hand link's collision
 geoms and the object's convex pieces, and between non-adjacent hand links; aggregated over

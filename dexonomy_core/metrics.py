@@ -1,4 +1,4 @@
-"""The evaluation metrics of the paper, defined once (PROTOCOL.md "Metrics").
+"""The evaluation metrics of the paper, defined once (docs/protocol.md "Metrics").
 
 Rates are fractions in [0, 1]; lengths are millimetres in the outputs (inputs in metres, as
 everywhere else in the framework). Contact metrics are computed per grasp and aggregated over
@@ -117,7 +117,7 @@ def diversity_features(
 
 @dataclass(frozen=True)
 class ContactMetricsSummary:
-    """Contact metrics aggregated over successful grasps (PROTOCOL.md: PD/SPD max and mean,
+    """Contact metrics aggregated over successful grasps (docs/protocol.md: PD/SPD max and mean,
     CDC median and mean, CLN mean)."""
 
     count: int

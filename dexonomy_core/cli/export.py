@@ -1,7 +1,7 @@
 """``dexonomy export FORMAT RUN_DIR --out DIR``: a run's grasps in other tools' formats.
 
 ``dexonomy export dexgraspbench RUN_DIR --out DIR`` writes
-``DIR/graspdata/<object>/<scaleXXX>/<i>.npy`` (PROTOCOL.md) for the successful grasps.
+``DIR/graspdata/<object>/<scaleXXX>/<i>.npy`` (docs/protocol.md) for the successful grasps.
 """
 
 from __future__ import annotations

@@ -168,12 +168,15 @@ def synth_command(
 
 
 def demo_command(
-    out: Path = typer.Option(Path("runs/demo"), "--out", help="Run folder."),
+    out: Path = typer.Option(
+        Path("runs/demo"), "--out", help="Demo folder: OUT/objects (the objects made) and OUT/run (the run)."
+    ),
     attempts: int = typer.Option(4, "--attempts", min=1),
     jobs: Optional[int] = typer.Option(None, "--jobs", min=1),  # noqa: UP045
 ) -> None:
     """A real synthesis on a bundled default: objects made here (box, cylinder, sphere, mug),
-    Allegro fingertip grasps, a few attempts, two epochs — a few minutes on 2 cores."""
+    Allegro fingertip grasps, a few attempts, two epochs — a minute or two on 2 cores. Look at
+    the result with `dexonomy stats OUT/run` and `dexonomy render OUT/run`."""
     from rich.console import Console
 
     from dexonomy_core.demo import make_demo_objects

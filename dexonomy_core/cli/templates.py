@@ -202,6 +202,23 @@ def _check_and_write(loaded: LoadedHand, template: GraspTemplate, out: Path, not
         raise typer.Exit(1)
 
 
+def _check_file_name(out: Path, grasp_type: str) -> None:
+    """A template file is named ``<slug>[_<variant>].yaml`` after its type: say so before any work."""
+    from dexonomy_core.errors import ConfigError, UnknownNameError
+    from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_type
+
+    slug = resolve_grasp_type(grasp_type).slug
+    try:
+        named = default_taxonomy().split_template_stem(out.stem)[0].slug if out.suffix == ".yaml" else None
+    except UnknownNameError:
+        named = None
+    if named != slug:
+        raise ConfigError(
+            f"--out {out.name}: a {slug} template file is named {slug}.yaml or {slug}_<variant>.yaml",
+            f"e.g. --out {out.with_name(slug + '_mine.yaml')}",
+        )
+
+
 @templates_app.command("new")
 def new_command(
     hand: str = typer.Option(..., "--hand", help="The hand."),
@@ -234,6 +251,7 @@ def new_command(
     loaded = load_hand(hand)
     if out.exists() and not force:
         raise ConfigError(f"{out} exists", "pass --force to overwrite it, or change it with `templates edit`")
+    _check_file_name(out, grasp_type)
     specs = parse_contacts(contacts)
     joints = _shape_joints(loaded, full_joints(loaded, parse_joint_values(qpos, loaded, degrees)), ik)
     made = make_contacts(
@@ -285,6 +303,8 @@ def edit_command(
     if contacts is not None and add_contacts is not None:
         raise ConfigError("--contacts and --add-contacts together", "replace all (--contacts) or add some")
     original = load_template(template_file)
+    if out is not None:
+        _check_file_name(out, original.grasp_type)
     loaded = load_hand(original.hand)
     joints = dict(original.joints)
     if qpos is not None:

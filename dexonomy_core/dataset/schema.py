@@ -135,7 +135,7 @@ COLUMNS: dict[str, tuple[str, str, str]] = {
     "metrics": (
         "float64",
         "(N, K)",
-        "metric values (PROTOCOL.md: cln, cdc_mm, pd_mm, spd_mm...); NaN if absent",
+        "metric values (docs/protocol.md: cln, cdc_mm, pd_mm, spd_mm...); NaN if absent",
     ),
     "metrics_present": ("bool", "(N, K)", "the record has this metric"),
     "validation.present": ("bool", "(N,)", "the attempt reached validation"),

@@ -65,7 +65,7 @@ SUMMARY_KEYS = (
 PER_TYPE_KEYS = ("attempts", "successes", "gsr", "gsr_requested", "osr", "cln_mean")
 
 METRIC_KEYS = {"cln": "cln", "cdc": "cdc_mm", "pd": "pd_mm", "spd": "spd_mm"}
-"""Names of the per-grasp metrics in ``Grasp.metrics`` (PROTOCOL.md)."""
+"""Names of the per-grasp metrics in ``Grasp.metrics`` (docs/protocol.md)."""
 
 
 def peak_rss_mb() -> float:

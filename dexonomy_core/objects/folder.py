@@ -1,6 +1,6 @@
 """The on-disk layout of a prepared object, and its reader.
 
-``OBJECTS_DIR/<id>/`` is the layout of the authors' MeshProcess tool (PROTOCOL.md "Object
+``OBJECTS_DIR/<id>/`` is the layout of the authors' MeshProcess tool (docs/protocol.md "Object
 folder"), so it is DexGraspBench-ready as it stands, plus files of our own::
 
     info/simplified.json        {"mass", "density", "scale", "gravity_center", "obb"} at density 1, scale 1

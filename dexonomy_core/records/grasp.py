@@ -2,7 +2,7 @@
 
 Frames: ``T_world_obj`` is the object pose in the world; a :class:`HandPose`'s ``root_pose`` is
 the world pose of the hand's root body frame (the palm), the convention of the DexGraspBench
-export (PROTOCOL.md). Joint vectors follow the record's ``joint_names`` (MuJoCo joint order).
+export (docs/protocol.md). Joint vectors follow the record's ``joint_names`` (MuJoCo joint order).
 """
 
 # ruff: noqa: RUF009  (array()/record() are dataclass field factories, like dataclasses.field)
@@ -153,7 +153,7 @@ class RefinedGrasp(Record):
 
 @dataclass(frozen=True, eq=False)
 class ValidationResult(Record):
-    """Outcome of the simulation test of one grasp (PROTOCOL.md).
+    """Outcome of the simulation test of one grasp (docs/protocol.md).
 
     Attributes:
         id: the grasp's id.
@@ -206,7 +206,7 @@ class Grasp(Record):
         grasp: grasp pose.
         squeeze: squeeze pose.
         contacts: measured contacts at the grasp pose.
-        metrics: metric name -> value (PROTOCOL.md: ``cln``, ``cdc_mm``, ``pd_mm``, ``spd_mm``...).
+        metrics: metric name -> value (docs/protocol.md: ``cln``, ``cdc_mm``, ``pd_mm``, ``spd_mm``...).
         verdicts: every stage's verdict, in pipeline order.
         validation: the validation outcome (``None`` if the attempt never reached it).
     """

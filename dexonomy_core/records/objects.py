@@ -24,7 +24,7 @@ class PreparedObject(Record):
 
     Attributes:
         id: object id (folder name).
-        folder: absolute path of the object folder (PROTOCOL.md "Object folder" layout).
+        folder: absolute path of the object folder (docs/protocol.md "Object folder" layout).
         query_mesh: path, relative to ``folder``, of the closed query surface
             (``mesh/simplified.obj``) used for nearest-point and inside tests.
         normalised_mesh: path, relative to ``folder``, of the full normalised mesh.

@@ -107,7 +107,7 @@ def best_rows(dataset: RunDataset, types: list[str] | None = None) -> dict[str, 
     """The best validated grasp of every grasp type: slug -> record row.
 
     Best = success, then lowest penetration depth at the grasp pose (the ``pd_mm`` metric of
-    PROTOCOL.md, compared in steps of :data:`PENETRATION_STEP_MM`), then highest CLN, then the
+    docs/protocol.md, compared in steps of :data:`PENETRATION_STEP_MM`), then highest CLN, then the
     lowest penetration during validation, then the smallest id (deterministic).
 
     Args:

@@ -71,7 +71,7 @@ def friction_preset(friction: str | Sequence[float]) -> tuple[float, float]:
 
 @dataclass(frozen=True)
 class SolverOptions:
-    """MuJoCo solver settings; defaults are the validation protocol (PROTOCOL.md).
+    """MuJoCo solver settings; defaults are the validation protocol (docs/protocol.md).
 
     Attributes:
         timestep: seconds per step.
@@ -298,7 +298,7 @@ def load_convex_pieces(obj: Any, scale: float) -> list[np.ndarray]:
     """Vertices of an object's convex pieces, scaled to metres.
 
     Args:
-        obj: an object folder (``<obj>/urdf/meshes/convex_piece_<k>.obj``, PROTOCOL.md layout)
+        obj: an object folder (``<obj>/urdf/meshes/convex_piece_<k>.obj``, docs/protocol.md layout)
             or anything with ``convex_piece_paths`` (a ``PreparedObject``).
         scale: metres per normalised unit (the object's AABB diagonal is ``2 * scale`` m).
 

@@ -89,6 +89,10 @@ def parse_joint_values(text: str, hand: LoadedHand, degrees: bool = False) -> di
             raise ConfigError(f"joint {name}: {value!r} is not a number", "give an angle") from None
         if not math.isfinite(v):
             raise ConfigError(f"joint {name}: {value!r} is not finite", "give a finite angle")
+        if not degrees and abs(v) > 2 * math.pi:
+            raise ConfigError(
+                f"joint {name}: {v:g} rad is more than a full turn", "were these degrees? pass --degrees"
+            )
         out[str(name)] = v * scale
     return out
 

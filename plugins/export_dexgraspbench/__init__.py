@@ -1,4 +1,4 @@
-"""Built-in exporter ``export_dexgraspbench``: a run's grasps as DexGraspBench files (PROTOCOL.md).
+"""Built-in exporter ``export_dexgraspbench``: a run's grasps as DexGraspBench files (docs/protocol.md).
 
 A plain function, not a sink: an export reads a finished (or partly finished) run folder and
 needs no hook. Use :func:`export_dexgraspbench` or ``dexonomy export dexgraspbench RUN_DIR --out DIR``.

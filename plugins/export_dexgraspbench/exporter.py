@@ -1,4 +1,4 @@
-"""Write a run's grasps in the DexGraspBench format (PROTOCOL.md "Export").
+"""Write a run's grasps in the DexGraspBench format (docs/protocol.md "Export").
 
 Layout: ``<out>/graspdata/<object_id>/<config>/<i>.npy``, one file per grasp, each
 ``np.save(path, dict)`` with exactly the keys of :data:`KEYS`:
@@ -207,7 +207,7 @@ def export_dexgraspbench(
         "run": str(ds.folder.parent),
         "hand": ds.hand,
         "joint_names": list(ds.joint_names),
-        "format": "DexGraspBench graspdata (PROTOCOL.md)",
+        "format": "DexGraspBench graspdata (docs/protocol.md)",
     }
     out.mkdir(parents=True, exist_ok=True)
     (out / "export.json").write_text(json.dumps(info, indent=1) + "\n")

@@ -1,4 +1,4 @@
-"""Built-in plugin ``validate_mujoco``: the validation stage on CPU MuJoCo (PROTOCOL.md).
+"""Built-in plugin ``validate_mujoco``: the validation stage on CPU MuJoCo (docs/protocol.md).
 
 Registers the stage ``validate:mujoco``. Nothing heavy is imported here; MuJoCo is imported
 when a stage is built.

@@ -1,7 +1,7 @@
 """Validate many grasps: one compiled scene per (hand, object, scale), processes over grasps.
 
 A :class:`ValidationJob` names its hand (registered name or hand.yaml path) and its object
-folder (PROTOCOL.md layout) instead of carrying models, so jobs are cheap to send to worker
+folder (docs/protocol.md layout) instead of carrying models, so jobs are cheap to send to worker
 processes. Each process keeps the hands and scenes it has built, and jobs are grouped by
 (hand, object, scale) before being split into chunks, so a scene is compiled about once per
 worker. A job whose input is broken (missing object, wrong vector length) gets a failed

@@ -28,7 +28,7 @@ def validate_command(
         help="A run: also validate attempts a refinement filter rejected (they have poses, the run never validated them).",
     ),
 ) -> None:
-    """Validate grasps under the six-force protocol (PROTOCOL.md) and write the verdicts."""
+    """Validate grasps under the six-force protocol (docs/protocol.md) and write the verdicts."""
     import json
 
     from rich.console import Console

@@ -12,7 +12,7 @@ from dexonomy_core.stages.base import StageConfig
 
 
 class MujocoValidateConfig(StageConfig):
-    """Settings of the validation protocol (PROTOCOL.md) and of its speed-ups.
+    """Settings of the validation protocol (docs/protocol.md) and of its speed-ups.
 
     Protocol (defaults are the paper's and must not change for reported numbers):
 

@@ -1,4 +1,4 @@
-"""Read and validate grasp files in the DexGraspBench format (PROTOCOL.md "Export").
+"""Read and validate grasp files in the DexGraspBench format (docs/protocol.md "Export").
 
 One file per grasp, ``np.save(path, dict)`` (a pickled dict, loaded with ``allow_pickle``),
 usually under ``<root>/graspdata/<object>/<config>/<i>.npy``, with the keys

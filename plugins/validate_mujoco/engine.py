@@ -1,6 +1,6 @@
 """The validation protocol on one compiled scene: trajectory, six external forces, verdict.
 
-Protocol (PROTOCOL.md, paper §IV-D): a free 0.1 kg object, the hand root moved kinematically
+Protocol (docs/protocol.md, paper §IV-D): a free 0.1 kg object, the hand root moved kinematically
 (a mocap body) and its joints driven by position actuators along pre-grasp → grasp → squeeze;
 then, from that state, an external force of ``mass × 9.8`` N along each of the world's ±x, ±y,
 ±z for 2 s (the stage and ``dexonomy validate RUN`` pose each grasp in its object's frame first,

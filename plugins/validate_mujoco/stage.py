@@ -23,7 +23,7 @@ from dexonomy_core.stages.base import BaseStage, Drop, StageResult
 
 
 class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
-    """Validate refined grasps on CPU MuJoCo (PROTOCOL.md); see :class:`MujocoValidateConfig`.
+    """Validate refined grasps on CPU MuJoCo (docs/protocol.md); see :class:`MujocoValidateConfig`.
 
     Every input is either kept (a successful :class:`Grasp`) or dropped with the failed
     :class:`Grasp` as the drop's record (``filter``: ``penetration``, ``displacement``,

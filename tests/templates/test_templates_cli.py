@@ -209,3 +209,18 @@ def test_edit_places_new_pad_contacts_facing_the_files_object_centre(tmp_path: P
     default, _ = place_contact_on_pad(hand, wide["joints"], "rf_tip")
     np.testing.assert_allclose(rf["point"], facing, atol=1e-6)
     assert np.linalg.norm(np.subtract(facing, default)) > 1e-3  # the centre made a difference
+
+
+def test_new_refuses_a_misnamed_file_and_angles_in_degrees_without_the_flag(tmp_path: Path) -> None:
+    misnamed = tmp_path / "my_grasp.yaml"
+    proc = _new_fingertip("--qpos", "ffj1=0.5", "--contacts", "ff_tip,th_tip", "--out", str(misnamed))
+    assert proc.returncode == 2 and "a fingertip template file is named fingertip.yaml" in proc.stderr
+    assert not misnamed.exists()
+    out = tmp_path / "fingertip_mine.yaml"
+    proc = _new_fingertip("--qpos", "ffj1=40", "--contacts", "ff_tip,th_tip", "--out", str(out))
+    assert (
+        proc.returncode == 2
+        and "40 rad is more than a full turn" in proc.stderr
+        and "--degrees" in proc.stderr
+    )
+    assert not out.exists()

@@ -14,7 +14,7 @@ def box_vertices(size: float) -> np.ndarray:
 
 
 def write_object_folder(root: Path, name: str, pieces_normalised: list[np.ndarray]) -> Path:
-    """Write ``<root>/<name>/urdf/meshes/convex_piece_<k>.obj`` (PROTOCOL.md layout) with trimesh."""
+    """Write ``<root>/<name>/urdf/meshes/convex_piece_<k>.obj`` (docs/protocol.md layout) with trimesh."""
     import trimesh
 
     folder = root / name

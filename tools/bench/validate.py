@@ -61,7 +61,7 @@ def _objects() -> dict[str, np.ndarray]:
 
 
 def _write_folders(root: Path, objects: dict[str, np.ndarray]) -> dict[str, tuple[Path, float]]:
-    """Object folders in the PROTOCOL.md layout; returns name -> (folder, scale)."""
+    """Object folders in the docs/protocol.md layout; returns name -> (folder, scale)."""
     import trimesh
 
     out = {}
