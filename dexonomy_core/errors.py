@@ -5,6 +5,7 @@ The CLI prints ``str(error)`` as one line (no traceback unless ``DEXONOMY_DEBUG=
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable
 
 
@@ -60,6 +61,8 @@ class UnknownNameError(DexonomyError, KeyError):
     def __init__(self, kind: str, name: str, valid: Iterable[str], fix: str | None = None) -> None:
         valid_sorted = sorted(valid)
         shown = ", ".join(valid_sorted) if valid_sorted else "(none registered)"
+        if not valid_sorted and os.environ.get("DEXONOMY_DISABLE_PLUGINS"):
+            shown += f"; DEXONOMY_DISABLE_PLUGINS={os.environ['DEXONOMY_DISABLE_PLUGINS']} disables plugins"
         close = _closest(name, valid_sorted)
         hint = f"did you mean {close!r}? " if close else ""
         super().__init__(f"unknown {kind} {name!r}", fix or f"{hint}valid {kind}s: {shown}")

@@ -28,7 +28,9 @@ def dexgraspbench_command(
     all_grasps: bool = typer.Option(
         False, "--all", help="Export every grasp with its three poses, not only the successes."
     ),
-    overwrite: bool = typer.Option(False, "--overwrite", help="Replace grasp files already in DIR."),
+    overwrite: bool = typer.Option(
+        False, "--overwrite", help="Replace grasp files already in the --out folder."
+    ),
 ) -> None:
     """DexGraspBench files (obj_path, obj_scale, obj_pose, pregrasp/grasp/squeeze_qpos) of a run."""
     from dexonomy_plugins.export_dexgraspbench import export_dexgraspbench
@@ -36,6 +38,10 @@ def dexgraspbench_command(
     report = export_dexgraspbench(
         run_dir, out, objects_dir=objects, successes_only=not all_grasps, overwrite=overwrite
     )
-    typer.echo(
-        f"wrote {len(report.files)} grasp files under {out / 'graspdata'} ({len(report.skipped)} skipped)"
-    )
+    from collections import Counter
+
+    why = Counter(report.skipped.values()).most_common(3)
+    skipped = f"; {len(report.skipped)} skipped: " + ", ".join(f"{n} {r}" for r, n in why) if why else ""
+    typer.echo(f"wrote {len(report.files)} grasp files under {out / 'graspdata'}{skipped}")
+    if not all_grasps and report.skipped:
+        typer.echo("(only successful grasps are exported; --all exports every grasp with its poses)")

@@ -67,7 +67,7 @@ def check_command(
     names: list[str] = typer.Argument(
         None, help="Hand names or hand.yaml paths (default: every registered hand)."
     ),
-    steps: int = typer.Option(1000, help="MuJoCo steps of the simulation check."),
+    steps: int = typer.Option(1000, min=1, help="MuJoCo steps of the simulation check."),
     verbose: bool = typer.Option(
         False, "--verbose", "-v", help="Show every row, not only a summary per check."
     ),

@@ -119,6 +119,10 @@ def list_objects(
                 "reason": failure["reason"],
             }
         )
+    if not rows:
+        from dexonomy_core.objects.folder import prepare_hint
+
+        raise ObjectError(f"{objects_dir} holds no prepared object", prepare_hint(objects_dir))
     if as_json:
         for row in rows:
             typer.echo(json.dumps(row))
@@ -126,7 +130,9 @@ def list_objects(
     from rich.console import Console
     from rich.table import Table
 
-    table = Table("id", "status", "faces", "pieces", "volume", "reason", title=str(objects_dir))
+    table = Table(
+        "id", "status", "faces", "pieces", "volume (normalised units³)", "reason", title=str(objects_dir)
+    )
     for row in rows:
         table.add_row(*(str(row[k]) for k in ("id", "status", "faces", "pieces", "volume", "reason")))
     Console(width=200).print(table)

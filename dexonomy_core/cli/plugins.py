@@ -42,4 +42,13 @@ def plugins_command() -> None:
     console.print(table)
     disabled = disabled_plugin_names()
     if disabled:
-        console.print(f"disabled by DEXONOMY_DISABLE_PLUGINS: {', '.join(sorted(disabled))}")
+        from dexonomy_core.plugins import _entry_points
+
+        known = {ep.name for ep in _entry_points()}
+        console.print(f"disabled by DEXONOMY_DISABLE_PLUGINS: {', '.join(sorted(disabled & known)) or '-'}")
+        unknown = sorted(disabled - known)
+        if unknown:
+            console.print(
+                f"[yellow]DEXONOMY_DISABLE_PLUGINS names no plugin {', '.join(unknown)}[/yellow] "
+                f"(plugins: {', '.join(sorted(known))})"
+            )

@@ -109,12 +109,19 @@ def synth_command(
     epochs: int = typer.Option(
         1, "--epochs", min=1, help="Split the attempts over epochs; templates evolve in between."
     ),
-    friction: str = typer.Option("normal", "--friction", help="normal (0.6/0.02) or hard (0.3/0.002)."),
-    seed: int = typer.Option(0, "--seed"),
+    friction: str = typer.Option(
+        "normal",
+        "--friction",
+        help="Validation friction: normal (tangential 0.6, torsional 0.02) or hard (0.3, 0.002).",
+    ),
+    seed: int = typer.Option(0, "--seed", help="Root seed: every random draw of the run derives from it."),
     jobs: Optional[int] = typer.Option(None, "--jobs", min=1, help="Validation processes (default: cores)."),  # noqa: UP045
-    device: str = typer.Option("cpu", "--device", help="Alignment device: cpu or cuda."),
+    device: str = typer.Option("cpu", "--device", help="Alignment device: cpu, cuda or cuda:N."),
     samples: int | None = typer.Option(
-        None, "--samples", min=1, help="Alignment samples per object-scale and epoch."
+        None,
+        "--samples",
+        min=1,
+        help="Alignment samples per object-scale and epoch (default: 256 x the epoch's attempts, 1024 to 8192).",
     ),
     only: Optional[str] = typer.Option(None, "--only", help="Comma-separated object ids."),  # noqa: UP045
     no_evolve: bool = typer.Option(False, "--no-evolve", help="Do not grow the template library."),

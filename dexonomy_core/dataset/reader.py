@@ -222,6 +222,17 @@ def load_run(run_dir: str | os.PathLike[str], *, verify: bool = False) -> RunDat
     folder = dataset_dir(run_dir)
     manifest = read_manifest(folder)
     if manifest is None:
+        root = Path(run_dir)
+        if not root.exists():
+            raise DatasetError(
+                f"{run_dir}: no such folder", "give a run folder written by `dexonomy synth --out`"
+            )
+        inside = sorted(p.parent.parent.name for p in root.glob("*/dataset/manifest.json"))
+        if inside:
+            shown = ", ".join(inside[:5]) + (f" and {len(inside) - 5} more" if len(inside) > 5 else "")
+            raise DatasetError(
+                f"{run_dir} is a folder of runs, not a run", f"give one of them: {run_dir}/{{{shown}}}"
+            )
         raise DatasetError(
             f"{run_dir}: no dataset (no {folder / 'manifest.json'})", "run `dexonomy synth --out` there first"
         )

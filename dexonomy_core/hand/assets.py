@@ -172,8 +172,19 @@ def _menagerie_xml(source: MenagerieSource) -> Path:
     try:
         return Path(robot.xml(source.entry))
     except Exception as exc:
-        entries = ", ".join(robot.entry_names) if hasattr(robot, "entry_names") else "?"
+        names = list(getattr(robot, "entry_names", []) or [])
+        if names and source.entry not in names:
+            raise AssetError(
+                f"Menagerie {source.menagerie!r} has no entry {source.entry!r}",
+                f"valid entries: {', '.join(names)}",
+            ) from exc
+        root = os.environ.get("MENAGERIE_ROOT")
+        fix = (
+            f"MENAGERIE_ROOT={root} must be a Menagerie checkout holding {source.menagerie}/: fix or unset it"
+            if root
+            else f"this needs the network once (then it is cached); offline, set MENAGERIE_ROOT to a "
+            f"Menagerie checkout holding {source.menagerie}/"
+        )
         raise AssetError(
-            f"could not get Menagerie {source.menagerie!r} entry {source.entry!r}: {exc}",
-            f"valid entries: {entries}; offline, set MENAGERIE_ROOT to a Menagerie checkout",
+            f"could not get the model of Menagerie {source.menagerie!r} ({source.entry}): {exc}", fix
         ) from exc

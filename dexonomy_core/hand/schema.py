@@ -209,7 +209,13 @@ class Finger(_Strict):
     @model_validator(mode="after")
     def _tip_in_links(self) -> Finger:
         if self.tip_link not in self.links:
-            raise ValueError(f"tip_link {self.tip_link!r} must be one of the finger's links {self.links}")
+            import difflib
+
+            close = difflib.get_close_matches(self.tip_link, self.links, n=1, cutoff=0.6)
+            hint = f" ({close[0]!r} there looks like a misspelling of it)" if close else ""
+            raise ValueError(
+                f"tip_link {self.tip_link!r} must be one of the finger's links {self.links}{hint}"
+            )
         return self
 
 

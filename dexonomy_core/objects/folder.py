@@ -335,7 +335,7 @@ def read_failures(objects_dir: str | os.PathLike[str]) -> list[dict[str, Any]]:
     return records
 
 
-def _prepare_hint(objects_dir: Path) -> str:
+def prepare_hint(objects_dir: Path) -> str:
     """What to run when ``objects_dir`` holds no prepared object: prepare the raw meshes it holds
     into another folder, or some meshes into it."""
     from dexonomy_core.objects.mesh_io import MESH_SUFFIXES
@@ -367,7 +367,7 @@ def prepared_object_records(objects_dir: str | os.PathLike[str], only: str | Non
     found = list_prepared_objects(objects_dir)
     if not found:
         what = "holds no prepared object" if Path(objects_dir).is_dir() else "is no folder"
-        raise ObjectError(f"{objects_dir} {what}", _prepare_hint(Path(objects_dir)))
+        raise ObjectError(f"{objects_dir} {what}", prepare_hint(Path(objects_dir)))
     if only:
         wanted = {x.strip() for x in only.split(",") if x.strip()}
         missing = wanted - {o.id for o in found}

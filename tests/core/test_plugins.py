@@ -138,6 +138,14 @@ def test_third_party_misspelled_hook_fails_the_cli(tmp_path: Path) -> None:
     )
     assert proc.returncode == 0, proc.stderr
     assert "disabled by DEXONOMY_DISABLE_PLUGINS: typo_plugin" in proc.stdout
+    env["DEXONOMY_DISABLE_PLUGINS"] = "typo_plugin,log_mcp"  # a misspelled name disables nothing
+    proc = subprocess.run(
+        [sys.executable, "-m", "dexonomy_core", "plugins"],
+        env={**env, "COLUMNS": "200"},
+        capture_output=True,
+        text=True,
+    )
+    assert "DEXONOMY_DISABLE_PLUGINS names no plugin log_mcp" in proc.stdout, proc.stdout
 
 
 def _clean_env() -> dict[str, str]:

@@ -150,6 +150,18 @@ def test_bad_records_never_reach_a_shard(tmp_path: Path) -> None:
         w.flush()
 
 
+def test_a_folder_of_runs_or_a_missing_folder_is_named_as_such(tmp_path: Path) -> None:
+    for name in ("run_a", "run_b"):
+        with DatasetWriter(tmp_path / name) as w:
+            w.add_unit(UnitKey("a", 0.1), unit_grasps(0))
+    with pytest.raises(
+        DatasetError, match=r"is a folder of runs, not a run — give one of them: .*\{run_a, run_b\}"
+    ):
+        load_run(tmp_path)
+    with pytest.raises(DatasetError, match="no such folder"):
+        load_run(tmp_path / "missing")
+
+
 def test_reader_errors_are_one_line(tmp_path: Path) -> None:
     with pytest.raises(DatasetError, match="no dataset") as err:
         load_run(tmp_path)

@@ -105,3 +105,18 @@ def test_offline_mode_refuses_to_download(tmp_path: Path, monkeypatch: pytest.Mo
     monkeypatch.setenv("DEXONOMY_ASSETS_OFFLINE", "1")
     with pytest.raises(AssetError, match="not available offline"):
         resolve_asset(_pinned("http://127.0.0.1:9"), assets_root="", cache=tmp_path)
+
+
+def test_menagerie_errors_tell_a_bad_entry_from_a_bad_menagerie_root(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from dexonomy_core.hand.assets import resolve_model_file
+    from dexonomy_core.hand.schema import MenagerieSource
+
+    with pytest.raises(AssetError, match="has no entry 'right_hnd' — valid entries: .*right_hand"):
+        resolve_model_file(MenagerieSource(menagerie="wonik_allegro", entry="right_hnd"), tmp_path)
+    monkeypatch.setenv("MENAGERIE_ROOT", str(tmp_path))  # set, but no Menagerie there
+    with pytest.raises(
+        AssetError, match=f"MENAGERIE_ROOT={tmp_path} must be a Menagerie checkout holding wonik_allegro/"
+    ):
+        resolve_model_file(MenagerieSource(menagerie="wonik_allegro", entry="right_hand"), tmp_path)

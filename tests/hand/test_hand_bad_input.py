@@ -41,6 +41,10 @@ def _misspelled_link(d: dict[str, Any], tmp: Path) -> None:
     d["fingers"][0]["links"][1] = "ff_distl"
 
 
+def _misspelled_tip_link(d: dict[str, Any], tmp: Path) -> None:
+    d["fingers"][0]["links"][0] = "ff_tpi"  # the finger's tip_link stays ff_tip
+
+
 def _missing_joint(d: dict[str, Any], tmp: Path) -> None:
     d["locked_joints"] = ["ffj9"]
 
@@ -63,6 +67,10 @@ CASES = {
     "unknown key": (_unknown_key, ["unknown key 'palm_normals'", "did you mean 'palm_normal'"]),
     "missing field": (_missing_field, ["missing field 'root_body'", "add it"]),
     "misspelled link": (_misspelled_link, ["fingers[0].links[1]", "'ff_distl'", "did you mean 'ff_distal'"]),
+    "misspelled tip link": (
+        _misspelled_tip_link,
+        ["tip_link 'ff_tip'", "'ff_tpi' there looks like a misspelling of it"],
+    ),
     "missing joint": (_missing_joint, ["locked_joints[0]", "'ffj9'", "valid joints: ffj0"]),
     "misspelled actuator": (
         _misspelled_actuator,

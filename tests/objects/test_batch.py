@@ -122,6 +122,10 @@ def test_a_folder_of_raw_meshes_passed_as_prepared_objects_says_to_prepare_it(in
     assert f"dexonomy objects prepare {inputs} --out {inputs}_prepared" in str(raw.value)
     with pytest.raises(ObjectError, match="is no folder"):
         layout.prepared_object_records(tmp_path / "missing")
+    from dexonomy_core.cli.app import build_app
+
+    listing = CliRunner().invoke(build_app(), ["objects", "list", str(inputs)])
+    assert listing.exit_code != 0 and "holds raw meshes" in str(listing.exception or listing.output)
 
 
 def test_million_faces_fast_variant(tmp_path: Path):
