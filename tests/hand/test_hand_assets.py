@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import http.server
+import re
 import threading
 from collections.abc import Iterator
 from pathlib import Path
@@ -113,10 +114,11 @@ def test_menagerie_errors_tell_a_bad_entry_from_a_bad_menagerie_root(
     from dexonomy_core.hand.assets import resolve_model_file
     from dexonomy_core.hand.schema import MenagerieSource
 
-    with pytest.raises(AssetError, match="has no entry 'right_hnd' — valid entries: .*right_hand"):
+    with pytest.raises(AssetError, match=r"has no entry 'right_hnd' — valid entries: .*right_hand"):
         resolve_model_file(MenagerieSource(menagerie="wonik_allegro", entry="right_hnd"), tmp_path)
     monkeypatch.setenv("MENAGERIE_ROOT", str(tmp_path))  # set, but no Menagerie there
     with pytest.raises(
-        AssetError, match=f"MENAGERIE_ROOT={tmp_path} must be a Menagerie checkout holding wonik_allegro/"
+        AssetError,
+        match=re.escape(f"MENAGERIE_ROOT={tmp_path} must be a Menagerie checkout holding wonik_allegro/"),
     ):
         resolve_model_file(MenagerieSource(menagerie="wonik_allegro", entry="right_hand"), tmp_path)
