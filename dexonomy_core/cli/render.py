@@ -45,13 +45,13 @@ def templates_render_command(
     from dexonomy_core.errors import ConfigError
     from dexonomy_core.hand import load_hand
     from dexonomy_core.render import render_templates
-    from dexonomy_core.templates import read_template_file, template_file_path
+    from dexonomy_core.templates import load_template, template_file_path
 
     if hand is None:
         path = template_file_path(name)
         if path is None:
             raise ConfigError(f"no --hand for {name!r}", "give --hand, or the path of a template file")
-        hand = read_template_file(path).hand
+        hand = load_template(path).hand  # checks the file first: its errors name it
     backend = _check_gl()
     loaded = load_hand(hand)
     for path, seconds in render_templates(loaded, name, out, _style(width, height, shadows), sheet=sheet):

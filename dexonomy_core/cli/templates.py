@@ -46,8 +46,8 @@ def _chosen_templates(name: str | None, hand: str | None) -> list[tuple[LoadedHa
             raise ConfigError(
                 f"{path} is a template of {file_hand}, not {hand}", f"drop --hand or pass --hand {file_hand}"
             )
-        loaded = load_hand(file_hand)
-        return [(loaded, [load_template(path, loaded)])]
+        template = load_template(path)  # every error names the file, an unknown hand too
+        return [(load_hand(file_hand), [template])]
     out = []
     for hand_name in _hands(hand):
         loaded = load_hand(hand_name)

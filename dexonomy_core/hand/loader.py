@@ -268,7 +268,10 @@ def build_hand(desc: HandDescription, yaml_path: Path) -> LoadedHand:
 
     from dexonomy_core.hand.assets import resolve_model_file
 
-    source = resolve_model_file(desc.model, yaml_path.parent)
+    try:
+        source = resolve_model_file(desc.model, yaml_path.parent)
+    except AssetError as exc:
+        raise AssetError(f"{yaml_path}: field 'model': {exc.what}", exc.fix) from exc
     if not source.is_file():
         raise HandDescriptionError(
             f"{yaml_path}: field 'model': model file {source} does not exist",

@@ -124,7 +124,11 @@ def load_template(path: Path, hand: LoadedHand | None = None, *, name: str | Non
     from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_type
 
     spec = read_template_file(path)
-    hand = hand or load_hand(spec.hand)
+    if hand is None:
+        try:
+            hand = load_hand(spec.hand)
+        except UnknownNameError as exc:
+            raise TemplateError(f"{path}: field hand: {exc.what}", exc.fix) from None
     if hand.name != spec.hand:
         raise TemplateError(
             f"{path}: template is for hand {spec.hand!r}, not {hand.name!r}", "use the right hand"

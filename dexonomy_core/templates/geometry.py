@@ -8,6 +8,7 @@ GPU path needs only warp + numpy).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -228,7 +229,7 @@ def check_template(hand: LoadedHand, template: GraspTemplate) -> list[CheckResul
             CheckResult(
                 "contact normal outward",
                 outward > 0.5,
-                f"cos to the surface normal {outward:.2f} (> 0.5)",
+                f"cos to the surface normal {outward:.2f} (must be > 0.5: within 60° of it)",
                 subject,
             )
         )
@@ -240,7 +241,10 @@ def check_template(hand: LoadedHand, template: GraspTemplate) -> list[CheckResul
         if model.jnt_limited[j]:
             lo, hi = model.jnt_range[j]
             if not (lo - 1e-6 <= value <= hi + 1e-6):
-                worst += f"{name}={value:.3f} outside [{lo:.3f}, {hi:.3f}]; "
+                worst += (
+                    f"{name}={value:.3f} rad ({math.degrees(value):.1f}°) outside [{lo:.3f}, {hi:.3f}] rad "
+                    f"([{math.degrees(lo):.1f}°, {math.degrees(hi):.1f}°]); "
+                )
     results.append(
         CheckResult("joint limits", not worst, worst.rstrip("; ") or "all joints within their limits")
     )

@@ -45,6 +45,10 @@ def _misspelled_tip_link(d: dict[str, Any], tmp: Path) -> None:
     d["fingers"][0]["links"][0] = "ff_tpi"  # the finger's tip_link stays ff_tip
 
 
+def _misspelled_menagerie(d: dict[str, Any], tmp: Path) -> None:
+    d["model"]["menagerie"] = "wonik_alegro"
+
+
 def _missing_joint(d: dict[str, Any], tmp: Path) -> None:
     d["locked_joints"] = ["ffj9"]
 
@@ -107,6 +111,19 @@ def test_bad_description_one_line(case: str, tmp_path: Path) -> None:
     assert " — " in message, "the message must say what to do"
     for part in CASES[case][1]:
         assert part in message, message
+
+
+def test_a_misspelled_menagerie_robot_names_the_file_and_the_robot(tmp_path: Path) -> None:
+    from dexonomy_core.errors import AssetError
+
+    d = _allegro()
+    _misspelled_menagerie(d, tmp_path)
+    path = tmp_path / "hand.yaml"
+    path.write_text(yaml.safe_dump(d, sort_keys=False))
+    with pytest.raises(AssetError) as info:
+        load_hand(path)
+    message = str(info.value)
+    assert str(path) in message and "field 'model'" in message and "wonik_allegro" in message, message
 
 
 def test_yaml_syntax_error(tmp_path: Path) -> None:

@@ -138,6 +138,16 @@ def test_bad_template_files_say_what_is_wrong(tmp_path: Path, allegro, mutate, m
     assert "\n" not in str(err.value)
 
 
+def test_an_unknown_hand_in_a_template_file_names_the_file(tmp_path: Path, allegro) -> None:
+    data = _good(allegro)
+    data["hand"] = "alegro"
+    path = _write(tmp_path, "fingertip_bad.yaml", data)
+    with pytest.raises(
+        DexonomyError, match=r"fingertip_bad\.yaml: field hand: unknown hand 'alegro' — did you mean"
+    ):
+        load_template(path)  # the hand comes from the file
+
+
 def test_yaml_syntax_error_names_the_line(tmp_path: Path, allegro) -> None:
     path = tmp_path / "fingertip_broken.yaml"
     path.write_text("hand: allegro\ntype: fingertip\njoints: {ffj0: 0.1\n")
