@@ -49,7 +49,7 @@ def align_command(
     ),
     samples: int = typer.Option(1024, "--samples", min=1, help="Initial samples per object-scale."),
     seed: int = typer.Option(0, "--seed", help="Seed of every random draw."),
-    device: str = typer.Option("cpu", "--device", help="cpu or cuda."),
+    device: str = typer.Option("cpu", "--device", help="cpu, cuda or cuda:N."),
     only: Optional[str] = typer.Option(None, "--only", help="Comma-separated object ids."),  # noqa: UP045
     aligner: str = typer.Option("warp", "--aligner", help="Registered align stage."),
     log: str = typer.Option("mcap", "--log", help="Comma-separated sinks ('' for none)."),

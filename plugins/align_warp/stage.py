@@ -431,7 +431,8 @@ class WarpAligner:
             dev = str(wp.get_device(self.device))
         except Exception as exc:  # warp raises a bare RuntimeError / ValueError
             raise StageError(
-                f"Warp device {self.device!r} is not available ({exc})", "use --device cpu"
+                f"Warp device {self.device!r} is not available ({exc})",
+                "use --device cpu, or cuda / cuda:N on a machine with an NVIDIA GPU",
             ) from None
         timings: dict[str, float] = {}
         t0 = time.perf_counter()
