@@ -6,12 +6,15 @@ distribution's metadata, exactly as the built-in plugins in ``plugins/`` are::
     [project.entry-points.dexonomy]
     my_hand = "my_package.dexonomy_plugin"
 
-and implements any of the hooks below with ``@dexonomy_core.hookimpl``. A function whose name
-starts with ``dexonomy_`` but matches no hook is rejected at load time (pluggy
-``check_pending``), so a misspelled hook never silently does nothing.
+and implements any of the hooks below, each decorated with ``@hookimpl`` (``from
+dexonomy_core.hookspecs import hookimpl``) and taking the arguments named in its spec. Loading
+refuses, in one line naming the plugin, a decorated function whose name matches no hook (with
+the closest hook name), a function named like a hook but not decorated (pluggy would ignore it),
+and a hook whose argument names differ from its spec — so a plugin never silently does nothing.
 
-Every ``dexonomy_register_*`` hook is called once per process with a registry to fill; results
-are not collected (the registry is the result). Heavy imports (mujoco, warp, pinocchio, coal)
+Every ``dexonomy_register_*`` hook but ``dexonomy_register_commands`` (which gets the Typer app)
+is called once per process with a registry to fill; results are not collected (the registry is
+the result). Registered names are normalised (``"My-Hand"`` -> ``my_hand``). Heavy imports (mujoco, warp, pinocchio, coal)
 belong inside the objects a plugin registers, never at module import time: plugins are loaded
 for every command, including ``dexonomy --help``.
 """
@@ -44,9 +47,13 @@ def dexonomy_register_hands(registry: HandRegistry) -> None:
     """Add hand descriptions.
 
     Args:
-        registry: call ``registry.add(name, path_to_hand_yaml)`` once per hand. The YAML is
-            validated lazily, when the hand is used, so a broken description in one plugin
-            never stops the others from loading.
+        registry: call ``registry.add(name, path_to_hand_yaml)`` once per hand, with an
+            absolute path (``Path(__file__).parent / "my_hand" / "hand.yaml"``) to a file whose
+            ``name:`` is ``name`` (both are checked). The YAML is validated lazily, when the hand
+            is used, so a broken description in one plugin never stops the others from loading.
+            Its fields are documented in :mod:`dexonomy_core.hand.schema`; a new hand also needs
+            templates (``dexonomy_register_taxonomy``'s ``add_template_dir``, authored with
+            ``dexonomy templates new``) before ``synth`` can use it.
 
     Call semantics: every implementation is called once; duplicate hand names are an error
     that names both plugins. Since 0.1.
@@ -88,9 +95,13 @@ def dexonomy_register_sinks(registry: SinkRegistry) -> None:
     """Add record sinks (loggers, dataset writers, exporters).
 
     Args:
-        registry: ``registry.add(name, factory)`` where ``factory(run: RunInfo) -> Sink``
-            builds a sink for one run (see :class:`dexonomy_core.logging.Sink`); the pipeline
-            then calls ``open(run)``, ``write_stage(log)`` after every stage, and ``close()``.
+        registry: ``registry.add(name, factory)`` where ``factory(run)`` builds a sink for
+            one run (``run`` a :class:`dexonomy_core.logging.RunInfo`: id, folder, seed,
+            config). A sink has a ``name`` attribute and the methods of
+            :class:`dexonomy_core.logging.Sink`: ``open(run)`` once, ``write_stage(log)`` after
+            every stage (``log`` a :class:`dexonomy_core.logging.StageLog`; ``log.to_dict()``
+            is plain JSON), ``close()`` once — also when the run fails. ``--log NAME`` selects
+            it; an exception it raises stops the run as one error naming the sink.
 
     Call semantics: every implementation is called once; names are unique. Since 0.1.
     """

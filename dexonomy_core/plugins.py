@@ -72,15 +72,61 @@ def new_plugin_manager(load_entry_points: bool = True) -> pluggy.PluginManager:
                     f"plugin {ep.name!r} ({ep.value}, from {dist}) failed to import: {exc}",
                     f"fix or uninstall it, or skip it with {DISABLE_ENV}={ep.name}",
                 ) from exc
-            pm.register(plugin, name=ep.name)
+            _register(pm, plugin, ep.name)
             pm._dexonomy_dists = getattr(pm, "_dexonomy_dists", {})  # type: ignore[attr-defined]
             pm._dexonomy_dists[ep.name] = ep.dist  # type: ignore[attr-defined]
     check_pending(pm)
     return pm
 
 
+def _hook_names() -> list[str]:
+    return sorted(n for n in dir(hookspecs) if n.startswith(f"{hookspecs.PROJECT_NAME}_"))
+
+
+def _register(pm: pluggy.PluginManager, plugin: object, name: str) -> None:
+    """Register one plugin; every way a hook can be wrong is a PluginError naming the plugin.
+
+    pluggy ignores a function that lacks the ``@hookimpl`` marker: one named like a hook would
+    silently do nothing, so it is refused here. A hook whose arguments differ from the hookspec
+    (pluggy's PluginValidationError) is reported in one line.
+    """
+    marker = f"{hookspecs.PROJECT_NAME}_impl"
+    for attr in sorted(dir(plugin)):
+        value = getattr(plugin, attr, None)
+        if attr.startswith(f"{hookspecs.PROJECT_NAME}_") and callable(value) and not hasattr(value, marker):
+            if getattr(value, "__module__", None) != getattr(plugin, "__name__", None):
+                continue  # imported from elsewhere (e.g. the hookspecs themselves)
+            raise PluginError(
+                f"plugin {name!r}: {attr} is not decorated with @hookimpl, so it would never be called",
+                "decorate it: from dexonomy_core.hookspecs import hookimpl; @hookimpl",
+            )
+    try:
+        pm.register(plugin, name=name)
+    except pluggy.PluginValidationError as exc:
+        detail = str(exc).strip().splitlines()[-1].strip()  # pluggy's last line says what is wrong
+        raise PluginError(
+            f"plugin {name!r}: {detail}",
+            "give the hook the arguments of its hookspec in dexonomy_core.hookspecs",
+        ) from None
+
+
 def check_pending(pm: pluggy.PluginManager) -> None:
     """Reject hook implementations that match no hookspec (a misspelled hook name)."""
+    import difflib
+
+    for hook_name in sorted(pm.hook.__dict__):
+        caller = getattr(pm.hook, hook_name)
+        if hook_name.startswith("_") or caller.spec is not None:
+            continue
+        for impl in caller.get_hookimpls():
+            if getattr(impl, "opts", {}).get("optionalhook"):
+                continue
+            close = difflib.get_close_matches(hook_name, _hook_names(), n=1)
+            hint = f"did you mean {close[0]!r}? " if close else ""
+            raise PluginError(
+                f"plugin {impl.plugin_name!r}: unknown hook {hook_name!r}",
+                f"{hint}rename it to one of the hooks in dexonomy_core.hookspecs: {', '.join(_hook_names())}",
+            )
     try:
         pm.check_pending()
     except pluggy.PluginValidationError as exc:

@@ -93,7 +93,15 @@ class HandRegistry(Registry[Path]):
         super().__init__("hand")
 
     def add(self, name: str, item: Path | str, *, source: str | None = None) -> None:
-        super().add(name, Path(item), source=source)
+        """Register ``name`` -> an absolute path of its hand.yaml (a relative one would depend
+        on the user's working directory); the file's ``name:`` must be ``name``."""
+        path = Path(item).expanduser()
+        if not path.is_absolute():
+            raise PluginError(
+                f"hand {name!r} of plugin {source or self.current_source!r}: {item} is a relative path",
+                "register an absolute one, e.g. Path(__file__).parent / 'my_hand' / 'hand.yaml'",
+            )
+        super().add(name, path, source=source)
 
 
 class TaxonomyRegistry:

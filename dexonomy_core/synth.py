@@ -19,6 +19,7 @@ import json
 import math
 import os
 import re
+import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -202,7 +203,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     from dexonomy_core.dataset.schema import UnitKey
     from dexonomy_core.grasp_metrics import GraspMetricsEvaluator
     from dexonomy_core.hand import load_hand
-    from dexonomy_core.logging import RunInfo, make_stage_log
+    from dexonomy_core.logging import RunInfo, RunSinks, make_stage_log
     from dexonomy_core.objects.folder import prepared_object_records
     from dexonomy_core.plugins import registries
     from dexonomy_core.records import AlignmentRequest, Grasp, StageVerdict
@@ -248,6 +249,8 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     if config.evolve and f"evolve:{config.evolver}" in regs.stages:
         evolver = regs.stages.get_stage("evolve", config.evolver)(dict(config.evolve_config))
 
+    sinks = RunSinks(list(config.sinks), regs.sinks)  # an unknown --log name is an error now
+
     _write_run_config(out, record)  # the inputs are valid: the folder is now this run's
 
     meta = {
@@ -272,13 +275,11 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     refiner.provide(templates=list(library), objects=objects)
     evaluator = GraspMetricsEvaluator(hand)
     run = RunInfo(run_id=out.name, run_dir=out, seed=config.seed, config=record)
-    sinks = [regs.sinks.get(name)(run) for name in config.sinks]
-    for sink in sinks:
-        sink.open(run)
 
     units = [(e, o, s) for e in range(config.epochs) for o in objects for s in config.scales]
     done = 0
     try:
+        sinks.open(run)
         for epoch, obj, scale in units:
             key = UnitKey(obj.id, scale, epoch)
             done += 1
@@ -312,11 +313,8 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
             t0 = time.perf_counter()
             validate_result = validator.run(refine_result.output)
             seconds["validate"] = time.perf_counter() - t0
-            for sink in sinks:
-                for stage_result in (align_result, refine_result, validate_result):
-                    sink.write_stage(
-                        make_stage_log(stage_result, epoch=epoch, sample_size=run.log_sample_size)
-                    )
+            for stage_result in (align_result, refine_result, validate_result):
+                sinks.write(make_stage_log(stage_result, epoch=epoch, sample_size=run.log_sample_size))
 
             pieces = load_convex_pieces(Path(obj.folder), scale)
             cobj = evaluator.object((obj.id, scale), pieces)
@@ -379,8 +377,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
             writer.add_unit(key, grasps, stats=stats, templates=new_templates)
     finally:
         writer.close()
-        for sink in sinks:
-            sink.close()
+        sinks.close(quiet=sys.exc_info()[0] is not None)
         for stage in (aligner, refiner, validator, evolver):
             close = getattr(stage, "close", None)  # optional for stages not built on BaseStage
             if callable(close):

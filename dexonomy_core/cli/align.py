@@ -61,7 +61,7 @@ def align_command(
     from rich.table import Table
 
     from dexonomy_core.hand import load_hand
-    from dexonomy_core.logging import RunInfo, make_stage_log
+    from dexonomy_core.logging import RunInfo, RunSinks, make_stage_log, new_run_id
     from dexonomy_core.plugins import registries
     from dexonomy_core.records import AlignmentRequest
     from dexonomy_core.templates import TemplateLibrary
@@ -80,6 +80,7 @@ def align_command(
         samples=samples,
     )
     regs = registries()
+    sinks = RunSinks([s.strip() for s in log.split(",") if s.strip()], regs.sinks)  # names checked now
     stage = regs.stages.get_stage("align", aligner)({"device": device})
     stage_result, result = stage.run_request(request, loaded, seed=seed)
     out.mkdir(parents=True, exist_ok=True)
@@ -108,12 +109,9 @@ def align_command(
         "aligner": aligner,
         "stage_config": result.config,
     }
-    run = RunInfo(run_id="align", run_dir=out, seed=seed, config=config)
-    for sink_name in [s for s in log.split(",") if s.strip()]:
-        sink = regs.sinks.get(sink_name)(run)
-        sink.open(run)
-        sink.write_stage(make_stage_log(stage_result, sample_size=run.log_sample_size))
-        sink.close()
+    run = RunInfo(run_id=f"align-{new_run_id()}", run_dir=out, seed=seed, config=config)
+    with sinks.open(run):
+        sinks.write(make_stage_log(stage_result, sample_size=run.log_sample_size))
 
     table = Table(title=f"align {loaded.name} / {template}: {result.samples} samples on {result.device}")
     for col in ("filter", "reached", "removed", "pass rate"):

@@ -113,6 +113,16 @@ class LoadedHand:
 # ------------------------------------------------------------------------------- reading
 
 
+def _looks_like_path(name_or_path: str | os.PathLike[str]) -> bool:
+    """A hand argument is a path (not a registered name): a PathLike, a ``.yaml`` name, a path
+    with a separator, or an existing file or folder."""
+    text = os.fspath(name_or_path)
+    p = Path(text).expanduser()
+    return (
+        isinstance(name_or_path, os.PathLike) or p.suffix in (".yaml", ".yml") or os.sep in text or p.exists()
+    )
+
+
 def resolve_hand_path(name_or_path: str | os.PathLike[str]) -> Path:
     """The hand.yaml of a registered hand name, or the given path.
 
@@ -125,10 +135,7 @@ def resolve_hand_path(name_or_path: str | os.PathLike[str]) -> Path:
     """
     text = os.fspath(name_or_path)
     p = Path(text).expanduser()
-    looks_like_path = (
-        isinstance(name_or_path, os.PathLike) or p.suffix in (".yaml", ".yml") or os.sep in text or p.exists()
-    )
-    if looks_like_path:
+    if _looks_like_path(name_or_path):
         if p.is_dir():
             p = p / "hand.yaml"
         if not p.is_file():
@@ -259,6 +266,15 @@ def load_hand(name_or_path: str | os.PathLike[str]) -> LoadedHand:
     """
     yaml_path = resolve_hand_path(name_or_path)
     desc = read_description(yaml_path)
+    if not _looks_like_path(name_or_path):
+        from dexonomy_core.registries import normalise_name
+
+        registered = normalise_name(os.fspath(name_or_path))
+        if normalise_name(desc.name) != registered:
+            raise HandDescriptionError(
+                f"{yaml_path}: field 'name': {desc.name!r}, but its plugin registered this file as {registered!r}",
+                "make the registered name and the file's name: agree (templates and runs go by name:)",
+            )
     return build_hand(desc, yaml_path)
 
 

@@ -5,12 +5,13 @@ the pipeline sends each stage's :class:`StageLog` to every sink of the run.
 """
 
 from dexonomy_core.logging.run import DEFAULT_SAMPLE_SIZE, RunInfo, gather_versions, new_run_id
-from dexonomy_core.logging.sink import MemorySink, Sink, StageLog, make_stage_log, sample_rows
+from dexonomy_core.logging.sink import MemorySink, RunSinks, Sink, StageLog, make_stage_log, sample_rows
 
 __all__ = [
     "DEFAULT_SAMPLE_SIZE",
     "MemorySink",
     "RunInfo",
+    "RunSinks",
     "Sink",
     "StageLog",
     "gather_versions",

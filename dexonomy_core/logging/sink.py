@@ -200,3 +200,62 @@ class MemorySink:
 
     def close(self) -> None:
         self.closed = True
+
+
+class RunSinks:
+    """The sinks of one command's run, by registered name: every name is checked when this is
+    made (before any work), each sink is built and opened by :meth:`open`, written to by
+    :meth:`write`, and closed by :meth:`close` — also when the run fails. An exception a sink
+    raises becomes one :class:`~dexonomy_core.errors.StageError` that names the sink.
+
+    Args:
+        names: registered sink names (``--log``).
+        registry: the sink registry (``registries().sinks``).
+    """
+
+    def __init__(self, names: list[str], registry: Any) -> None:
+        self._factories = [(name, registry.get(name)) for name in names]  # unknown name: error now
+        self.sinks: list[Any] = []
+
+    def open(self, run: RunInfo) -> RunSinks:
+        for name, factory in self._factories:
+            sink = self._call(name, "open", lambda f=factory: f(run))
+            self.sinks.append(sink)
+            self._call(name, "open", lambda s=sink: s.open(run))
+        return self
+
+    def write(self, log: StageLog) -> None:
+        for sink in self.sinks:
+            self._call(getattr(sink, "name", "?"), "write", lambda s=sink: s.write_stage(log))
+
+    def close(self, *, quiet: bool = False) -> None:
+        """Close every opened sink; the first failure is raised after all were tried (unless
+        ``quiet``: when the run already failed, its own error matters more)."""
+        first: Exception | None = None
+        for sink in self.sinks:
+            try:
+                self._call(getattr(sink, "name", "?"), "close", sink.close)
+            except Exception as exc:
+                first = first or exc
+        self.sinks = []
+        if first is not None and not quiet:
+            raise first
+
+    def __enter__(self) -> RunSinks:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close(quiet=exc[0] is not None)
+
+    @staticmethod
+    def _call(name: str, what: str, fn: Any) -> Any:
+        from dexonomy_core.errors import DexonomyError, StageError
+
+        try:
+            return fn()
+        except DexonomyError:
+            raise
+        except Exception as exc:
+            raise StageError(
+                f"sink {name!r} failed to {what}: {exc}", "fix the sink, or leave it out of --log"
+            ) from exc

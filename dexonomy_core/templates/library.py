@@ -91,6 +91,13 @@ class TemplateLibrary:
         """
         if name_or_type in self._by_name:
             return [self._by_name[name_or_type]]
+        if not self._by_name:
+            raise TemplateError(
+                f"hand {self.hand.name} has no template at all",
+                f"author one with `dexonomy templates new --hand {self.hand.name} ...` into "
+                f"<folder>/{self.hand.name}/, and register <folder> (a plugin's dexonomy_register_taxonomy: "
+                "registry.add_template_dir)",
+            )
         from dexonomy_core.taxonomy import resolve_grasp_types
 
         try:

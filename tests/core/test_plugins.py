@@ -34,8 +34,36 @@ def test_misspelled_hook_is_rejected() -> None:
 
     pm = plugins.new_plugin_manager(load_entry_points=False)
     pm.register(Typo(), name="typo")
-    with pytest.raises(PluginError, match="dexonomy_register_hand"):
+    with pytest.raises(
+        PluginError,
+        match="plugin 'typo': unknown hook 'dexonomy_register_hand' — did you mean 'dexonomy_register_hands'",
+    ):
         plugins.check_pending(pm)
+
+
+@pytest.mark.parametrize(
+    ("body", "message"),
+    [
+        (  # pluggy would ignore it: the plugin would silently do nothing
+            "def dexonomy_register_sinks(registry):\n    pass\n",
+            "plugin 'nohook': dexonomy_register_sinks is not decorated with @hookimpl",
+        ),
+        (
+            "@hookimpl\ndef dexonomy_register_hands(reg):\n    pass\n",
+            "plugin 'nohook': Argument(s) {'reg'} are declared in the hookimpl but can not be found in the hookspec",
+        ),
+    ],
+)
+def test_an_undecorated_hook_or_wrong_arguments_fail_in_one_line(
+    tmp_path: Path, body: str, message: str
+) -> None:
+    _write_dist(tmp_path, "nohook", "nohook_mod", "from dexonomy_core.hookspecs import hookimpl\n\n" + body)
+    env = {**_clean_env(), "PYTHONPATH": str(tmp_path), "COLUMNS": "300"}
+    proc = subprocess.run(
+        [sys.executable, "-m", "dexonomy_core", "plugins"], env=env, capture_output=True, text=True
+    )
+    assert proc.returncode == 2, proc.stdout
+    assert message in proc.stderr and "Traceback" not in proc.stderr, proc.stderr
 
 
 def test_hook_implementation_runs_and_records_its_source(tmp_path: Path) -> None:
@@ -152,3 +180,35 @@ def _clean_env() -> dict[str, str]:
     import os
 
     return {k: v for k, v in os.environ.items() if k not in ("DEXONOMY_DISABLE_PLUGINS", "DEXONOMY_DEBUG")}
+
+
+def test_a_hand_registered_under_another_name_or_a_relative_path_is_refused(tmp_path: Path) -> None:
+    from dexonomy_core.paths import bundled_dir
+
+    (tmp_path / "copy_hand.yaml").write_text((bundled_dir("hands") / "allegro" / "hand.yaml").read_text())
+    _write_dist(
+        tmp_path,
+        "hand_copy",
+        "hand_copy_mod",
+        """
+        from pathlib import Path
+        from dexonomy_core.hookspecs import hookimpl
+
+        @hookimpl
+        def dexonomy_register_hands(registry):
+            registry.add("allegro_copy", Path(__file__).with_name("copy_hand.yaml"))  # its name: is allegro
+        """,
+    )
+    env = {**_clean_env(), "PYTHONPATH": str(tmp_path), "COLUMNS": "300"}
+    run = [sys.executable, "-m", "dexonomy_core", "hands", "check", "allegro_copy"]
+    proc = subprocess.run(run, env=env, capture_output=True, text=True)
+    assert proc.returncode == 2, proc.stdout
+    assert "field 'name': 'allegro', but its plugin registered this file as 'allegro_copy'" in proc.stderr
+    (tmp_path / "hand_copy_mod.py").write_text(
+        "from dexonomy_core.hookspecs import hookimpl\n\n@hookimpl\ndef dexonomy_register_hands(registry):\n"
+        "    registry.add('rel', 'hands/rel/hand.yaml')\n"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-m", "dexonomy_core", "hands", "list"], env=env, capture_output=True, text=True
+    )
+    assert proc.returncode == 2 and "hands/rel/hand.yaml is a relative path" in proc.stderr, proc.stderr

@@ -203,3 +203,12 @@ def test_shadow_large_diameter_touches_with_the_palm(shadow) -> None:
     t = TemplateLibrary(shadow).get("1_large_diameter")
     assert "palm" in {g.name for g in t.required_groups}
     assert {g.name for g in t.required_groups} >= {"index", "middle", "ring", "little", "thumb"}
+
+
+def test_a_hand_without_templates_says_how_to_get_some(allegro) -> None:
+    from dexonomy_core.errors import TemplateError
+
+    with pytest.raises(
+        TemplateError, match="hand allegro has no template at all — author one with `dexonomy templates new"
+    ):
+        TemplateLibrary(allegro, templates=[]).resolve("fingertip")
