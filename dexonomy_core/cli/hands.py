@@ -8,7 +8,8 @@ description against the real geometry and prints a table; exit status 1 if any c
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, cast
+from pathlib import Path
+from typing import TYPE_CHECKING, Optional, cast
 
 import typer
 
@@ -22,8 +23,83 @@ hands_app = typer.Typer(help="List and check hand descriptions.", no_args_is_hel
 
 
 def register(app: typer.Typer) -> None:
-    """Attach the ``hands`` commands to the root app."""
+    """Attach the ``hands`` commands and ``add-hand`` to the root app."""
     app.add_typer(hands_app, name="hands")
+    app.command("add-hand")(add_hand_command)
+
+
+def add_hand_command(
+    name: str = typer.Argument(..., help="The new hand's name (lower-case, e.g. leap)."),
+    menagerie: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--menagerie", help="A MuJoCo Menagerie robot (e.g. leap_hand); fetched and cached."
+    ),
+    entry: str = typer.Option("right_hand", "--entry", help="The Menagerie robot's entry (MJCF)."),
+    model: Optional[Path] = typer.Option(None, "--model", help="Or an MJCF file of the hand."),  # noqa: UP045
+    palm: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--palm", help="The palm body, if not the body where the finger chains branch."
+    ),
+    out: Optional[Path] = typer.Option(  # noqa: UP045
+        None, "--out", help="The plugin package folder to write (default ./dexonomy-hand-NAME)."
+    ),
+    force: bool = typer.Option(False, "--force", help="Write into an existing folder."),
+    steps: int = typer.Option(1000, min=1, help="MuJoCo steps of the simulation check."),
+) -> None:
+    """Onboard a new hand: infer its fingers and palm from the model, derive the geometry
+    (palm frame, keypoints, skeleton) from its collision geoms, write a plugin package that
+    registers it, and run `hands check` on it."""
+    from rich.console import Console
+
+    from dexonomy_core.errors import ConfigError
+    from dexonomy_core.hand.onboard import (
+        describe_hand,
+        infer_structure,
+        load_model,
+        package_names,
+        write_hand_package,
+    )
+    from dexonomy_core.registries import normalise_name
+
+    if normalise_name(name) != name or not name.isidentifier():
+        raise ConfigError(
+            f"hand name {name!r} is not a lower-case identifier", f"e.g. {normalise_name(name)}"
+        )
+    if (menagerie is None) == (model is None):
+        raise ConfigError(
+            "give the model: --menagerie ROBOT or --model FILE (one of them)", "e.g. --menagerie leap_hand"
+        )
+    source = {"menagerie": menagerie, "entry": entry} if menagerie else {"file": str(model.resolve())}  # type: ignore[union-attr]
+    out = out or Path(package_names(name)[0])
+    if out.exists() and any(out.iterdir()) and not force:
+        raise ConfigError(f"{out} exists and is not empty", "pass --force to write into it, or another --out")
+    console = Console()
+    structure = infer_structure(load_model(source), palm)
+    console.print(f"palm: {structure.palm}")
+    for finger, links in structure.fingers.items():
+        console.print(f"  {finger}: {', '.join(links)}")
+    what = f"MuJoCo Menagerie {menagerie} ({entry})" if menagerie else f"{model}"
+    _, module = package_names(name)
+    description = describe_hand(
+        name,
+        source,
+        structure,
+        f"{name}, onboarded by dexonomy add-hand from {what}.",
+        out / module / "hands" / name,
+    )
+    hand_yaml = write_hand_package(out, name, description, structure.notes)
+    for note in structure.notes:
+        console.print(f"[yellow]note:[/yellow] {note}")
+    console.print(f"wrote {hand_yaml} and the plugin package {out}")
+    failed = _check_one(str(hand_yaml), steps, False, console)
+    dist, _ = package_names(name)
+    console.print(
+        "next:\n"
+        f"  pip install -e {out}                      # registers the hand {name!r} ({dist})\n"
+        f"  dexonomy hands check {name}\n"
+        f"  dexonomy templates new --hand {name} --type fingertip ... --out {out / module / 'templates' / name / 'fingertip.yaml'}\n"
+        f"  dexonomy synth --hand {name} --type fingertip --objects OBJECTS --out RUN"
+    )
+    if failed:
+        raise typer.Exit(code=1)
 
 
 def _source_text(desc: object) -> str:
