@@ -90,12 +90,19 @@ def add_hand_command(
         console.print(f"[yellow]note:[/yellow] {note}")
     console.print(f"wrote {hand_yaml} and the plugin package {out}")
     failed = _check_one(str(hand_yaml), steps, False, console)
+    template_dir = out / module / "templates" / name
+    starter = _write_starter_template(hand_yaml, template_dir, console) if not failed else None
     dist, _ = package_names(name)
     console.print(
         "next:\n"
         f"  pip install -e {out}                      # registers the hand {name!r} ({dist})\n"
         f"  dexonomy hands check {name}\n"
-        f"  dexonomy templates new --hand {name} --type fingertip ... --out {out / module / 'templates' / name / 'fingertip.yaml'}\n"
+        + (
+            f"  dexonomy templates render {starter} --out renders/   # look at the starter template\n"
+            if starter
+            else ""
+        )
+        + f"  dexonomy templates new --hand {name} --type 1 ... --out {template_dir / '1_large_diameter.yaml'}\n"
         f"  dexonomy synth --hand {name} --type fingertip --objects OBJECTS --out RUN"
     )
     if failed:
@@ -184,6 +191,37 @@ def hand_check_rows(hand: LoadedHand, steps: int = 1000) -> list[CheckResult]:
         for row in extra or []:
             rows.append(row)
     return rows
+
+
+def _write_starter_template(hand_yaml: Path, template_dir: Path, console: Console) -> Path | None:
+    """The starter fingertip templates of a new hand (every tip pad on a virtual sphere, three
+    sizes), checked and written into ``template_dir``; the first one's path, or None (with a
+    note) when none can be made."""
+    from dexonomy_core.errors import TemplateError
+    from dexonomy_core.hand import load_hand
+    from dexonomy_core.templates import template_to_yaml
+    from dexonomy_core.templates.starter import starter_fingertip_templates
+
+    try:
+        made, skipped = starter_fingertip_templates(load_hand(hand_yaml))
+    except TemplateError as exc:
+        made, skipped = [], [exc.what]
+    for why in skipped:
+        console.print(f"[yellow]note:[/yellow] no starter template {why}")
+    paths = []
+    for template in made:
+        path = template_dir / f"{template.name}.yaml"
+        path.write_text(
+            "# Written by `dexonomy add-hand`: a starter template (tip pads on a virtual sphere in front of\n"
+            "# the palm) so that `synth --type fingertip` runs; replace it with annotated ones.\n"
+            + template_to_yaml(template, notes="starter fingertip template of dexonomy add-hand")
+        )
+        paths.append(path)
+    if paths:
+        console.print(
+            f"wrote {len(paths)} starter fingertip templates in {template_dir}: synth --type fingertip can run"
+        )
+    return paths[0] if paths else None
 
 
 def _check_one(target: str, steps: int, verbose: bool, console: Console) -> int:

@@ -42,6 +42,11 @@ def test_the_inferred_fingers_and_palm_are_those_of_the_shipped_descriptions(han
 
 
 def test_add_hand_writes_a_plugin_package_whose_hand_passes_its_checks(tmp_path: Path) -> None:
+    _onboard_leap(tmp_path)
+
+
+def _onboard_leap(tmp_path: Path) -> Path:
+    """`add-hand leap2` into tmp_path/pkg, its checks, and the package on the path as installed."""
     out = tmp_path / "pkg"
     made = _cli("add-hand", "leap2", "--menagerie", "leap_hand", "--out", str(out), cwd=tmp_path)
     assert made.returncode == 0, made.stdout + made.stderr
@@ -63,8 +68,50 @@ def test_add_hand_writes_a_plugin_package_whose_hand_passes_its_checks(tmp_path:
     (info / "entry_points.txt").write_text("[dexonomy]\nleap2 = dexonomy_hand_leap2\n")
     checked = _cli("hands", "check", "leap2", cwd=tmp_path, pythonpath=str(out))
     assert checked.returncode == 0 and "leap2: " in checked.stdout, checked.stdout + checked.stderr
-    templates = _cli("templates", "list", "--hand", "leap2", cwd=tmp_path, pythonpath=str(out))
-    assert templates.returncode == 0, templates.stderr  # its (empty) template folder is registered
+    starters = sorted(p.name for p in (out / "dexonomy_hand_leap2" / "templates" / "leap2").glob("*.yaml"))
+    assert "fingertip.yaml" in starters, made.stdout
+    checked = _cli("templates", "check", "fingertip", "--hand", "leap2", cwd=tmp_path, pythonpath=str(out))
+    assert checked.returncode == 0, checked.stdout + checked.stderr  # its template folder is registered
+    return out
+
+
+@pytest.mark.slow
+def test_a_new_hand_synthesises_at_once_with_its_starter_templates(
+    tmp_path: Path, demo_objects: Path
+) -> None:
+    out = _onboard_leap(tmp_path)
+    run = tmp_path / "run"
+    args = [
+        "synth",
+        "--hand",
+        "leap2",
+        "--type",
+        "fingertip",
+        "--objects",
+        str(demo_objects),
+        "--scales",
+        "0.05",
+    ]
+    proc = _cli(
+        *args,
+        "--attempts",
+        "4",
+        "--jobs",
+        "1",
+        "--log",
+        "",
+        "--out",
+        str(run),
+        cwd=tmp_path,
+        pythonpath=str(out),
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    import json
+
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["hand"] == "leap2" and summary["attempts"] > 0, (
+        "the starter templates give alignment candidates"
+    )
 
 
 @pytest.mark.parametrize(
