@@ -90,17 +90,21 @@ def starter_fingertip_template(
     *,
     radius: float | None = None,
     size: float = 1.0,
-    opposition: float = 0.5,
+    opposition: float | None = None,
     name: str = "fingertip",
 ) -> GraspTemplate:
     """Every fingertip pad on a virtual sphere in front of the palm; checked.
 
     The sphere sits on the grasp centre's side of the palm, its radius (default) ``size`` times
-    the mean distance from the grasp centre to the pads at the joints' mid-range.
+    the mean distance from the grasp centre to the pads at the joints' mid-range. The thumb's
+    opposition (default: 0.5, 0.7 and 0.9 tried), the IK start and the fingertips' spread are
+    varied; of the shapings that pass :func:`~dexonomy_core.templates.check_template` and hold
+    the sphere (grasp-quality error below :data:`HOLD_LIMIT` at mu 0.6), the one that holds it
+    best at mu 0.2 is returned.
 
     Raises:
-        TemplateError: the hand has no thumb or fewer than two fingertip keypoints, or the
-            shaped template fails one of :func:`~dexonomy_core.templates.check_template`'s checks.
+        TemplateError: the hand has no thumb or fewer than two fingertip keypoints, or no
+            shaping passes its checks and holds the sphere (the last reason is given).
     """
     from dexonomy_core.records import Contact, GraspTemplate, required_groups_from_contacts
     from dexonomy_core.templates.geometry import check_template, link_frames_root, place_contact_on_pad
@@ -133,40 +137,77 @@ def starter_fingertip_template(
         np.linalg.svd(others - others.mean(axis=0))[2][0] if len(others) > 1 else np.array([0.0, 1.0, 0.0])
     )
     fingers = {f.name: list(f.links) for f in hand.description.fingers}
-    bad = []
     lo, hi = model.jnt_range[[model.joint(j).id for j in hand.joint_names]].T
     rest = np.clip([model.qpos0[model.jnt_qposadr[model.joint(j).id]] for j in hand.joint_names], lo, hi)
     nearer_rest = {j: 0.5 * (float(q) + mid[j]) for j, q in zip(hand.joint_names, rest, strict=True)}
-    # neighbouring fingertips may collide: start nearer the model's rest pose, spread them apart
-    for start, spread in ((s, k) for s in (mid, nearer_rest) for k in (1.0, 1.3, 1.6)):
-        targets = sphere_targets(
-            at_mid,
-            centre,
-            r * 0.9,
-            thumb=pads["thumb"],
-            opposition=opposition,
-            spread=spread,
-            lateral=lateral,
+    oppositions = (opposition,) if opposition is not None else (0.5, 0.7, 0.9)
+    best: tuple[float, GraspTemplate] | None = None
+    failure = "no shaping passed"
+    # neighbouring fingertips may collide: start nearer the model's rest pose, spread them apart;
+    # of the templates that pass their checks and hold a virtual sphere (mu 0.6), keep the one
+    # that holds it best at low friction (mu 0.2, the alignment's quality filter)
+    for start in (mid, nearer_rest):
+        for spread in (1.0, 1.3, 1.6):
+            for opp in oppositions:
+                targets = sphere_targets(
+                    at_mid,
+                    centre,
+                    r * 0.9,
+                    thumb=pads["thumb"],
+                    opposition=opp,
+                    spread=spread,
+                    lateral=lateral,
+                )
+                joints, _residual = solve_keypoint_ik(hand, targets, start, iterations=400)
+                contacts = []
+                for key in pads.values():
+                    point, n = place_contact_on_pad(hand, joints, kp[key].link, centre)
+                    contacts.append(Contact(link=kp[key].link, point=np.asarray(point), normal=np.asarray(n)))
+                template = GraspTemplate(
+                    hand=hand.name,
+                    grasp_type="fingertip",
+                    name=name,
+                    joints=joints,
+                    contacts=tuple(contacts),
+                    required_groups=required_groups_from_contacts(
+                        contacts, fingers, list(hand.description.palm_links)
+                    ),
+                )
+                bad = [c for c in check_template(hand, template) if not c.ok]
+                if bad:
+                    failure = f"fails {bad[0].check} {bad[0].subject}: {bad[0].detail}"
+                    continue
+                holds, low = _holding_errors(template, hand, centre, r)
+                if holds >= HOLD_LIMIT:
+                    failure = f"cannot hold a virtual sphere (e = {holds:.3g} at mu 0.6)"
+                    continue
+                if best is None or low < best[0]:
+                    best = (low, template)
+    if best is None:
+        raise TemplateError(
+            f"the starter fingertip template {name} of {hand.name} {failure}",
+            "author one with `dexonomy templates new` instead",
         )
-        joints, _residual = solve_keypoint_ik(hand, targets, start, iterations=400)
-        contacts = []
-        for key in pads.values():
-            point, n = place_contact_on_pad(hand, joints, kp[key].link, centre)
-            contacts.append(Contact(link=kp[key].link, point=np.asarray(point), normal=np.asarray(n)))
-        template = GraspTemplate(
-            hand=hand.name,
-            grasp_type="fingertip",
-            name=name,
-            joints=joints,
-            contacts=tuple(contacts),
-            required_groups=required_groups_from_contacts(
-                contacts, fingers, list(hand.description.palm_links)
-            ),
+    return best[1]
+
+
+HOLD_LIMIT = 1e-3
+"""Largest grasp-quality error at mu 0.6 of a starter template's contacts on its virtual sphere."""
+
+
+def _holding_errors(
+    template: GraspTemplate, hand: LoadedHand, centre: np.ndarray, radius: float
+) -> tuple[float, float]:
+    """Grasp-quality errors of the template's contacts around the sphere centre at mu 0.6 and
+    at mu 0.2 (torque length: the radius)."""
+    from dexonomy_core.quality import grasp_quality
+    from dexonomy_core.templates import template_geometry
+
+    geo = template_geometry(hand, template)
+    errors = [
+        float(
+            grasp_quality(geo.contact_points, geo.contact_normals, centre, mu=mu, torque_length=radius).error
         )
-        bad = [r for r in check_template(hand, template) if not r.ok]
-        if not bad:
-            return template
-    raise TemplateError(
-        f"the starter fingertip template of {hand.name} fails {bad[0].check} {bad[0].subject}: {bad[0].detail}",
-        "author one with `dexonomy templates new` instead",
-    )
+        for mu in ((0.6, 0.02), (0.2, 0.001))
+    ]
+    return errors[0], errors[1]

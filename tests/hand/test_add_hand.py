@@ -90,12 +90,14 @@ def test_a_new_hand_synthesises_at_once_with_its_starter_templates(
         "--objects",
         str(demo_objects),
         "--scales",
-        "0.05",
+        "0.04,0.06",
     ]
     proc = _cli(
         *args,
         "--attempts",
         "4",
+        "--epochs",
+        "2",
         "--jobs",
         "1",
         "--log",
