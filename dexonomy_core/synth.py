@@ -174,6 +174,28 @@ def _check_run_folder(out: Path, config: SynthConfig) -> None:
     )
 
 
+def _refuse_if_written(folder: Path) -> None:
+    """Raise if another process holds the dataset lock of ``folder`` (a run in progress)."""
+    import fcntl
+
+    from dexonomy_core.dataset.writer import LOCK_NAME
+
+    lock = folder / LOCK_NAME
+    if not lock.is_file():
+        return
+    fd = os.open(lock, os.O_RDWR)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.flock(fd, fcntl.LOCK_UN)
+    except BlockingIOError:
+        raise ConfigError(
+            f"{folder.parent} holds a run in progress with another configuration",
+            "wait for it, or use a new --out",
+        ) from None
+    finally:
+        os.close(fd)
+
+
 def _write_run_config(out: Path, record: dict[str, Any]) -> None:
     """Write ``RUN_DIR/config.json`` (atomically) unless it already holds this run's."""
     out.mkdir(parents=True, exist_ok=True)
@@ -184,9 +206,11 @@ def _write_run_config(out: Path, record: dict[str, Any]) -> None:
                 return
         except (OSError, json.JSONDecodeError, AttributeError):
             pass
-        # taken over (no finished unit, see _check_run_folder): drop the old run's manifest too
+        # taken over (no finished unit, see _check_run_folder) unless that run is still going:
+        # then drop its manifest too
         from dexonomy_core.dataset.writer import MANIFEST_NAME, dataset_dir
 
+        _refuse_if_written(dataset_dir(out))
         (dataset_dir(out) / MANIFEST_NAME).unlink(missing_ok=True)
     tmp = config_path.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(record, indent=2))

@@ -133,6 +133,16 @@ def test_a_mistyped_first_command_does_not_block_the_corrected_one(
     stale = SynthConfig(**{**BASE, "attempts": 9}, objects_dir=str(demo_objects), out=str(out))
     (out / "config.json").write_text(json.dumps({"synth": stale.repeatable()}))
     config = SynthConfig(**{**BASE, "epochs": 1}, objects_dir=str(demo_objects), out=str(out), sinks=[])
+    import fcntl
+
+    (out / "dataset").mkdir()
+    held = os.open(out / "dataset" / ".lock", os.O_RDWR | os.O_CREAT)
+    fcntl.flock(held, fcntl.LOCK_EX)  # that run is still going: not taken over
+    try:
+        with pytest.raises(ConfigError, match="holds a run in progress with another configuration"):
+            synthesize(config)
+    finally:
+        os.close(held)
     summary = synthesize(config)
     assert summary["attempts_requested"] == 2 * 4
     assert json.loads((out / "config.json").read_text())["synth"] == config.repeatable()
