@@ -197,15 +197,11 @@ def _write_starter_template(hand_yaml: Path, template_dir: Path, console: Consol
     """The starter fingertip templates of a new hand (every tip pad on a virtual sphere, three
     sizes), checked and written into ``template_dir``; the first one's path, or None (with a
     note) when none can be made."""
-    from dexonomy_core.errors import TemplateError
     from dexonomy_core.hand import load_hand
     from dexonomy_core.templates import template_to_yaml
     from dexonomy_core.templates.starter import starter_fingertip_templates
 
-    try:
-        made, skipped = starter_fingertip_templates(load_hand(hand_yaml))
-    except TemplateError as exc:
-        made, skipped = [], [exc.what]
+    made, skipped = starter_fingertip_templates(load_hand(hand_yaml))  # each failure is in skipped
     for why in skipped:
         console.print(f"[yellow]note:[/yellow] no starter template {why}")
     paths = []

@@ -106,7 +106,8 @@ def starter_fingertip_template(
         TemplateError: the hand has no thumb or fewer than two fingertip keypoints, or no
             shaping passes its checks and holds the sphere (the last reason is given).
     """
-    from dexonomy_core.records import Contact, GraspTemplate, required_groups_from_contacts
+    from dexonomy_core.records import Contact
+    from dexonomy_core.templates.authoring import build_template
     from dexonomy_core.templates.geometry import check_template, link_frames_root, place_contact_on_pad
     from dexonomy_core.templates.ik import solve_keypoint_ik
 
@@ -136,7 +137,6 @@ def starter_fingertip_template(
     lateral = (
         np.linalg.svd(others - others.mean(axis=0))[2][0] if len(others) > 1 else np.array([0.0, 1.0, 0.0])
     )
-    fingers = {f.name: list(f.links) for f in hand.description.fingers}
     lo, hi = model.jnt_range[[model.joint(j).id for j in hand.joint_names]].T
     rest = np.clip([model.qpos0[model.jnt_qposadr[model.joint(j).id]] for j in hand.joint_names], lo, hi)
     nearer_rest = {j: 0.5 * (float(q) + mid[j]) for j, q in zip(hand.joint_names, rest, strict=True)}
@@ -163,16 +163,7 @@ def starter_fingertip_template(
                 for key in pads.values():
                     point, n = place_contact_on_pad(hand, joints, kp[key].link, centre)
                     contacts.append(Contact(link=kp[key].link, point=np.asarray(point), normal=np.asarray(n)))
-                template = GraspTemplate(
-                    hand=hand.name,
-                    grasp_type="fingertip",
-                    name=name,
-                    joints=joints,
-                    contacts=tuple(contacts),
-                    required_groups=required_groups_from_contacts(
-                        contacts, fingers, list(hand.description.palm_links)
-                    ),
-                )
+                template = build_template(hand, "fingertip", name, joints, contacts)
                 bad = [c for c in check_template(hand, template) if not c.ok]
                 if bad:
                     failure = f"fails {bad[0].check} {bad[0].subject}: {bad[0].detail}"
