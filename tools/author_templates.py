@@ -21,6 +21,7 @@ from dexonomy_core.records import Contact, GraspTemplate, required_groups_from_c
 from dexonomy_core.templates import check_template, place_contact_on_pad, template_to_yaml
 from dexonomy_core.templates.geometry import link_frames_root
 from dexonomy_core.templates.ik import solve_keypoint_ik
+from dexonomy_core.templates.starter import sphere_targets
 
 ROOT = Path(__file__).resolve().parent.parent / "taxonomy" / "templates"
 
@@ -59,19 +60,11 @@ def sphere_template(
     projection towards the antipode of the other pads' mean direction."""
     hand = load_hand(hand_name)
     c = np.asarray(centre, float)
-    a = np.asarray(lateral, float) / np.linalg.norm(lateral)
     q0 = _mid(hand)
-    unit = {}
-    for k in keypoints:
-        p = _kp_root(hand, q0, k)
-        p = p + (spread - 1.0) * float((p - c) @ a) * a
-        unit[k] = (p - c) / np.linalg.norm(p - c)
-    if thumb is not None and opposition > 0:
-        fingers = sum(unit[k] for k in keypoints if k != thumb)
-        fingers = fingers / np.linalg.norm(fingers)
-        blended = (1.0 - opposition) * unit[thumb] - opposition * fingers
-        unit[thumb] = blended / np.linalg.norm(blended)
-    targets = {k: c + radius * u for k, u in unit.items()}
+    pads = {k: _kp_root(hand, q0, k) for k in keypoints}
+    targets = sphere_targets(
+        pads, c, radius, thumb=thumb, opposition=opposition, spread=spread, lateral=lateral
+    )
     q, residual = solve_keypoint_ik(hand, targets, q0, iterations=400)
     towards = {k: c for k in keypoints}
     return _finish(hand, grasp_type, name, q, keypoints, towards, residual, notes)
