@@ -147,24 +147,29 @@ def _has_finished_units(out: Path) -> bool:
     return any(dataset_dir(out).glob("shard-*.npz"))
 
 
-def _check_run_folder(out: Path, config: SynthConfig) -> None:
-    """Refuse a folder that holds another run's finished units.
+def _check_run_folder(out: Path, config: SynthConfig) -> str:
+    """Refuse a folder that holds another run's finished units; say what to do with it.
 
     A folder whose ``config.json`` differs but that has no finished unit yet (a run stopped
     during its first unit) is taken over: nothing in it would be lost.
+
+    Returns:
+        ``"new"`` (no config.json), ``"resume"`` (this run's) or ``"take_over"``.
 
     Raises:
         ConfigError: ``out`` holds finished units of a run with another configuration.
     """
     config_path = out / "config.json"
     if not config_path.exists():
-        return
+        return "new"
     try:
         previous = json.loads(config_path.read_text()).get("synth")
     except (OSError, json.JSONDecodeError, AttributeError):
         previous = None
-    if previous == config.repeatable() or not _has_finished_units(out):
-        return
+    if previous == config.repeatable():
+        return "resume"
+    if not _has_finished_units(out):
+        return "take_over"
     changed = sorted(
         k for k in config.repeatable() if previous is None or previous.get(k) != config.repeatable()[k]
     )
@@ -196,18 +201,15 @@ def _refuse_if_written(folder: Path) -> None:
         os.close(fd)
 
 
-def _write_run_config(out: Path, record: dict[str, Any]) -> None:
-    """Write ``RUN_DIR/config.json`` (atomically) unless it already holds this run's."""
+def _write_run_config(out: Path, record: dict[str, Any], claim: str) -> None:
+    """Write ``RUN_DIR/config.json`` (atomically) as :func:`_check_run_folder`'s ``claim`` says:
+    nothing to write on a resume; on a take-over (unless that run is still going) the old
+    run's manifest goes too."""
+    if claim == "resume":
+        return
     out.mkdir(parents=True, exist_ok=True)
     config_path = out / "config.json"
-    if config_path.exists():
-        try:
-            if json.loads(config_path.read_text()).get("synth") == record["synth"]:
-                return
-        except (OSError, json.JSONDecodeError, AttributeError):
-            pass
-        # taken over (no finished unit, see _check_run_folder) unless that run is still going:
-        # then drop its manifest too
+    if claim == "take_over":
         from dexonomy_core.dataset.writer import MANIFEST_NAME, dataset_dir
 
         _refuse_if_written(dataset_dir(out))
@@ -238,7 +240,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     started = time.perf_counter()
     out = Path(config.out)
     record = {"synth": config.repeatable(), "versions": _versions()}
-    _check_run_folder(out, config)  # before loading anything: a mismatch is the cheapest error
+    claim = _check_run_folder(out, config)  # before loading anything: a mismatch is the cheapest error
 
     hand = load_hand(config.hand)
     types = resolve_grasp_types(config.types)
@@ -275,7 +277,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
 
     sinks = RunSinks(list(config.sinks), regs.sinks)  # an unknown --log name is an error now
 
-    _write_run_config(out, record)  # the inputs are valid: the folder is now this run's
+    _write_run_config(out, record, claim)  # the inputs are valid: the folder is now this run's
 
     meta = {
         "hand": hand.name,
