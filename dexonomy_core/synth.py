@@ -179,28 +179,6 @@ def _check_run_folder(out: Path, config: SynthConfig) -> str:
     )
 
 
-def _refuse_if_written(folder: Path) -> None:
-    """Raise if another process holds the dataset lock of ``folder`` (a run in progress)."""
-    import fcntl
-
-    from dexonomy_core.dataset.writer import LOCK_NAME
-
-    lock = folder / LOCK_NAME
-    if not lock.is_file():
-        return
-    fd = os.open(lock, os.O_RDWR)
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        fcntl.flock(fd, fcntl.LOCK_UN)
-    except BlockingIOError:
-        raise ConfigError(
-            f"{folder.parent} holds a run in progress with another configuration",
-            "wait for it, or use a new --out",
-        ) from None
-    finally:
-        os.close(fd)
-
-
 def _write_run_config(out: Path, record: dict[str, Any], claim: str) -> None:
     """Write ``RUN_DIR/config.json`` (atomically) as :func:`_check_run_folder`'s ``claim`` says:
     nothing to write on a resume; on a take-over (unless that run is still going) the old
@@ -210,9 +188,12 @@ def _write_run_config(out: Path, record: dict[str, Any], claim: str) -> None:
     out.mkdir(parents=True, exist_ok=True)
     config_path = out / "config.json"
     if claim == "take_over":
-        from dexonomy_core.dataset.writer import MANIFEST_NAME, dataset_dir
+        from dexonomy_core.dataset.writer import MANIFEST_NAME, being_written, dataset_dir
 
-        _refuse_if_written(dataset_dir(out))
+        if being_written(out):
+            raise ConfigError(
+                f"{out} holds a run in progress with another configuration", "wait for it, or use a new --out"
+            )
         (dataset_dir(out) / MANIFEST_NAME).unlink(missing_ok=True)
     tmp = config_path.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(record, indent=2))

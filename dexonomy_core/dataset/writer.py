@@ -158,6 +158,24 @@ def orphan_shards(folder: Path, manifest: Mapping[str, Any] | None) -> list[Path
     return sorted(p for p in folder.glob("shard-*.npz") if SHARD_RE.match(p.name) and p.name not in listed)
 
 
+def being_written(run_dir: str | os.PathLike[str]) -> bool:
+    """Whether another process holds the writer lock of ``run_dir``'s dataset (a run in progress)."""
+    import fcntl
+
+    lock = Path(run_dir) / DATASET_DIRNAME / LOCK_NAME
+    if not lock.is_file():
+        return False
+    fd = os.open(lock, os.O_RDWR)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.flock(fd, fcntl.LOCK_UN)
+    except BlockingIOError:
+        return True
+    finally:
+        os.close(fd)
+    return False
+
+
 class DatasetWriter:
     """Writes one run's attempts, unit by unit, into ``RUN_DIR/dataset/``.
 

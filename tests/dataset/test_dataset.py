@@ -24,6 +24,7 @@ from dexonomy_core.dataset import (
     UnitKey,
     load_run,
 )
+from dexonomy_core.dataset.writer import being_written
 from dexonomy_core.records import Grasp, GraspTemplate
 
 HERE = Path(__file__).resolve().parent
@@ -124,6 +125,13 @@ def test_one_writer_at_a_time(tmp_path: Path) -> None:
     with DatasetWriter(tmp_path), pytest.raises(DatasetError, match="another process"):
         DatasetWriter(tmp_path)
     DatasetWriter(tmp_path).close()  # released on close
+
+
+def test_being_written_tells_a_run_in_progress_from_a_finished_or_killed_one(tmp_path: Path) -> None:
+    assert not being_written(tmp_path)  # no dataset yet
+    with DatasetWriter(tmp_path):
+        assert being_written(tmp_path)
+    assert not being_written(tmp_path)  # the lock file stays, nobody holds it
 
 
 def test_buffered_units_are_committed_together(tmp_path: Path) -> None:
