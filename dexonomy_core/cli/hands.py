@@ -78,15 +78,16 @@ def add_hand_command(
         console.print(f"  {finger}: {', '.join(links)}")
     what = f"MuJoCo Menagerie {menagerie} ({entry})" if menagerie else f"{model}"
     _, module = package_names(name)
-    description = describe_hand(
+    description, added = describe_hand(
         name,
         source,
         structure,
         f"{name}, onboarded by dexonomy add-hand from {what}.",
         out / module / "hands" / name,
     )
-    hand_yaml = write_hand_package(out, name, description, structure.notes)
-    for note in structure.notes:
+    notes = [*structure.notes, *added]
+    hand_yaml = write_hand_package(out, name, description, notes)
+    for note in notes:
         console.print(f"[yellow]note:[/yellow] {note}")
     console.print(f"wrote {hand_yaml} and the plugin package {out}")
     failed = _check_one(str(hand_yaml), steps, False, console)

@@ -19,6 +19,17 @@ from typing import Any
 
 from dexonomy_core.errors import ConfigError, HandDescriptionError, UnknownNameError
 
+MIN_ARMATURE = 1e-4
+"""kg m²: a hand joint with less rotor inertia than this gets :data:`ONBOARD_ARMATURE` on onboarding."""
+
+ONBOARD_ARMATURE = 2e-4
+"""kg m²: the rotor inertia ``add-hand`` gives a model whose joints have none (the Shadow
+Menagerie model's value; the reflected inertia of a geared finger motor).
+
+Measured on the Menagerie LEAP hand (armature 0, links of 16–44 g): its fingertip grasps on YCB
+objects squeezed and then slid off in validation with no external force — 0 of 51 validated;
+the same grasps with armature 2e-4: 47 of 51 (5e-5: 5 of 51; damping 0.1 instead: 0 of 51)."""
+
 FINGER_TOKENS = (
     ("thumb", ("thumb", "th")),
     ("index", ("index", "ff", "if")),
@@ -153,11 +164,36 @@ def infer_structure(model: Any, palm: str | None = None) -> HandStructure:
     return HandStructure(names[palm_id], fingers, locked, notes)
 
 
+def rotor_inertia(hand: Any) -> tuple[dict[str, float] | None, str | None]:
+    """The ``joint_dynamics`` a loaded hand needs, and a note saying why (``(None, None)``: none).
+
+    A model without rotor inertia on its finger joints (common in models converted from URDF,
+    and in Menagerie's LEAP) chatters under the validation's kp = 5 position actuators at the
+    4 ms step, and its grasps slide off the object; such a hand gets :data:`ONBOARD_ARMATURE`.
+    """
+    import numpy as np
+
+    model = hand.model
+    dofs = [int(model.jnt_dofadr[j]) for j in range(model.njnt) if model.jnt_type[j] != 0]  # not free
+    if not dofs:
+        return None, None
+    least = float(np.min(model.dof_armature[dofs]))
+    if least >= MIN_ARMATURE:
+        return None, None
+    note = (
+        f"the model's finger joints have (almost) no rotor inertia (armature {least:g} kg m2): "
+        f"joint_dynamics.armature is set to {ONBOARD_ARMATURE:g}, without which grasps chatter "
+        "and slide off in validation (measured on LEAP: 0 of 51 validated, 47 with it)"
+    )
+    return {"armature": ONBOARD_ARMATURE}, note
+
+
 def describe_hand(
     name: str, model: dict[str, Any], structure: HandStructure, description: str, work_dir: Path
-) -> dict[str, Any]:
-    """A complete hand description (a dict ready for YAML): the structure plus the geometry that
-    :func:`~dexonomy_core.hand.checks.suggest_geometry` derives from the collision geoms.
+) -> tuple[dict[str, Any], list[str]]:
+    """A complete hand description (a dict ready for YAML) and notes on what was added: the
+    structure, the joint dynamics the model lacks (:func:`rotor_inertia`), and the geometry
+    that :func:`~dexonomy_core.hand.checks.suggest_geometry` derives from the collision geoms.
 
     Args:
         name: the hand's name (``name:`` and the registered name).
@@ -188,7 +224,13 @@ def describe_hand(
     work_dir.mkdir(parents=True, exist_ok=True)
     path = work_dir / "hand.yaml"
     path.write_text(yaml.safe_dump(minimal, sort_keys=False))
-    return {**minimal, **suggest_geometry(load_hand(path))}
+    notes = []
+    dynamics, note = rotor_inertia(load_hand(path))
+    if dynamics is not None and note is not None:
+        minimal["joint_dynamics"] = dynamics
+        notes.append(note)
+        path.write_text(yaml.safe_dump(minimal, sort_keys=False))
+    return {**minimal, **suggest_geometry(load_hand(path))}, notes
 
 
 def package_names(name: str) -> tuple[str, str]:
