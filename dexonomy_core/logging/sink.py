@@ -14,6 +14,7 @@ printer can never disagree about what a stage did.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
@@ -203,25 +204,43 @@ class MemorySink:
 
 
 class RunSinks:
-    """The sinks of one command's run, by registered name: every name is checked when this is
-    made (before any work), each sink is built and opened by :meth:`open`, written to by
-    :meth:`write`, and closed by :meth:`close` — also when the run fails. An exception a sink
-    raises becomes one :class:`~dexonomy_core.errors.StageError` that names the sink.
+    """The sinks of one command's run: every name is checked when this is made (before any
+    work), each sink is built and opened by :meth:`open`, written to by :meth:`write`, and closed
+    by :meth:`close` — also when the run fails. An exception a sink raises becomes one
+    :class:`~dexonomy_core.errors.StageError` that names the sink.
 
     Args:
-        names: registered sink names (``--log``).
-        registry: the sink registry (``registries().sinks``).
+        sinks: registered sink names (``--log``), built with ``factory(run)`` on :meth:`open`,
+            or sink objects (opened as they are).
+        registry: the sink registry (``registries().sinks``); needed only for names.
     """
 
-    def __init__(self, names: list[str], registry: Any) -> None:
-        self._factories = [(name, registry.get(name)) for name in names]  # unknown name: error now
+    def __init__(self, sinks: Sequence[Sink | str], registry: Any = None) -> None:
+        self._factories: list[tuple[str, Any]] = []
+        for spec in sinks:
+            if isinstance(spec, str):
+                if registry is None:
+                    from dexonomy_core.plugins import registries
+
+                    registry = registries().sinks
+                self._factories.append((spec, registry.get(spec)))  # unknown name: error now
+            else:
+                self._factories.append((getattr(spec, "name", type(spec).__name__), lambda run, s=spec: s))
         self.sinks: list[Any] = []
 
+    def __bool__(self) -> bool:
+        return bool(self._factories)
+
     def open(self, run: RunInfo) -> RunSinks:
-        for name, factory in self._factories:
-            sink = self._call(name, "open", lambda f=factory: f(run))
-            self.sinks.append(sink)
-            self._call(name, "open", lambda s=sink: s.open(run))
+        """Build and open every sink; if one fails, those already opened are closed first."""
+        try:
+            for name, factory in self._factories:
+                sink = self._call(name, "open", lambda f=factory: f(run))
+                self._call(name, "open", lambda s=sink: s.open(run))
+                self.sinks.append(sink)
+        except BaseException:
+            self.close(quiet=True)
+            raise
         return self
 
     def write(self, log: StageLog) -> None:

@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
-from dexonomy_core.errors import ConfigError, DexonomyError, StageError
+from dexonomy_core.errors import ConfigError, StageError
 from dexonomy_core.records.alignment import AlignmentBatch
 from dexonomy_core.registries import STAGE_KINDS
 from dexonomy_core.stages.base import Stage, StageResult
@@ -163,59 +163,39 @@ class Pipeline:
         run: RunInfo | None = None,
         registries: Any = None,
     ) -> None:
-        self._registries = registries
         self.stages: list[Stage] = [s if isinstance(s, Stage) else build_stage(s, registries) for s in stages]
         if not self.stages:
             raise ConfigError("the pipeline has no stages", "give at least one {kind, name, config}")
-        self._sink_specs = list(sinks)
-        self.sinks: list[Sink] = []
+        from dexonomy_core.logging.sink import RunSinks
+
+        if sinks and run is None:
+            raise ConfigError("the pipeline has sinks but no run", "pass run=RunInfo.create(run_dir, ...)")
+        self._sinks = RunSinks(
+            list(sinks), registries.sinks if registries is not None else None
+        )  # an unknown sink name is an error now
         self.run_info = run
         self._open = False
-        if self._sink_specs and run is None:
-            raise ConfigError("the pipeline has sinks but no run", "pass run=RunInfo.create(run_dir, ...)")
 
     # ------------------------------------------------------------------ sinks
 
-    def open(self) -> Pipeline:
-        """Build and open every sink (idempotent)."""
-        if self._open:
-            return self
-        assert self.run_info is not None or not self._sink_specs
-        for spec in self._sink_specs:
-            if isinstance(spec, str):
-                if self._registries is None:
-                    from dexonomy_core.plugins import registries as _registries
+    @property
+    def sinks(self) -> list[Sink]:
+        """The opened sinks (empty before :meth:`open`)."""
+        return self._sinks.sinks
 
-                    self._registries = _registries()
-                sink = self._registries.sinks.get(spec)(self.run_info)
-            else:
-                sink = spec
-            try:
-                sink.open(self.run_info)
-            except DexonomyError:
-                self.close()
-                raise
-            except Exception as exc:
-                self.close()
-                raise StageError(
-                    f"sink {getattr(sink, 'name', sink)!r} failed to open: {exc}", "fix the sink or drop it"
-                ) from exc
-            self.sinks.append(sink)
-        self._open = True
+    def open(self) -> Pipeline:
+        """Build and open every sink (idempotent); a sink that fails to open closes the others."""
+        if not self._open:
+            if self._sinks:
+                assert self.run_info is not None
+                self._sinks.open(self.run_info)
+            self._open = True
         return self
 
     def close(self) -> None:
-        """Close every opened sink (errors in one do not stop the others; the first is raised)."""
-        first: BaseException | None = None
-        for sink in self.sinks:
-            try:
-                sink.close()
-            except Exception as exc:
-                first = first or exc
-        self.sinks = []
+        """Close every opened sink (a failure in one does not stop the others; the first is raised)."""
         self._open = False
-        if first is not None:
-            raise StageError(f"a sink failed to close: {first}", "check the run folder's files") from first
+        self._sinks.close()
 
     def __enter__(self) -> Pipeline:
         return self.open()
@@ -223,7 +203,8 @@ class Pipeline:
     def __exit__(
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
-        self.close()
+        self._open = False
+        self._sinks.close(quiet=exc_type is not None)  # the run's own error matters more
 
     # ------------------------------------------------------------------ running
 
@@ -236,7 +217,7 @@ class Pipeline:
         """
         from dexonomy_core.logging.sink import make_stage_log
 
-        if self._sink_specs and not self._open:
+        if self._sinks and not self._open:
             self.open()
         out = PipelineResult(epoch=epoch)
         current = batch
@@ -254,9 +235,7 @@ class Pipeline:
             result.seconds = elapsed
             out.results.append(result)
             if self.sinks:
-                log = make_stage_log(result, epoch=epoch, sample_size=sample_size)
-                for sink in self.sinks:
-                    sink.write_stage(log)
+                self._sinks.write(make_stage_log(result, epoch=epoch, sample_size=sample_size))
             current = result.output
         out.output = current
         return out

@@ -150,3 +150,22 @@ def test_stages_and_sinks_registered_by_a_plugin_run_in_a_pipeline(tmp_path) -> 
     assert len(sinks) == 1 and sinks[0].run is run and sinks[0].closed
     assert [log.stage for log in sinks[0].logs] == ["align:toy", "refine:toy"]
     assert sinks[0].logs[1].n_in == result.results[0].n_out
+
+
+def test_a_sink_that_fails_to_open_is_named_and_the_opened_ones_are_closed(
+    regs: Registries, tmp_path
+) -> None:
+    class NoDisk(MemorySink):
+        name = "no_disk"
+
+        def open(self, run) -> None:
+            raise OSError("read-only file system")
+
+    good = MemorySink()
+    run = RunInfo.create(tmp_path, seed=0)
+    pipeline = Pipeline(SPECS[:1], sinks=[good, NoDisk()], run=run, registries=regs)
+    with pytest.raises(StageError, match="sink 'no_disk' failed to open: read-only file system"):
+        pipeline.open()
+    assert good.opened and good.closed and pipeline.sinks == []
+    with pytest.raises(UnknownNameError, match="memroy"):
+        Pipeline(SPECS[:1], sinks=["memroy"], run=run, registries=regs)  # before any work
