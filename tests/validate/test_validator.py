@@ -80,7 +80,7 @@ def test_deep_penetration_fails_before_simulating(validators, grasp):
 def test_hard_friction_is_not_easier_than_normal(allegro):
     """Over several grasps, every grasp that holds with friction 0.3 also holds with 0.6."""
     cases = [allegro_box_grasp(allegro, squeeze=s) for s in (0.0, 0.02, 0.04)] + [
-        allegro_box_grasp(allegro, edge=0.05, centre=(0.045, 0.0, -0.02), squeeze=0.03)
+        allegro_box_grasp(allegro, edge=0.05, centre=(0.035, 0.01, -0.02), squeeze=s) for s in (0.01, 0.03)
     ]
     verdicts = {}
     for friction in ("normal", "hard"):
@@ -91,7 +91,7 @@ def test_hard_friction_is_not_easier_than_normal(allegro):
             verdicts[friction].append(run(v, g).success)
     normal, hard = np.array(verdicts["normal"]), np.array(verdicts["hard"])
     assert not np.any(hard & ~normal), verdicts
-    assert normal.sum() > hard.sum(), verdicts  # the last case holds only with normal friction
+    assert normal.sum() > hard.sum(), verdicts  # the off-centre cube holds only with normal friction
 
 
 def test_same_result_twice_and_fast_path_matches_naive(validators, grasp):
@@ -109,10 +109,17 @@ def test_same_result_twice_and_fast_path_matches_naive(validators, grasp):
         naive = exact.validate(grasp["obj_pose"], grasp["pregrasp"], grasp["grasp"], squeeze, naive=True)
         assert fast.success == naive.success and fast.failed_direction == naive.failed_direction
         done = np.isfinite(fast.displacement)  # naive runs every direction for the full 2 s
-        k = int(done.sum()) - (0 if fast.success else 1)  # directions that ran to the end
-        np.testing.assert_array_equal(fast.displacement[:k], naive.displacement[:k])
-        np.testing.assert_array_equal(fast.rotation[:k], naive.rotation[:k])
+        # The fast path stops a direction once a limit is exceeded; the naive one runs it on.
+        exceeded = (fast.displacement > full.max_displacement_m) | (fast.rotation > full.max_rotation_rad)
+        whole = done & ~exceeded  # directions that ran to the end on both paths
+        np.testing.assert_array_equal(fast.displacement[whole], naive.displacement[whole])
+        np.testing.assert_array_equal(fast.rotation[whole], naive.rotation[whole])
         assert np.all(fast.displacement[done] <= naive.displacement[done])
+        assert np.all(fast.rotation[done] <= naive.rotation[done])
+        naive_exceeded = (naive.displacement > full.max_displacement_m) | (
+            naive.rotation > full.max_rotation_rad
+        )
+        assert np.all(naive_exceeded[exceeded])  # a limit the fast path saw exceeded, the naive one sees too
         early = run(v, grasp, squeeze=squeeze)
         assert early.success == naive.success and early.filter == naive.filter
         assert early.steps <= naive.steps
