@@ -98,7 +98,7 @@ def _as_dataset(
     if isinstance(run, RunDataset):
         tried = {(o, round(float(s), 6)) for o, s in (u.key.object_scale for u in run.units)}
         return run, run.columns, [u.stats for u in run.units], run.meta, tried
-    grasps = list(run)
+    grasps: list[Any] = list(run)  # Grasp records (mypy 2.5 keeps str in Sequence)
     keyed = [UnitPayload(UnitKey(g.object_id, g.object_scale), (g,)) for g in grasps]
     cols = encode_units(keyed) if keyed else None
     if cols is None:
