@@ -103,6 +103,10 @@ def test_same_result_twice_and_fast_path_matches_naive(validators, grasp):
     assert a == b
     # Restoring the shared trajectory's state is bit-for-bit a re-simulation.
     full = MujocoValidateConfig(friction="hard", early_exit=False, stop_on_failure=False)
+
+    def over_limit(out):  # per direction: the displacement or the rotation limit exceeded
+        return (out.displacement > full.max_displacement_m) | (out.rotation > full.max_rotation_rad)
+
     exact = GraspValidator(v.scene, full)
     for squeeze in (grasp["squeeze"], grasp["grasp"]):
         fast = run(exact, grasp, squeeze=squeeze)
@@ -110,16 +114,14 @@ def test_same_result_twice_and_fast_path_matches_naive(validators, grasp):
         assert fast.success == naive.success and fast.failed_direction == naive.failed_direction
         done = np.isfinite(fast.displacement)  # naive runs every direction for the full 2 s
         # The fast path stops a direction once a limit is exceeded; the naive one runs it on.
-        exceeded = (fast.displacement > full.max_displacement_m) | (fast.rotation > full.max_rotation_rad)
+        exceeded = over_limit(fast)
         whole = done & ~exceeded  # directions that ran to the end on both paths
         np.testing.assert_array_equal(fast.displacement[whole], naive.displacement[whole])
         np.testing.assert_array_equal(fast.rotation[whole], naive.rotation[whole])
         assert np.all(fast.displacement[done] <= naive.displacement[done])
         assert np.all(fast.rotation[done] <= naive.rotation[done])
-        naive_exceeded = (naive.displacement > full.max_displacement_m) | (
-            naive.rotation > full.max_rotation_rad
-        )
-        assert np.all(naive_exceeded[exceeded])  # a limit the fast path saw exceeded, the naive one sees too
+        # A limit the fast path saw exceeded, the naive one sees exceeded too.
+        assert np.all(over_limit(naive)[exceeded])
         early = run(v, grasp, squeeze=squeeze)
         assert early.success == naive.success and early.filter == naive.filter
         assert early.steps <= naive.steps
