@@ -30,6 +30,7 @@ if TYPE_CHECKING:  # heavy or circular types only for the type checker
 
     from dexonomy_core.registries import (
         CheckResult,
+        GraspReaderRegistry,
         HandRegistry,
         SinkRegistry,
         StageRegistry,
@@ -102,6 +103,23 @@ def dexonomy_register_sinks(registry: SinkRegistry) -> None:
             every stage (``log`` a :class:`dexonomy_core.logging.StageLog`; ``log.to_dict()``
             is plain JSON), ``close()`` once — also when the run fails. ``--log NAME`` selects
             it; an exception it raises stops the run as one error naming the sink.
+
+    Call semantics: every implementation is called once; names are unique. Since 0.1.
+    """
+
+
+@hookspec
+def dexonomy_register_grasp_readers(registry: GraspReaderRegistry) -> None:
+    """Add readers of grasp files made by other tools, so that ``dexonomy validate`` (and
+    :func:`dexonomy_core.validation.validate`) can judge them.
+
+    Args:
+        registry: ``registry.add(name, reader)`` where ``reader`` has the methods of
+            :class:`dexonomy_core.validation.GraspReader`: ``claims(paths) -> bool`` (cheap: do
+            these files look like this format?) and ``read(paths, hand) -> list[ReadGrasp]``
+            (one entry per grasp file; an unreadable file is an entry with ``error`` set, never
+            an exception) and the attribute ``force_frame`` (``"world"`` or ``"object"``: the
+            frame whose axes the six test forces follow for this format).
 
     Call semantics: every implementation is called once; names are unique. Since 0.1.
     """

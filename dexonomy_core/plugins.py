@@ -17,7 +17,13 @@ import pluggy
 
 from dexonomy_core import hookspecs
 from dexonomy_core.errors import PluginError
-from dexonomy_core.registries import HandRegistry, SinkRegistry, StageRegistry, TaxonomyRegistry
+from dexonomy_core.registries import (
+    GraspReaderRegistry,
+    HandRegistry,
+    SinkRegistry,
+    StageRegistry,
+    TaxonomyRegistry,
+)
 
 ENTRY_POINT_GROUP = "dexonomy"
 DISABLE_ENV = "DEXONOMY_DISABLE_PLUGINS"
@@ -177,6 +183,7 @@ class Registries:
     taxonomy: TaxonomyRegistry = field(default_factory=TaxonomyRegistry)
     stages: StageRegistry = field(default_factory=StageRegistry)
     sinks: SinkRegistry = field(default_factory=SinkRegistry)
+    grasp_readers: GraspReaderRegistry = field(default_factory=GraspReaderRegistry)
 
 
 def collect_registries(pm: pluggy.PluginManager) -> Registries:
@@ -187,6 +194,7 @@ def collect_registries(pm: pluggy.PluginManager) -> Registries:
         ("dexonomy_register_taxonomy", regs.taxonomy),
         ("dexonomy_register_stages", regs.stages),
         ("dexonomy_register_sinks", regs.sinks),
+        ("dexonomy_register_grasp_readers", regs.grasp_readers),
     ):
         hook: Any = getattr(pm.hook, hook_name)
         for impl in reversed(hook.get_hookimpls()):  # registration order, not LIFO

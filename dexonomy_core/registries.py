@@ -158,6 +158,14 @@ class SinkRegistry(Registry[Callable[..., Any]]):
         super().__init__("sink")
 
 
+class GraspReaderRegistry(Registry[Any]):
+    """Grasp-file format name -> reader (:class:`dexonomy_core.validation.GraspReader`): turns
+    grasp files of another tool into records the validate stage judges."""
+
+    def __init__(self) -> None:
+        super().__init__("grasp reader")
+
+
 @dataclass(frozen=True)
 class CheckResult:
     """One row of ``dexonomy hands check``.

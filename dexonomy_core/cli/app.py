@@ -28,6 +28,7 @@ CORE_COMMAND_MODULES = (
     "stats",
     "export",
     "render",
+    "validate",
 )
 
 app = typer.Typer(

@@ -1,9 +1,10 @@
 """Built-in plugin ``validate_mujoco``: the validation stage on CPU MuJoCo (docs/protocol.md).
 
-Registers the stage ``validate:mujoco``. Nothing heavy is imported here; MuJoCo is imported
-when a stage is built.
-
-Python API::
+Registers the stage ``validate:mujoco`` and the grasp reader ``dexgraspbench`` (files of
+BODex, DexGraspNet, the reference code or ``dexonomy export``). Nothing heavy is imported here;
+MuJoCo is imported when a stage is built. Re-judging runs and files goes through
+:func:`dexonomy_core.validation.validate` (``dexonomy validate``); the files alone, without the
+stage, through::
 
     from dexonomy_plugins.validate_mujoco import validate_dexgraspbench
     results = validate_dexgraspbench("exported/graspdata", hand="allegro", friction="hard", jobs=2)
@@ -16,7 +17,7 @@ from typing import TYPE_CHECKING, Any
 from dexonomy_core.hookspecs import hookimpl
 
 if TYPE_CHECKING:
-    from dexonomy_core.registries import StageRegistry
+    from dexonomy_core.registries import GraspReaderRegistry, StageRegistry
 
 
 def _stage_factory(config: Any) -> Any:
@@ -31,12 +32,28 @@ def dexonomy_register_stages(registry: StageRegistry) -> None:
     registry.add("validate", "mujoco", _stage_factory)
 
 
-@hookimpl
-def dexonomy_register_commands(app: Any) -> None:
-    """Add ``dexonomy validate`` (re-judge a run or DexGraspBench files)."""
-    from dexonomy_plugins.validate_mujoco.cli import validate_command
+class _LazyDexGraspBenchReader:
+    """The DexGraspBench reader, imported when first used (plugins load for ``--help`` too)."""
 
-    app.command("validate")(validate_command)
+    force_frame = "world"
+
+    def claims(self, paths: Any) -> bool:
+        return bool(self._impl().claims(paths))
+
+    def read(self, paths: Any, hand: str) -> Any:
+        return self._impl().read(paths, hand)
+
+    @staticmethod
+    def _impl() -> Any:
+        from dexonomy_plugins.validate_mujoco.dexgraspbench import DexGraspBenchReader
+
+        return DexGraspBenchReader()
+
+
+@hookimpl
+def dexonomy_register_grasp_readers(registry: GraspReaderRegistry) -> None:
+    """Register the ``dexgraspbench`` grasp-file reader."""
+    registry.add("dexgraspbench", _LazyDexGraspBenchReader())
 
 
 def validate_dexgraspbench(*args: Any, **kwargs: Any) -> Any:
@@ -46,4 +63,8 @@ def validate_dexgraspbench(*args: Any, **kwargs: Any) -> Any:
     return impl(*args, **kwargs)
 
 
-__all__ = ["dexonomy_register_commands", "dexonomy_register_stages", "validate_dexgraspbench"]
+__all__ = [
+    "dexonomy_register_grasp_readers",
+    "dexonomy_register_stages",
+    "validate_dexgraspbench",
+]

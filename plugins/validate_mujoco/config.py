@@ -51,6 +51,10 @@ class MujocoValidateConfig(StageConfig):
         rest_safety: fraction of the limits the projected motion must stay within.
         objects_dir: folder of prepared objects (``<objects_dir>/<object_id>/``) for the
             stage, which reads each RefinedGrasp's object from there.
+        force_frame: the frame whose axes the six forces follow in the stage: ``"object"``
+            (default; the object at the origin in its own orientation, the hand posed around
+            it, as the reference validates) or ``"world"`` (the record's world, e.g. the world
+            of a DexGraspBench file with a non-identity ``obj_pose``).
         jobs: worker processes for batches (1: in this process).
     """
 
@@ -74,6 +78,7 @@ class MujocoValidateConfig(StageConfig):
     rest_safety: float = Field(0.5, gt=0, le=1)
 
     objects_dir: str | None = None
+    force_frame: Literal["object", "world"] = "object"
     jobs: int = Field(1, ge=1)
 
     @field_validator("friction")

@@ -20,7 +20,7 @@ when loaded: validate only files you trust.
 from __future__ import annotations
 
 import json
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -31,6 +31,8 @@ from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from dexonomy_plugins.validate_mujoco.engine import ValidationOutcome
 
 from dexonomy_core.errors import ConfigError, DexonomyError, ObjectError
+from dexonomy_core.records.grasp import HandPose, RefinedGrasp
+from dexonomy_core.validation import ReadGrasp
 
 KEYS = ("obj_path", "obj_scale", "obj_pose", "pregrasp_qpos", "grasp_qpos", "squeeze_qpos")
 """The keys every DexGraspBench grasp file must have (others are ignored)."""
@@ -172,28 +174,14 @@ def validate_dexgraspbench(
     base.update(friction=friction, jobs=jobs)
     cfg = MujocoValidateConfig.model_validate(base)
     files = find_grasp_files(paths)
-    roots = [Path(p) for p in ([paths] if isinstance(paths, (str, Path)) else paths)]
-
-    def grasp_id(path: Path) -> str:
-        for r in roots:
-            if r.is_dir() and path.is_relative_to(r):
-                return path.relative_to(r).with_suffix("").as_posix()
-        return path.with_suffix("").name
-
+    grasp_id = _id_namer(paths)
     n_joints = _hand_joint_count(hand)
     verdicts: list[FileVerdict | None] = [None] * len(files)
     jobs_list: list[ValidationJob] = []
     where: list[int] = []
     for i, f in enumerate(files):
         try:
-            g = read_grasp_file(f)
-            if g.grasp_qpos.size != 7 + n_joints:
-                raise GraspFileError(
-                    f"{f}: hand vectors have {g.grasp_qpos.size} values but {hand} needs {7 + n_joints}",
-                    "pass the hand the grasps were made for (--hand)",
-                )
-            if not (g.obj_path / "urdf" / "meshes").is_dir():
-                raise ObjectError(f"{f}: object folder {g.obj_path} has no urdf/meshes", "prepare the object")
+            g = _checked(f, hand, n_joints)
         except DexonomyError as exc:
             verdicts[i] = FileVerdict(
                 f, grasp_id(f), ValidationOutcome(success=False, reason=str(exc), filter="input")
@@ -220,6 +208,72 @@ def validate_dexgraspbench(
     if out_dir is not None:
         write_results(result, out_dir, cfg, hand)
     return result
+
+
+class DexGraspBenchReader:
+    """The DexGraspBench format as a grasp reader of :func:`dexonomy_core.validation.validate`
+    (registered as ``dexgraspbench``). The six forces follow the file's world axes, as
+    DexGraspBench applies them (files of ``dexonomy export`` are in the object's frame)."""
+
+    force_frame = "world"
+
+    def claims(self, paths: Sequence[Path]) -> bool:
+        """Files ending in ``.npy``, or folders (searched for them)."""
+        return all(p.is_dir() or p.suffix == ".npy" for p in paths)
+
+    def read(self, paths: Sequence[Path], hand: str) -> list[ReadGrasp]:
+        from dexonomy_core.hand import load_hand
+
+        joint_names = tuple(load_hand(hand).joint_names)
+        grasp_id = _id_namer(paths)
+        entries = []
+        for f in find_grasp_files(paths):
+            try:
+                g = _checked(f, hand, len(joint_names))
+            except DexonomyError as exc:
+                entries.append(ReadGrasp(f, grasp_id(f), error=str(exc)))
+                continue
+            record = RefinedGrasp(
+                id=grasp_id(f),
+                hand=hand,
+                object_id=g.obj_path.name,
+                scale=g.obj_scale,
+                template="",
+                grasp_type="",
+                T_world_obj=g.obj_pose,
+                joint_names=joint_names,
+                pregrasp=HandPose.from_qpos(g.pregrasp_qpos),
+                grasp=HandPose.from_qpos(g.grasp_qpos),
+                squeeze=HandPose.from_qpos(g.squeeze_qpos),
+            )
+            entries.append(ReadGrasp(f, record.id, record, g.obj_path.parent))
+        return entries
+
+
+def _id_namer(paths: str | Path | Iterable[str | Path]) -> Callable[[Path], str]:
+    """A grasp's id: its path below the folder given, without suffix (a file: its stem)."""
+    roots = [Path(p) for p in ([paths] if isinstance(paths, (str, Path)) else paths)]
+
+    def grasp_id(path: Path) -> str:
+        for r in roots:
+            if r.is_dir() and path.is_relative_to(r):
+                return path.relative_to(r).with_suffix("").as_posix()
+        return path.with_suffix("").name
+
+    return grasp_id
+
+
+def _checked(path: Path, hand: str, n_joints: int) -> DexGraspBenchGrasp:
+    """Read one file and check it fits the hand and names a prepared object."""
+    g = read_grasp_file(path)
+    if g.grasp_qpos.size != 7 + n_joints:
+        raise GraspFileError(
+            f"{path}: hand vectors have {g.grasp_qpos.size} values but {hand} needs {7 + n_joints}",
+            "pass the hand the grasps were made for (--hand)",
+        )
+    if not (g.obj_path / "urdf" / "meshes").is_dir():
+        raise ObjectError(f"{path}: object folder {g.obj_path} has no urdf/meshes", "prepare the object")
+    return g
 
 
 def _hand_joint_count(hand: str) -> int:

@@ -76,12 +76,13 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
         def vec(pose: Any) -> np.ndarray:
             return np.concatenate([pose.root_pose, np.asarray(pose.qpos)[order]])
 
-        return ValidationJob.in_object_frame(
+        make = ValidationJob.in_object_frame if self.config.force_frame == "object" else ValidationJob
+        return make(
             r.id,
             r.hand,
             str(Path(self.config.objects_dir) / r.object_id),
             r.scale,
-            np.asarray(r.T_world_obj),
+            np.asarray(r.T_world_obj, dtype=np.float64),
             vec(r.pregrasp),
             vec(r.grasp),
             vec(r.squeeze),

@@ -169,6 +169,10 @@ def test_round_trip_export_read_back_revalidate_same_verdicts(tmp_path: Path) ->
     file_to_id = dict(zip(report.files, report.ids, strict=True))
     theirs = {file_to_id[v.path]: v.outcome.success for v in verdicts}
     assert theirs == ours
+    from dexonomy_core.validation import validate  # the same through the core API and the stage
+
+    core = validate(out / "graspdata", hand="allegro", friction="normal")
+    assert {file_to_id[Path(core.paths[i])]: ok for i, ok in core.verdicts().items()} == ours
 
     # the test can fail: a root pose off by 3 cm (e.g. a wrong root frame) loses the holding grasp
     holds = report.files[report.ids.index("holds")]

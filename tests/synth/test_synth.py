@@ -205,9 +205,10 @@ def test_shadow_large_diameter_wrap_validates(tmp_path: Path, demo_objects: Path
 
 
 def test_rejudging_a_run_judges_the_grasps_the_run_judged(tmp_path: Path, demo_objects: Path) -> None:
-    """`dexonomy validate RUN` at the run's own friction repeats the run's verdicts, one for each
-    attempt that reached validation; refinement rejects are left out unless asked for."""
-    from dexonomy_plugins.validate_mujoco.cli import validate_run
+    """`dexonomy validate RUN` (the core `validate()`) at the run's own friction repeats the
+    run's verdicts, one for each attempt that reached validation; refinement rejects are left out
+    unless asked for."""
+    from dexonomy_core.validation import validate
 
     out = tmp_path / "run"
     summary = synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), out=str(out), sinks=[]))
@@ -215,13 +216,14 @@ def test_rejudging_a_run_judges_the_grasps_the_run_judged(tmp_path: Path, demo_o
     reached = {g.id: g.success for g in grasps if g.validation is not None}
     assert len(reached) == summary["stage_counts"]["validate"]["in"] > 0
 
-    again = validate_run(out, tmp_path / "again", friction="normal", jobs=1)
+    again = validate(out, out=tmp_path / "again", friction="normal", jobs=1)
     rows = [json.loads(line) for line in (tmp_path / "again" / "validation.jsonl").read_text().splitlines()]
-    assert len(again) == len(rows) == len(reached)
+    assert len(again.grasps) == len(rows) == len(reached)
     assert {r["id"]: r["success"] for r in rows} == reached, "same poses, same friction: same verdicts"
+    assert again.verdicts() == reached
 
     posed = sum(g.pregrasp is not None and g.grasp is not None and g.squeeze is not None for g in grasps)
-    every = validate_run(out, tmp_path / "every", friction="normal", jobs=1, include_rejected=True)
-    assert len(every) == posed >= len(again)
+    every = validate(out, out=tmp_path / "every", friction="normal", jobs=1, include_rejected=True)
+    assert len(every.grasps) == posed >= len(again.grasps)
     skipped = json.loads((tmp_path / "again" / "summary.json").read_text())["skipped_rejected_by_refinement"]
     assert skipped == posed - len(reached)

@@ -79,6 +79,44 @@ def test_dexgraspbench_files_are_judged_like_the_validator(tmp_path, cube_folder
     assert ids[0] == "broken" and ids[1:] == [f"cube/{paths['holds'].parent.name}/{i}" for i in range(3)]
 
 
+def test_core_validate_judges_files_through_the_registered_stage_and_reader(tmp_path, cube_folder, grasps):
+    """`dexonomy_core.validation.validate` reads the files with the registered dexgraspbench
+    reader and judges them with the registered validate stage: the verdicts of the direct
+    file path, a broken file recorded as an input failure, a batch that carries on."""
+    from dexonomy_core.errors import ConfigError, UnknownNameError
+    from dexonomy_core.validation import validate
+
+    paths = write_dexgraspbench(tmp_path, cube_folder, grasps)
+    (tmp_path / "graspdata" / "broken.npy").write_bytes(b"not numpy")
+    direct = {
+        str(v.path): v.outcome.success for v in validate_dexgraspbench(tmp_path / "graspdata", "allegro")
+    }
+    report = validate(tmp_path / "graspdata", hand="allegro", friction="normal", out=tmp_path / "out")
+    assert report.source == "dexgraspbench" and len(report.grasps) == 4
+    assert {report.paths[i]: ok for i, ok in report.verdicts().items()} == direct
+    assert report.verdicts()[f"cube/{paths['holds'].parent.name}/0"] and report.successes == 1
+    broken = next(g for g in report.grasps if g.id == "broken")
+    assert broken.validation is not None and "cannot be read" in broken.validation.reason
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["validated"] == 4 and summary["successes"] == 1
+    assert summary["failures_by_filter"]["input"] == 1 and summary["failures_by_filter"]["displacement"] >= 1
+    with pytest.raises(ConfigError, match="which hand"):
+        validate(tmp_path / "graspdata")
+    with pytest.raises(UnknownNameError, match="dexgraspbench"):
+        validate(tmp_path / "graspdata", hand="allegro", reader="dexgraspbnech")
+
+
+def test_cli_validates_files_and_prints_the_count(tmp_path, cube_folder, grasps, capsys):
+    from dexonomy_core.cli.app import main
+
+    paths = write_dexgraspbench(tmp_path, cube_folder, {"holds": grasps["holds"]})
+    with pytest.raises(SystemExit) as exit_:
+        main(["validate", str(paths["holds"]), "--hand", "allegro", "--out", str(tmp_path / "v")])
+    assert exit_.value.code == 0
+    assert "validated 1 grasps at normal friction: 1 succeeded" in capsys.readouterr().out
+    assert json.loads((tmp_path / "v" / "summary.json").read_text())["successes"] == 1
+
+
 def test_wrong_hand_for_the_files_is_an_input_failure(tmp_path, cube_folder, grasps):
     write_dexgraspbench(tmp_path, cube_folder, {"holds": grasps["holds"]})
     (verdict,) = validate_dexgraspbench(tmp_path / "graspdata", "shadow")

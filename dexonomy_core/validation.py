@@ -1,0 +1,326 @@
+"""Re-judge grasps with a registered validate stage: a run of ours, or grasp files of another tool.
+
+    from dexonomy_core.validation import validate
+    report = validate("out/run", friction="hard", jobs=2, out="out/run_hard")
+    print(report.successes, report.success_rate)
+    report = validate("bodex/graspdata", hand="allegro", friction="normal")  # DexGraspBench files
+
+Grasps of a run are read from its dataset (:func:`dexonomy_core.dataset.load_run`); files of
+other tools through a registered :class:`GraspReader` (``dexonomy_register_grasp_readers``:
+the built-in one reads the DexGraspBench format). Either way the records go to the validate
+stage registered under ``validator`` (default ``mujoco``), the one ``dexonomy synth`` uses, so a
+re-judged grasp meets exactly the run's protocol at the friction asked for.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal, Protocol
+
+from dexonomy_core.errors import ConfigError
+from dexonomy_core.records.grasp import Grasp, RefinedGrasp
+
+FILE_CHUNK = 64
+"""Records handed to the validate stage per call (progress granularity; the stage's worker
+processes are kept between calls)."""
+
+
+@dataclass(frozen=True)
+class ReadGrasp:
+    """One grasp file as a reader saw it.
+
+    Attributes:
+        path: the file.
+        id: the grasp's id (its path below the folder given, without suffix).
+        record: the grasp as a refined-grasp record (``None`` when ``error`` is set); its
+            ``object_id`` names a folder of ``objects_dir``.
+        objects_dir: the folder that holds the record's prepared object.
+        error: why the file cannot be validated (``""`` when it can).
+    """
+
+    path: Path
+    id: str
+    record: RefinedGrasp | None = None
+    objects_dir: Path | None = None
+    error: str = ""
+
+
+class GraspReader(Protocol):
+    """A grasp-file format (registered with ``dexonomy_register_grasp_readers``)."""
+
+    force_frame: Literal["world", "object"]
+    """The frame whose axes the six test forces follow for grasps of this format."""
+
+    def claims(self, paths: Sequence[Path]) -> bool:
+        """Whether these files / folders look like this format (cheap: names, not contents)."""
+        ...
+
+    def read(self, paths: Sequence[Path], hand: str) -> list[ReadGrasp]:
+        """One entry per grasp file under ``paths``, sorted; a bad file is an entry with
+        ``error`` set, never an exception."""
+        ...
+
+
+@dataclass
+class ValidationReport:
+    """What :func:`validate` found.
+
+    Attributes:
+        grasps: one record per grasp judged, in input order, with its ``validation`` outcome
+            (failed inputs included, with ``validation.reason`` saying why).
+        source: ``"run"`` or the reader's name.
+        friction: the friction preset name.
+        skipped_rejected_by_refinement: attempts of a run that a refinement filter rejected
+            after posing them (not judged unless ``include_rejected``).
+        out: the folder written (``None`` if none was asked for).
+    """
+
+    grasps: list[Grasp]
+    source: str
+    friction: str
+    skipped_rejected_by_refinement: int = 0
+    out: Path | None = None
+    paths: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def successes(self) -> int:
+        return sum(bool(g.validation and g.validation.success) for g in self.grasps)
+
+    @property
+    def success_rate(self) -> float:
+        return self.successes / len(self.grasps) if self.grasps else float("nan")
+
+    def verdicts(self) -> dict[str, bool]:
+        """Grasp id -> success."""
+        return {g.id: bool(g.validation and g.validation.success) for g in self.grasps}
+
+    def failures_by_filter(self) -> dict[str, int]:
+        out: dict[str, int] = {}
+        for g in self.grasps:
+            if g.validation is not None and g.validation.success:
+                continue
+            name = next((v.filter for v in g.verdicts if v.stage == "validate"), "") or "input"
+            out[name] = out.get(name, 0) + 1
+        return out
+
+
+def _as_paths(grasps: str | os.PathLike[str] | Iterable[str | os.PathLike[str]]) -> list[Path]:
+    items = [grasps] if isinstance(grasps, (str, os.PathLike)) else list(grasps)
+    paths = [Path(p) for p in items]
+    missing = [str(p) for p in paths if not p.exists()]
+    if missing:
+        raise ConfigError(
+            f"no such file or folder: {', '.join(missing)}",
+            "pass a run folder of `dexonomy synth`, or grasp files / folders of a known format",
+        )
+    if not paths:
+        raise ConfigError("no grasps given", "pass a run folder or grasp files")
+    return paths
+
+
+def is_run_folder(path: Path) -> bool:
+    """Whether ``path`` is a run folder of ``dexonomy synth`` (it has a dataset manifest)."""
+    return (path / "dataset" / "manifest.json").is_file()
+
+
+def _run_records(run_dir: Path, include_rejected: bool) -> tuple[list[RefinedGrasp], dict[str, Any], int]:
+    """The run's attempts that reached its validation as refined-grasp records, the run's
+    synthesis config, and the number of posed attempts a refinement filter rejected."""
+    from dexonomy_core.dataset import load_run
+
+    config_file = run_dir / "config.json"
+    config = json.loads(config_file.read_text()) if config_file.is_file() else {}
+    synth = config.get("synth") or {}
+    if not synth.get("objects_dir"):
+        raise ConfigError(
+            f"{config_file} does not name the objects folder",
+            "re-judge a run folder written by `dexonomy synth` (it writes config.json)",
+        )
+    records, rejected = [], 0
+    for g in load_run(run_dir).grasps():
+        if g.pregrasp is None or g.grasp is None or g.squeeze is None:
+            continue
+        if g.validation is None and not include_rejected:  # posed, then rejected by a refinement filter
+            rejected += 1
+            continue
+        records.append(
+            RefinedGrasp(
+                id=g.id,
+                hand=g.hand,
+                object_id=g.object_id,
+                scale=float(g.object_scale),
+                template=g.template,
+                grasp_type=g.grasp_type,
+                T_world_obj=g.T_world_obj,
+                joint_names=g.joint_names,
+                pregrasp=g.pregrasp,
+                grasp=g.grasp,
+                squeeze=g.squeeze,
+                contacts=g.contacts,
+            )
+        )
+    return records, synth, rejected
+
+
+def _pick_reader(paths: Sequence[Path], name: str | None, readers: Any) -> tuple[str, GraspReader]:
+    if name:
+        return name, readers.get(name)
+    for entry in readers.entries():
+        if entry.item.claims(paths):
+            return entry.name, entry.item
+    raise ConfigError(
+        f"no grasp reader recognises {', '.join(str(p) for p in paths[:3])}",
+        f"pass a run folder, or files of a registered format ({', '.join(readers.names()) or 'none'})",
+    )
+
+
+def _input_failure(item: ReadGrasp, hand: str) -> Grasp:
+    from dexonomy_core.records.grasp import StageVerdict, ValidationResult
+    from dexonomy_core.records.poses import IDENTITY_POSE
+
+    return Grasp(
+        id=item.id,
+        hand=hand,
+        object_id="",
+        object_scale=float("nan"),
+        template="",
+        grasp_type="",
+        T_world_obj=IDENTITY_POSE.copy(),
+        verdicts=(StageVerdict("validate", "input", False, item.error, "input"),),
+        validation=ValidationResult(id=item.id, success=False, reason=item.error),
+    )
+
+
+def validate(
+    grasps: str | os.PathLike[str] | Iterable[str | os.PathLike[str]],
+    *,
+    hand: str | None = None,
+    friction: str = "normal",
+    jobs: int = 1,
+    out: str | os.PathLike[str] | None = None,
+    include_rejected: bool = False,
+    validator: str | None = None,
+    reader: str | None = None,
+    config: dict[str, Any] | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> ValidationReport:
+    """Judge grasps with a registered validate stage (the protocol of docs/protocol.md).
+
+    Args:
+        grasps: a run folder of ``dexonomy synth`` (every attempt that reached the run's
+            validation is judged again), or grasp files / folders of a registered format
+            (DexGraspBench ``graspdata/<object>/<scale>/<i>.npy``: BODex, DexGraspNet, the
+            reference code, ``dexonomy export``).
+        hand: the hand of grasp files (a run knows its own).
+        friction: ``"normal"`` (0.6 / 0.02) or ``"hard"`` (0.3 / 0.002).
+        jobs: worker processes of the validation.
+        out: if given, write ``validation.jsonl`` (one line per grasp: id, file, outcome) and
+            ``summary.json`` there.
+        include_rejected: a run: also judge attempts a refinement filter rejected after posing.
+        validator: the registered validate stage (default: the run's, else ``mujoco``).
+        reader: the registered grasp reader for files (default: the first that claims them).
+        config: further settings of the validate stage (a run's own are applied first).
+        progress: called with (grasps done, grasps in all) after each chunk.
+
+    Raises:
+        ConfigError: a missing path, an unknown stage or format, files without ``hand``.
+    """
+    from dexonomy_core.plugins import registries
+    from dexonomy_core.stages.base import StageResult
+
+    paths = _as_paths(grasps)
+    regs = registries()
+    stage_config: dict[str, Any] = {}
+    groups: list[tuple[Path, list[RefinedGrasp]]] = []
+    order: list[str] = []
+    failed: dict[str, Grasp] = {}
+    file_of: dict[str, str] = {}
+    rejected = 0
+    if len(paths) == 1 and is_run_folder(paths[0]):
+        source = "run"
+        records, synth, rejected = _run_records(paths[0], include_rejected)
+        validator = validator or synth.get("validator") or "mujoco"
+        stage_config.update({k: v for k, v in (synth.get("validate") or {}).items() if k != "friction"})
+        groups.append((Path(synth["objects_dir"]), records))
+        order = [r.id for r in records]
+    else:
+        if not hand:
+            raise ConfigError("grasp files do not say which hand they are for", "pass the hand (--hand NAME)")
+        source, fmt = _pick_reader(paths, reader, regs.grasp_readers)
+        stage_config["force_frame"] = fmt.force_frame
+        by_dir: dict[Path, list[RefinedGrasp]] = {}
+        for item in fmt.read(paths, hand):
+            order.append(item.id)
+            file_of[item.id] = str(item.path)
+            if item.record is None or item.objects_dir is None:
+                failed[item.id] = _input_failure(item, hand)
+            else:
+                by_dir.setdefault(item.objects_dir, []).append(item.record)
+        groups = list(by_dir.items())
+    stage_config.update(config or {})
+    stage_config.update(friction=friction, jobs=jobs)
+
+    judged: dict[str, Grasp] = {}
+    total = sum(len(records) for _, records in groups)
+    done = 0
+    factory = regs.stages.get_stage("validate", validator or "mujoco")
+    friction_name = friction
+    for objects_dir, records in groups:
+        stage = factory({**stage_config, "objects_dir": str(Path(objects_dir).resolve())})
+        friction_name = getattr(stage.config, "friction_name", friction)
+        try:
+            for i in range(0, len(records), FILE_CHUNK):
+                result: StageResult[list[Grasp]] = stage.run(records[i : i + FILE_CHUNK])
+                for g in result.output:
+                    judged[g.id] = g
+                for d in result.drops:
+                    judged[d.id] = d.record
+                done += result.n_in
+                if progress is not None:
+                    progress(done, total)
+        finally:
+            close = getattr(stage, "close", None)
+            if close is not None:
+                close()
+    report = ValidationReport(
+        grasps=[judged.get(i) or failed[i] for i in order],
+        source=source,
+        friction=friction_name,
+        skipped_rejected_by_refinement=rejected,
+        paths=file_of,
+    )
+    if out is not None:
+        report.out = Path(out)
+        _write(report, report.out, paths, hand, validator or "mujoco")
+    return report
+
+
+def _write(report: ValidationReport, out: Path, inputs: list[Path], hand: str | None, validator: str) -> None:
+    """``validation.jsonl`` (atomic) and ``summary.json`` into ``out``."""
+    out.mkdir(parents=True, exist_ok=True)
+    tmp = out / "validation.jsonl.tmp"
+    with tmp.open("w") as fh:
+        for g in report.grasps:
+            line: dict[str, Any] = {"id": g.id}
+            if g.id in report.paths:
+                line["path"] = report.paths[g.id]
+            line.update(g.validation.to_dict() if g.validation is not None else {"success": False})
+            fh.write(json.dumps(line, allow_nan=True) + "\n")
+    os.replace(tmp, out / "validation.jsonl")
+    summary = {
+        "inputs": [str(p) for p in inputs],
+        "source": report.source,
+        "hand": hand or (report.grasps[0].hand if report.grasps else None),
+        "validator": validator,
+        "friction": report.friction,
+        "validated": len(report.grasps),
+        "successes": report.successes,
+        "success_rate": report.success_rate if report.grasps else None,
+        "failures_by_filter": report.failures_by_filter(),
+        "skipped_rejected_by_refinement": report.skipped_rejected_by_refinement,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True))
