@@ -94,6 +94,9 @@ def stats_command(
     run_dir: Path = typer.Argument(..., help="A run folder (written by `dexonomy synth --out`)."),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON instead of tables."),
     write: bool = typer.Option(False, "--write", help="Also (re)write RUN_DIR/summary.json."),
+    per_object: bool = typer.Option(
+        False, "--per-object", help="Also a table of successes / attempts per object and scale."
+    ),
 ) -> None:
     """The run's metrics (GSR, OSR, CLN, CDC, PD, SPD, D), per-type and per-stage tables."""
     from dexonomy_core.dataset import summarise_run, write_summary
@@ -106,4 +109,41 @@ def stats_command(
         return
     from rich.console import Console
 
-    Console().print(render_summary(summary))
+    console = Console()
+    console.print(render_summary(summary))
+    if per_object:
+        console.print(render_per_object(summary))
+
+
+def render_per_object(summary: dict[str, Any]) -> Any:
+    """Successes / attempts per object (rows) and scale (columns), "-" where the alignment
+    handed on no candidate; then the object-scales without a success, named."""
+    from rich.table import Table
+
+    rows = summary.get("per_object_scale") or []
+    scales = sorted({r["scale"] for r in rows})
+    cells = {(r["object"], r["scale"]): r for r in rows}
+    missed = [f"{r['object']}@{r['scale']:g}" for r in rows if not r["successes"]]
+    table = Table(title="per object-scale: successes / attempts")
+    table.add_column("object")
+    for sc in scales:
+        table.add_column(f"{sc:g}", justify="right")
+    for obj in sorted({r["object"] for r in rows}):
+        out = []
+        for sc in scales:
+            r = cells.get((obj, sc))
+            if r is None:
+                out.append("")
+            elif not r["attempts"]:
+                out.append("[red]-[/red]")
+            else:
+                text = f"{r['successes']}/{r['attempts']}"
+                out.append(text if r["successes"] else f"[red]{text}[/red]")
+        table.add_row(obj, *out)
+    from rich.console import Group
+    from rich.text import Text
+
+    line = f"{len(missed)} of {len(rows)} object-scales without a success" + (
+        f": {', '.join(missed)}" if missed else ""
+    )
+    return Group(table, Text(line))

@@ -283,10 +283,28 @@ def summarise_run(
         "units_planned": meta.get("units_planned", _units_planned_from_config(ds, n_object_scales)),
         "objects_tried": len(tried),
         "objects_succeeded": len({objects[i] for i in ok_rows}),
+        "per_object_scale": _per_object_scale(tried, objects, success),
         "failed_at": dict(Counter(str(s) for s in np.asarray(cols["failed_stage"]).astype(str) if s)),
         "contact_metrics_over": "successes",
     }
     return summary
+
+
+def _per_object_scale(
+    tried: set[tuple[str, float]], objects: list[tuple[str, float]], success: np.ndarray
+) -> list[dict[str, Any]]:
+    """One row per object-scale tried, sorted: ``object``, ``scale``, ``attempts`` (candidates the
+    alignment handed on; 0 where it found none) and ``successes`` — where the OSR is lost."""
+    attempts: Counter[tuple[str, float]] = Counter()
+    ok: Counter[tuple[str, float]] = Counter()
+    for key, good in zip(objects, success, strict=True):
+        k = (key[0], float(key[1]))
+        attempts[k] += 1
+        ok[k] += int(good)
+    return [
+        {"object": o, "scale": s, "attempts": attempts[(o, s)], "successes": ok[(o, s)]}
+        for o, s in sorted({(o, float(s)) for o, s in tried} | set(attempts))
+    ]
 
 
 def _units_planned_from_config(ds: RunDataset | None, n_object_scales: int) -> int | None:

@@ -55,6 +55,11 @@ def test_stats_table_json_and_write(tmp_path: Path) -> None:
         and "align:warp" in res.output
         and "fingertip" in res.output
     )
+    assert "per object-scale" not in res.output
+    res = CliRunner().invoke(_app(), ["stats", str(run), "--per-object"], env={"COLUMNS": "160"})
+    assert res.exit_code == 0, res.output
+    assert "0 of 1 object-scales without a success" in res.output
+    assert "2/4" in res.output
     res = CliRunner().invoke(_app(), ["stats", str(run), "--json", "--write"])
     assert res.exit_code == 0, res.output
     data = json.loads(res.output)

@@ -71,6 +71,13 @@ def test_summary_keys_and_values(tmp_path: Path) -> None:
     assert s["gsr"] == pytest.approx(3 / 7) and s["gsr_requested"] == pytest.approx(3 / 20)
     assert s["osr"] == pytest.approx(1 / 4)  # 4 object-scales tried (two with no attempts), one succeeded
     assert s["objects_tried"] == 4 and s["objects_succeeded"] == 1
+    # where the OSR is lost: the two object-scales without an attempt are rows with 0 attempts
+    assert [(r["object"], r["scale"], r["attempts"], r["successes"]) for r in s["per_object_scale"]] == [
+        ("box", 0.08, 5, 3),
+        ("box", 0.11, 0, 0),
+        ("mug", 0.08, 2, 0),
+        ("mug", 0.11, 0, 0),
+    ]
     # contact metrics over the 3 successes only (the failure's 9s are ignored)
     assert s["cln_mean"] == pytest.approx(4.0)
     assert s["cdc_median_mm"] == pytest.approx(0.3) and s["cdc_mean_mm"] == pytest.approx(0.4)
