@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -104,6 +105,58 @@ def test_core_validate_judges_files_through_the_registered_stage_and_reader(tmp_
         validate(tmp_path / "graspdata")
     with pytest.raises(UnknownNameError, match="dexgraspbench"):
         validate(tmp_path / "graspdata", hand="allegro", reader="dexgraspbnech")
+
+
+def test_a_third_party_grasp_reader_plugin_feeds_the_core_validate(
+    tmp_path, cube_folder, grasps, monkeypatch
+):
+    """A plugin's dexonomy_register_grasp_readers adds a file format: validate() picks it for the
+    files it claims and judges them with the registered validate stage."""
+    from dexonomy_core import plugins
+    from dexonomy_core.hand import load_hand
+    from dexonomy_core.hookspecs import hookimpl
+    from dexonomy_core.validation import ReadGrasp, validate
+
+    joints = tuple(load_hand("allegro").joint_names)
+
+    class JsonPoses:  # one JSON file per grasp: the object folder, scale, pose and three vectors
+        force_frame = "world"
+
+        def claims(self, paths):
+            return all(p.suffix == ".json" for p in paths)
+
+        def read(self, paths, hand):
+            out = []
+            for p in sorted(paths):
+                d = json.loads(p.read_text())
+                poses = {k: HandPose.from_qpos(np.array(d[k])) for k in ("pregrasp", "grasp", "squeeze")}
+                record = RefinedGrasp(
+                    id=p.stem, hand=hand, object_id=Path(d["object"]).name, scale=d["scale"],
+                    template="", grasp_type="", T_world_obj=np.array(d["obj_pose"]), joint_names=joints,
+                    **poses,
+                )  # fmt: skip
+                out.append(ReadGrasp(p, p.stem, record, Path(d["object"]).parent))
+            return out
+
+    class Plugin:
+        @hookimpl
+        def dexonomy_register_grasp_readers(self, registry):
+            registry.add("json_poses", JsonPoses())
+
+    pm = plugins.new_plugin_manager()
+    pm.register(Plugin(), name="json_poses_plugin")
+    regs = plugins.collect_registries(pm)
+    assert regs.grasp_readers.entry("json_poses").source == "json_poses_plugin"
+    monkeypatch.setattr(plugins, "registries", lambda: regs)
+    files = []
+    for name in ("holds", "away"):
+        g = grasps[name]
+        f = tmp_path / f"{name}.json"
+        f.write_text(json.dumps({"object": str(cube_folder), "scale": SCALE, "obj_pose": g["obj_pose"].tolist(),
+                                 **{k: g[k].tolist() for k in ("pregrasp", "grasp", "squeeze")}}))  # fmt: skip
+        files.append(f)
+    report = validate(files, hand="allegro")
+    assert report.source == "json_poses" and report.verdicts() == {"holds": True, "away": False}
 
 
 def test_cli_validates_files_and_prints_the_count(tmp_path, cube_folder, grasps, capsys):

@@ -2,7 +2,8 @@
 
     python tools/bench/fingertip.py [--objects-src ../shared/objects/ycb] [--objects-dir out/objects/ycb]
         [--scales 0.05,0.08,0.11,0.14,0.17,0.20] [--attempts 20] [--epochs 2] [--friction normal,hard]
-        [--only ID,...] [--jobs N] [--json out/bench/fingertip.json] [--align JSON] [--refine JSON] [--tag T]
+        [--only ID,...] [--jobs N] [--seed S] [--json out/bench/fingertip.json] [--align JSON] [--refine JSON]
+        [--tag T]
 
 Prepares the objects once (cached), runs ``dexonomy synth`` per friction setting in a run folder
 of its own (resumable), and prints the metrics next to the paper's (GSR 60.5 %, OSR 96.5 %,
@@ -59,6 +60,7 @@ def main() -> None:
     ap.add_argument("--jobs", type=int, default=None)
     ap.add_argument("--device", default="cpu")
     ap.add_argument("--no-evolve", action="store_true")
+    ap.add_argument("--seed", type=int, default=0, help="root seed of the run (its run folder says it)")
     ap.add_argument("--json", default="out/bench/fingertip.json")
     add_override_args(ap)
     args = ap.parse_args()
@@ -79,12 +81,13 @@ def main() -> None:
         tag = (
             f"{args.hand}_{args.type}_{friction}_a{args.attempts}_e{args.epochs}_s{len(scales)}"
             + ("_noevo" if args.no_evolve else "")
+            + (f"_seed{args.seed}" if args.seed else "")
             + args.tag
         )
         values = dict(
             hand=args.hand, types=args.type, objects_dir=args.objects_dir, out=str(Path(args.runs_dir) / tag),
             scales=scales, attempts=args.attempts, epochs=args.epochs, friction=friction, device=args.device,
-            objects=only, evolve=not args.no_evolve, sinks=[], **overrides,
+            objects=only, evolve=not args.no_evolve, seed=args.seed, sinks=[], **overrides,
         )  # fmt: skip
         if args.jobs:
             values["jobs"] = args.jobs
@@ -107,7 +110,7 @@ def main() -> None:
         rows.append([friction, "attempts", summary["attempts"], "-", "-", ""])
         rows.append([friction, "attempts_per_second", summary.get("attempts_per_second"), 323.4, "-", ""])
         rows.append([friction, "validated_per_second", summary.get("validated_per_second"), "-", "-", ""])
-    protocol = f"{args.hand} {args.type}, objects {only or 'all'} of {args.objects_src or args.objects_dir}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs, alignment on {args.device}, overrides {overrides}"
+    protocol = f"{args.hand} {args.type}, objects {only or 'all'} of {args.objects_src or args.objects_dir}, scales {scales}, {args.attempts} attempts, {args.epochs} epochs, seed {args.seed}, alignment on {args.device}, overrides {overrides}"
     print_table(
         f"fingertip benchmark ({protocol})", ["friction", "metric", "ours", "paper", "goal", "met"], rows
     )
