@@ -13,6 +13,9 @@ palm_links: [palm]
 # No non-adjacent pair of links overlaps in 400 uniform random joint samples.
 collision:
   exclude_pairs: []
+# Menagerie's Allegro has no rotor inertia (armature 0; Shadow's model has 2e-4 kg m2): the
+# onboarding rule of `dexonomy add-hand` (dexonomy_core.hand.onboard) applies. Its damping 0.1 stays.
+joint_dynamics: {armature: 0.0002}
 
 # --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_geometry (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).

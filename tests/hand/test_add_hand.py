@@ -122,10 +122,15 @@ def test_a_new_hand_synthesises_at_once_with_its_starter_templates(
     assert summary["successes"] >= summary["attempts"] // 2, summary
 
 
-def test_rotor_inertia_is_added_only_where_the_model_has_none() -> None:
-    # Shadow's Menagerie joints carry armature 2e-4; Allegro's carry none.
+def test_rotor_inertia_is_added_only_where_the_model_has_none(tmp_path: Path) -> None:
+    # Shadow's Menagerie joints carry armature 2e-4; Allegro's carry none (the shipped
+    # description adds it, by this very rule: without its joint_dynamics the model has none).
     assert rotor_inertia(load_hand("shadow")) == (None, None)
-    dynamics, note = rotor_inertia(load_hand("allegro"))
+    assert rotor_inertia(load_hand("allegro")) == (None, None)
+    data = yaml.safe_load(load_hand("allegro").yaml_path.read_text())
+    assert data.pop("joint_dynamics") == {"armature": ONBOARD_ARMATURE}
+    (tmp_path / "hand.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
+    dynamics, note = rotor_inertia(load_hand(tmp_path / "hand.yaml"))
     assert dynamics == {"armature": ONBOARD_ARMATURE} and note and "armature 0 kg m2" in note
 
 

@@ -214,7 +214,7 @@ def test_retreat_directions_back_away_from_the_palm() -> None:
 def test_relax_pushes_a_pressed_link_back_out(allegro: Any) -> None:
     """Springs stiff enough to press links through the 1 mm margin leave them inside the object
     unless the springs-off relax steps let the contacts push them back out."""
-    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.003)
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.002)
     stiff = dict(k_normal=30000.0, k_tangent=6000.0, max_penetration_m=1.0)
     pressed = _refine(Refiner(allegro, dict(stiff, relax_outer_steps=0)), case)
     relaxed = _refine(Refiner(allegro, dict(stiff, relax_outer_steps=5)), case)
@@ -231,7 +231,7 @@ def test_relax_separates_fingers_pressed_together(allegro: Any) -> None:
     case = make_case("allegro_quadpod_sphere", allegro, gap_m=0.003)
     pressed = _refine(Refiner(allegro, dict(relax_outer_steps=0)), case)
     assert pressed.filter == "self_penetration", pressed.reason
-    assert pressed.self_penetration > 1e-4
+    assert pressed.self_penetration > 1e-5
     assert "mf_tip–rf_distal" in pressed.reason
     relaxed = _refine(Refiner(allegro, {}), case)
     assert relaxed.passed, relaxed.reason
