@@ -77,6 +77,7 @@ class ValidationReport:
         skipped_rejected_by_refinement: attempts of a run that a refinement filter rejected
             after posing them (not judged unless ``include_rejected``).
         out: the folder written (``None`` if none was asked for).
+        paths: grasp id -> the file it was read from (grasp files only; empty for a run).
     """
 
     grasps: list[Grasp]
@@ -99,6 +100,7 @@ class ValidationReport:
         return {g.id: bool(g.validation and g.validation.success) for g in self.grasps}
 
     def failures_by_filter(self) -> dict[str, int]:
+        """Failed grasps counted by the validate stage's filter (``"input"``: unreadable)."""
         out: dict[str, int] = {}
         for g in self.grasps:
             if g.validation is not None and g.validation.success:
