@@ -34,7 +34,9 @@ class MujocoValidateConfig(StageConfig):
             add ``"squeeze"`` for the stricter reading. All three depths are recorded.
         segment_steps: simulation steps of each trajectory segment (pre-grasp → grasp and
             grasp → squeeze); the hand root (mocap) and the actuator targets are interpolated
-            every step.
+            every step. 100 (0.4 s), as long as the reference's segments (10 waypoints held 10
+            steps each); the earlier 50 judged the 1391 grasps of the full Allegro fingertip run
+            the same within 0.3 % (1239 vs 1235 successes, the same 94 object-scales).
         settle_steps: steps holding the squeeze targets before the force is applied.
 
     Speed-ups (none changes a verdict of the full protocol; ``tools/bench/validate.py`` checks it):
@@ -66,7 +68,7 @@ class MujocoValidateConfig(StageConfig):
     max_rotation_deg: float = Field(15.0, gt=0)
     max_penetration_m: float = Field(0.01, ge=0)
     penetration_poses: tuple[Literal["pregrasp", "grasp", "squeeze"], ...] = ("pregrasp", "grasp")
-    segment_steps: int = Field(50, ge=1)
+    segment_steps: int = Field(100, ge=1)
     settle_steps: int = Field(0, ge=0)
 
     stop_on_failure: bool = True

@@ -347,7 +347,8 @@ def test_stage_pushes_along_the_object_axes_in_any_world_frame(cube_folder, gras
     ]
     world = validate_jobs(jobs, MujocoValidateConfig(**full))
     world_axes = np.max(np.abs(world[0].displacement - world[1].displacement))
-    assert same_world < 1e-9 and world_axes > 2e-5
+    # same world: only round-off (the turned poses differ in their last bits); world axes: real
+    assert same_world < 1e-7 and world_axes > 2e-5
 
 
 def test_cli_names_a_missing_input_instead_of_asking_for_a_hand(tmp_path, capsys):

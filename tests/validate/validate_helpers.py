@@ -30,13 +30,17 @@ ALLEGRO_OPEN = np.array([0, 0.1, 0.1, 0.1, 0, 0.1, 0.1, 0.1, 0, 0.1, 0.1, 0.1, 1
 ALLEGRO_CLOSED = np.array([0, 1.6, 1.7, 1.6, 0, 1.6, 1.7, 1.6, 0, 1.6, 1.7, 1.6, 1.3, 1.1, 1.6, 1.7])
 
 
-def allegro_box_grasp(hand, edge: float = 0.04, centre=(0.035, 0.0, -0.02), squeeze: float = 0.04):
+def allegro_box_grasp(
+    hand, edge: float = 0.04, centre=(0.035, 0.0, -0.02), squeeze: float = 0.04, gap: float = 0.02
+):
     """A real Allegro grasp of a cube, built in simulation (no hard-coded joint angles).
 
     The cube is held fixed in front of the palm while the fingers close compliantly (every
     step the actuator targets are the current joints plus 0.03 rad along the closing
     direction, so each finger stops on the cube with a light force); the joints it settles
-    at are the grasp. Pre-grasp: 0.15 rad more open; squeeze: ``squeeze`` rad further closed.
+    at are the contact pose. The grasp is ``gap`` rad more open (the fingers just off the cube,
+    as refinement leaves them ~1 mm off the object); pre-grasp: 0.15 rad more open than the
+    contact pose; squeeze: ``squeeze`` rad further closed.
 
     Returns:
         dict with ``pieces`` (list of (8, 3) vertices, m), ``obj_pose`` (7,), and
@@ -65,7 +69,7 @@ def allegro_box_grasp(hand, edge: float = 0.04, centre=(0.035, 0.0, -0.02), sque
         "pieces": pieces,
         "obj_pose": obj,
         "pregrasp": np.concatenate([ROOT_IDENTITY, q_grasp - 0.15 * closing]),
-        "grasp": np.concatenate([ROOT_IDENTITY, q_grasp]),
+        "grasp": np.concatenate([ROOT_IDENTITY, np.clip(q_grasp - gap * closing, lo, hi)]),
         "squeeze": np.concatenate([ROOT_IDENTITY, q_grasp + squeeze * closing]),
         "closing": closing,
     }
