@@ -152,6 +152,103 @@ def allegro_palm_sphere(name: str, radius: float) -> tuple[GraspTemplate, str]:
     )
 
 
+def quality_sphere_template(
+    hand_name: str,
+    grasp_type: str,
+    name: str,
+    links: list[str],
+    radius: float,
+    notes: str,
+    mu: tuple[float, float] = (0.2, 0.001),
+    clearance: float = 0.001,
+    tolerance: float = 0.002,
+    spacing: float = 0.025,
+    seed: int = 0,
+) -> tuple[GraspTemplate, str]:
+    """``links`` on a virtual sphere of ``radius``, placed where their grasp quality is best.
+
+    For spheres the hand can only just span, shaping the pads by IK leaves them on one cap,
+    which no low-friction contact set balances. This searches the joints (within their ranges)
+    and the sphere's centre (root frame) for the smallest grasp-quality QP residual of the
+    links' closest points at friction ``mu`` (the alignment filter's; torques divided by the
+    sphere's half-diagonal, as that filter divides by the object scale), with every link of
+    ``links`` touching the sphere (within ``tolerance``), no other link of the hand closer than
+    ``radius - clearance`` to its centre, and contacts of different links at least ``spacing``
+    apart (neighbouring fingertips keep clear of each other). Differential evolution, then
+    Powell; deterministic for a ``seed``. Distances come from the links' exact collision
+    geometry (:class:`dexonomy_core.hand.checks.LinkGeometry`), so any hand works.
+    """
+    from scipy.optimize import differential_evolution, minimize
+
+    from dexonomy_core.hand.checks import link_geometries
+    from dexonomy_core.quality import grasp_quality
+
+    hand = load_hand(hand_name)
+    model = hand.model
+    geoms = {k: g for k, g in link_geometries(model).items() if g.shapes}
+    others = [k for k in geoms if k not in links]
+    joints = list(hand.joint_names)
+    bounds = [tuple(model.jnt_range[model.joint(j).id]) for j in joints]
+    centre0 = np.asarray(hand.description.grasp_centre, float) + radius * np.asarray(
+        hand.description.palm_normal, float
+    )
+    bounds += [(c - radius - 0.1, c + radius + 0.1) for c in centre0]
+    torque_length = radius * np.sqrt(3.0)
+
+    def contacts(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+        q = dict(zip(joints, x[: len(joints)], strict=True))
+        c = x[len(joints) :]
+        frames = link_frames_root(hand, q)
+        points, normals, penalty = [], [], 0.0
+        for k in links:
+            R, p = frames[k]
+            local = R.T @ (c - p)
+            d = float(geoms[k].sdf(local[None])[0])
+            g = geoms[k].gradient(local[None])[0]
+            penalty += max(0.0, abs(d - radius) - tolerance) ** 2
+            points.append(R @ (local - d * g) + p)
+            normals.append(R @ g)
+        for k in others:
+            R, p = frames[k]
+            d = float(geoms[k].sdf((R.T @ (c - p))[None])[0])
+            penalty += max(0.0, radius - clearance - d) ** 2
+        pts = np.array(points)
+        for i in range(len(pts)):
+            for j in range(i + 1, len(pts)):
+                penalty += max(0.0, spacing - float(np.linalg.norm(pts[i] - pts[j]))) ** 2
+        return pts - c, np.array(normals), penalty
+
+    def cost(x: np.ndarray) -> float:
+        pts, normals, penalty = contacts(x)
+        return grasp_quality(pts, normals, mu=mu, torque_length=torque_length).error + 1e3 * penalty
+
+    best = differential_evolution(
+        cost,
+        bounds,
+        seed=seed,
+        maxiter=400,
+        popsize=20,
+        tol=1e-10,
+        mutation=(0.5, 1.0),
+        recombination=0.9,
+        polish=False,
+    )
+    polished = minimize(
+        cost, best.x, bounds=bounds, method="Powell", options={"maxiter": 20000, "xtol": 1e-6}
+    )
+    x = polished.x if polished.fun < best.fun else best.x
+    pts, normals, penalty = contacts(x)
+    error = grasp_quality(pts, normals, mu=mu, torque_length=torque_length).error
+    print(
+        f"{hand.name}/{name}: QP residual {error:.4g} at mu {mu}, constraint miss {np.sqrt(penalty) * 1000:.2f} mm"
+    )
+    q = {j: float(v) for j, v in zip(joints, x[: len(joints)], strict=True)}
+    centre = x[len(joints) :]
+    kp = {k.link: k.name for k in hand.description.keypoints if k.link in links and k.name.endswith("_pad")}
+    keypoints = [kp[k] for k in links]
+    return _finish(hand, grasp_type, name, q, keypoints, {k: centre for k in keypoints}, {}, notes)
+
+
 SHADOW_TIPS = ["rh_ffdistal_pad", "rh_mfdistal_pad", "rh_rfdistal_pad", "rh_lfdistal_pad", "rh_thdistal_pad"]
 
 TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
@@ -211,6 +308,18 @@ TEMPLATES: dict[str, Callable[[], tuple[GraspTemplate, str]]] = {
     # low-friction quality filter. These two open the hand to its reach, the sphere touching the palm.
     "allegro/fingertip_xxxl": lambda: allegro_palm_sphere("fingertip_xxxl", 0.105),
     "allegro/fingertip_xxxxl": lambda: allegro_palm_sphere("fingertip_xxxxl", 0.12),
+    # Round objects of 11-12 cm radius (YCB fruit, balls and cans at half-diagonal 0.20 m) still had no
+    # candidate: the pads of both templates above sit on one cap. The hand can hold such a sphere by
+    # its fingertips alone, spread wide with the thumb well down the far side (searched, not shaped).
+    "allegro/fingertip_span": lambda: quality_sphere_template(
+        "allegro",
+        "fingertip",
+        "fingertip_span",
+        ["ff_tip", "mf_tip", "rf_tip", "th_tip"],
+        0.115,
+        "four fingertips spread on a virtual sphere of radius 11.5 cm, placed by a search for the best "
+        "grasp quality at the alignment's friction (tools/author_templates.py quality_sphere_template)",
+    ),
     "shadow/fingertip_large": lambda: sphere_template(
         "shadow",
         "fingertip",

@@ -38,6 +38,7 @@ def test_align_cli_writes_candidates_summary_and_mcap(tmp_path: Path, demo_objec
         "fingertip_box",
         "fingertip_large",
         "fingertip_narrow",
+        "fingertip_span",
         "fingertip_wide",
         "fingertip_xl",
         "fingertip_xxl",

@@ -30,6 +30,7 @@ BUNDLED = {
         "fingertip_xxl",
         "fingertip_xxxl",
         "fingertip_xxxxl",
+        "fingertip_span",
         "fingertip_box",
     },
     "shadow": {"1_large_diameter", "6_prismatic_4_finger"},
@@ -75,6 +76,30 @@ def test_fingertip_template_contacts_face_a_common_centre(allegro) -> None:
         )
         assert q.error < 1e-3, f"{name}: contacts cannot balance (e = {q.error:.3g})"
         assert set(geo.group_names) == {"index", "middle", "ring", "thumb"}
+
+
+def test_span_template_holds_its_sphere_at_the_alignment_friction(allegro) -> None:
+    """``fingertip_span`` was searched for a sphere of 11.5 cm radius (round objects at
+    half-diagonal 0.20 m): its four contacts lie on that sphere, face its centre, pass the
+    alignment's low-friction quality filter (μ 0.2, e < 0.01, torques over the half-diagonal)
+    and balance at the validation friction. The IK-shaped ``fingertip_xxxxl`` (12 cm, touching
+    the palm) does not pass that filter: its pads sit on one cap."""
+    from dexonomy_core.quality import grasp_quality
+
+    def quality(name: str, mu: tuple[float, float]) -> tuple[float, float]:
+        geo = template_geometry(allegro, TemplateLibrary(allegro).get(name))
+        centre = aim_point(geo.contact_points, geo.contact_normals)
+        radius = float(np.mean(np.linalg.norm(geo.contact_points - centre, axis=1)))
+        e = grasp_quality(
+            geo.contact_points, geo.contact_normals, centre, mu=mu, torque_length=radius * np.sqrt(3)
+        ).error
+        return radius, e
+
+    radius, low = quality("fingertip_span", (0.2, 0.001))
+    assert abs(radius - 0.115) < 0.003
+    assert low < 0.01
+    assert quality("fingertip_span", (0.6, 0.02))[1] < 1e-3
+    assert quality("fingertip_xxxxl", (0.2, 0.001))[1] > 0.01
 
 
 def test_place_contact_on_pad_faces_the_centre(allegro) -> None:
