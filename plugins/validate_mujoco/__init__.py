@@ -32,10 +32,15 @@ def dexonomy_register_stages(registry: StageRegistry) -> None:
     registry.add("validate", "mujoco", _stage_factory)
 
 
+DEXGRASPBENCH_FORCE_FRAME = "world"
+"""The frame whose axes the six forces follow for DexGraspBench files: the file's world, as
+DexGraspBench applies them (one definition for the lazy reader here and the real one)."""
+
+
 class _LazyDexGraspBenchReader:
     """The DexGraspBench reader, imported when first used (plugins load for ``--help`` too)."""
 
-    force_frame = "world"
+    force_frame = DEXGRASPBENCH_FORCE_FRAME
 
     def claims(self, paths: Any) -> bool:
         return bool(self._impl().claims(paths))
@@ -64,6 +69,7 @@ def validate_dexgraspbench(*args: Any, **kwargs: Any) -> Any:
 
 
 __all__ = [
+    "DEXGRASPBENCH_FORCE_FRAME",
     "dexonomy_register_grasp_readers",
     "dexonomy_register_stages",
     "validate_dexgraspbench",

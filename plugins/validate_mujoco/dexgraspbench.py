@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from dexonomy_plugins.validate_mujoco import DEXGRASPBENCH_FORCE_FRAME
 from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
 from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from dexonomy_plugins.validate_mujoco.engine import ValidationOutcome
@@ -215,7 +216,7 @@ class DexGraspBenchReader:
     (registered as ``dexgraspbench``). The six forces follow the file's world axes, as
     DexGraspBench applies them (files of ``dexonomy export`` are in the object's frame)."""
 
-    force_frame = "world"
+    force_frame = DEXGRASPBENCH_FORCE_FRAME
 
     def claims(self, paths: Sequence[Path]) -> bool:
         """Files ending in ``.npy``, or folders (searched for them)."""
