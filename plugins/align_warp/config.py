@@ -44,6 +44,10 @@ class AlignConfig:
             root moves far less easily). Shadow 2_small_diameter on YCB banana / marker: the
             palm started 7-13 mm off at 1 and within 4 mm at 20.
         steps: Adam iterations.
+        keep_best: hand on each sample's lowest-energy iterate (the start included) rather than
+            the last. Adam's steps (``lr_trans`` 5 mm) are large against a thin object: started
+            at the very pose of a validated marker grasp (half-diagonal 0.08 m, 2.4 cm thick),
+            where every contact matched, the last iterate of 3 of 4 such templates no longer did.
         lr_rot: Adam step on the quaternion components (dimensionless).
         lr_trans: Adam step on the translation, metres.
         lr_scale: Adam step on log-scale.
@@ -100,6 +104,7 @@ class AlignConfig:
     k_n: float = 1.0
     palm_contact_weight: float = 20.0
     steps: int = 100
+    keep_best: bool = True
     lr_rot: float = 1e-2
     lr_trans: float = 5e-3
     lr_scale: float = 1e-2

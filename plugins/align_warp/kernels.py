@@ -88,6 +88,21 @@ def energy_kernel(
 
 
 @wp.kernel
+def keep_best_kernel(
+    energy: wp.array(dtype=float),
+    params: wp.array2d(dtype=float),
+    best_energy: wp.array(dtype=float),
+    best_params: wp.array2d(dtype=float),
+):
+    """Remember each sample's lowest-energy parameters so far (one thread per sample)."""
+    i = wp.tid()
+    if energy[i] < best_energy[i]:
+        best_energy[i] = energy[i]
+        for k in range(8):
+            best_params[i, k] = params[i, k]
+
+
+@wp.kernel
 def adam_kernel(
     params: wp.array2d(dtype=float),
     grad: wp.array2d(dtype=float),

@@ -144,6 +144,33 @@ class WarpScene:
             device=self.device,
         )
 
+    def energy_forward(self, params: wp.array, k_p: float, k_n: float) -> None:
+        """Zero and compute ``self.energy`` from the current nearest points (no tape)."""
+        from dexonomy_core.warp_support import import_warp
+
+        wp = import_warp()
+        from dexonomy_plugins.align_warp import kernels
+
+        self.energy.zero_()
+        wp.launch(
+            kernels.energy_kernel,
+            dim=self.n,
+            inputs=[
+                params,
+                self.tpl_idx,
+                self.hand_p,
+                self.hand_n,
+                self.contact_w,
+                self.y,
+                self.nf,
+                self.m,
+                k_p,
+                k_n,
+            ],
+            outputs=[self.energy],
+            device=self.device,
+        )
+
     def record_energy(self, params: wp.array, k_p: float, k_n: float) -> wp.Tape:
         """Zero and compute ``self.energy`` from the current nearest points, on a new tape."""
         from dexonomy_core.warp_support import import_warp
@@ -204,8 +231,9 @@ def energy_and_gradient(
 def optimise(
     scene: WarpScene, params0: np.ndarray, cfg: AlignConfig, scale_bounds: tuple[float, float]
 ) -> np.ndarray:
-    """Adam on all samples at once; returns the final (N, 8) parameters (device arrays left with
-    the nearest points of the final pose in ``scene.y`` / ``scene.nf``)."""
+    """Adam on all samples at once; returns the (N, 8) parameters (device arrays left with the
+    nearest points of that pose in ``scene.y`` / ``scene.nf``): the final iterate, or with
+    ``cfg.keep_best`` each sample's lowest-energy iterate (the start included)."""
     from dexonomy_core.warp_support import import_warp
 
     wp = import_warp()
@@ -222,10 +250,25 @@ def optimise(
     ones = wp.ones(scene.n, dtype=float, device=dev)
     log_lo, log_hi = float(np.log(scale_bounds[0])), float(np.log(scale_bounds[1]))
     tape = None
+    best_energy = wp.full(scene.n, float("inf"), dtype=float, device=dev) if cfg.keep_best else None
+    best_params = wp.clone(params) if cfg.keep_best else None
+
+    def keep_best() -> None:
+        wp.launch(
+            kernels.keep_best_kernel,
+            dim=scene.n,
+            inputs=[scene.energy, params, best_energy, best_params],
+            device=dev,
+        )
+
     for k in range(cfg.steps):
         scene.closest(params)
         if tape is None:  # the energy launch only reads its inputs: record once, replay its adjoint
             tape = scene.record_energy(params, cfg.k_p, cfg.k_n)
+        elif cfg.keep_best:
+            scene.energy_forward(params, cfg.k_p, cfg.k_n)
+        if cfg.keep_best:
+            keep_best()
         tape.backward(grads={scene.energy: ones})
         frac = k / max(cfg.steps - 1, 1)
         wp.launch(
@@ -250,6 +293,11 @@ def optimise(
         )
         tape.zero()
     scene.closest(params)
+    if best_params is not None:
+        scene.energy_forward(params, cfg.k_p, cfg.k_n)
+        keep_best()
+        params = best_params
+        scene.closest(params)
     return params.numpy().astype(np.float64)
 
 

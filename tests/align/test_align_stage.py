@@ -188,3 +188,23 @@ def test_cuda_runs_the_same_code() -> None:
     assert (
         abs(gpu.removed_by["contact_match"] - cpu.removed_by["contact_match"]) <= 0.02 * inputs.total_samples
     )
+
+
+def test_optimisation_hands_on_each_samples_lowest_energy_iterate() -> None:
+    """With ``keep_best`` the pose handed on is never worse than where a sample started nor
+    than Adam's last iterate (whose steps can overshoot a thin object's narrow basin)."""
+    from dexonomy_plugins.align_warp.config import AlignConfig
+    from dexonomy_plugins.align_warp.sampling import sample_initial_poses
+    from dexonomy_plugins.align_warp.stage import WarpScene, energy_and_gradient, optimise, pack_params
+
+    obj, scale = cylinder()
+    inputs = AlignmentInputs([cylinder_template()], [obj], [scale], samples=128, seed=3)
+    samples = sample_initial_poses(inputs)
+    scene = WarpScene(inputs, samples.template_index, samples.object_index, "cpu")
+    start = pack_params(samples.obj_quat, samples.obj_pos, samples.scale)
+    last = optimise(scene, start.copy(), AlignConfig(keep_best=False), (scale, scale))
+    best = optimise(scene, start.copy(), AlignConfig(keep_best=True), (scale, scale))
+    k_p, k_n = AlignConfig().k_p, AlignConfig().k_n
+    e_start, e_last, e_best = (energy_and_gradient(scene, p, k_p, k_n)[0] for p in (start, last, best))
+    assert np.all(e_best <= e_start + 1e-6) and np.all(e_best <= e_last + 1e-6)
+    assert np.any(e_best < e_last - 1e-6)  # some samples ended above their best: the option matters
