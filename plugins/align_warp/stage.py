@@ -144,14 +144,13 @@ class WarpScene:
             device=self.device,
         )
 
-    def energy_forward(self, params: wp.array, k_p: float, k_n: float) -> None:
-        """Zero and compute ``self.energy`` from the current nearest points (no tape)."""
+    def _launch_energy(self, params: wp.array, k_p: float, k_n: float) -> None:
+        """Add the energy of the current nearest points into ``self.energy`` (one launch)."""
         from dexonomy_core.warp_support import import_warp
 
         wp = import_warp()
         from dexonomy_plugins.align_warp import kernels
 
-        self.energy.zero_()
         wp.launch(
             kernels.energy_kernel,
             dim=self.n,
@@ -171,34 +170,21 @@ class WarpScene:
             device=self.device,
         )
 
+    def energy_forward(self, params: wp.array, k_p: float, k_n: float) -> None:
+        """Zero and compute ``self.energy`` from the current nearest points (no tape)."""
+        self.energy.zero_()
+        self._launch_energy(params, k_p, k_n)
+
     def record_energy(self, params: wp.array, k_p: float, k_n: float) -> wp.Tape:
         """Zero and compute ``self.energy`` from the current nearest points, on a new tape."""
         from dexonomy_core.warp_support import import_warp
 
         wp = import_warp()
-        from dexonomy_plugins.align_warp import kernels
 
         self.energy.zero_()
         tape = wp.Tape()
         with tape:
-            wp.launch(
-                kernels.energy_kernel,
-                dim=self.n,
-                inputs=[
-                    params,
-                    self.tpl_idx,
-                    self.hand_p,
-                    self.hand_n,
-                    self.contact_w,
-                    self.y,
-                    self.nf,
-                    self.m,
-                    k_p,
-                    k_n,
-                ],
-                outputs=[self.energy],
-                device=self.device,
-            )
+            self._launch_energy(params, k_p, k_n)
         return tape
 
 
