@@ -2,12 +2,11 @@
 
 Registers the stage ``validate:mujoco`` and the grasp reader ``dexgraspbench`` (files of
 BODex, DexGraspNet, the reference code or ``dexonomy export``). Nothing heavy is imported here;
-MuJoCo is imported when a stage is built. Re-judging runs and files goes through
-:func:`dexonomy_core.validation.validate` (``dexonomy validate``); the files alone, without the
-stage, through::
+MuJoCo is imported when a stage is built. Runs and grasp files alike are re-judged through
+:func:`dexonomy_core.validation.validate` (``dexonomy validate``)::
 
-    from dexonomy_plugins.validate_mujoco import validate_dexgraspbench
-    results = validate_dexgraspbench("exported/graspdata", hand="allegro", friction="hard", jobs=2)
+    from dexonomy_core.validation import validate
+    report = validate("exported/graspdata", hand="allegro", friction="hard", jobs=2)
 """
 
 from __future__ import annotations
@@ -61,16 +60,8 @@ def dexonomy_register_grasp_readers(registry: GraspReaderRegistry) -> None:
     registry.add("dexgraspbench", _LazyDexGraspBenchReader())
 
 
-def validate_dexgraspbench(*args: Any, **kwargs: Any) -> Any:
-    """Validate DexGraspBench-format grasp files; see :func:`.dexgraspbench.validate_dexgraspbench`."""
-    from dexonomy_plugins.validate_mujoco.dexgraspbench import validate_dexgraspbench as impl
-
-    return impl(*args, **kwargs)
-
-
 __all__ = [
     "DEXGRASPBENCH_FORCE_FRAME",
     "dexonomy_register_grasp_readers",
     "dexonomy_register_stages",
-    "validate_dexgraspbench",
 ]

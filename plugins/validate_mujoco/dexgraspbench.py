@@ -1,4 +1,4 @@
-"""Read and validate grasp files in the DexGraspBench format (docs/protocol.md "Export").
+"""Read grasp files in the DexGraspBench format (docs/protocol.md "Export").
 
 One file per grasp, ``np.save(path, dict)`` (a pickled dict, loaded with ``allow_pickle``),
 usually under ``<root>/graspdata/<object>/<config>/<i>.npy``, with the keys
@@ -14,22 +14,19 @@ usually under ``<root>/graspdata/<object>/<config>/<i>.npy``, with the keys
 
 This reader is written from that table alone, independent of any writer, so that a round trip
 through it catches a wrong root frame or joint order in an exporter. Pickle files run code
-when loaded: validate only files you trust.
+when loaded: validate only files you trust. Validating such files is
+:func:`dexonomy_core.validation.validate` (``dexonomy validate FILES --hand H``), which reads them
+through :class:`DexGraspBenchReader` (registered as ``dexgraspbench``).
 """
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from dexonomy_plugins.validate_mujoco import DEXGRASPBENCH_FORCE_FRAME
-from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
-from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
-from dexonomy_plugins.validate_mujoco.engine import ValidationOutcome
 
 from dexonomy_core.errors import ConfigError, DexonomyError, ObjectError
 from dexonomy_core.records.grasp import HandPose, RefinedGrasp
@@ -132,85 +129,6 @@ def find_grasp_files(paths: str | Path | Iterable[str | Path]) -> list[Path]:
     return sorted(found)
 
 
-@dataclass(frozen=True)
-class FileVerdict:
-    """The validation of one grasp file."""
-
-    path: Path
-    id: str
-    outcome: ValidationOutcome
-
-    def to_dict(self) -> dict[str, Any]:
-        return {"path": str(self.path), "id": self.id, **self.outcome.to_dict()}
-
-
-def validate_dexgraspbench(
-    paths: str | Path | Iterable[str | Path],
-    hand: str,
-    *,
-    friction: str | tuple[float, float] = "normal",
-    jobs: int = 1,
-    config: MujocoValidateConfig | dict[str, Any] | None = None,
-    out_dir: str | Path | None = None,
-    progress: Callable[[int], None] | None = None,
-) -> list[FileVerdict]:
-    """Validate DexGraspBench grasp files with the MuJoCo protocol.
-
-    Args:
-        paths: grasp files and/or folders searched recursively for ``*.npy``.
-        hand: the hand the grasps are for (registered name or hand.yaml path); its joint
-            count must match the files.
-        friction: ``"normal"``, ``"hard"`` or a (tangential, torsional) pair.
-        jobs: worker processes.
-        config: other validator settings (``friction`` and ``jobs`` above override it).
-        out_dir: if given, write ``validation.jsonl`` (one line per file) and
-            ``summary.json`` (counts, success rate, settings) there.
-        progress: called with the number of grasps finished since the last call.
-
-    Returns:
-        One :class:`FileVerdict` per file, sorted by path. Unreadable files fail with
-        ``outcome.filter == "input"`` and the reason; the others are validated.
-    """
-    base = config.model_dump() if isinstance(config, MujocoValidateConfig) else dict(config or {})
-    base.update(friction=friction, jobs=jobs)
-    cfg = MujocoValidateConfig.model_validate(base)
-    files = find_grasp_files(paths)
-    grasp_id = _id_namer(paths)
-    n_joints = _hand_joint_count(hand)
-    verdicts: list[FileVerdict | None] = [None] * len(files)
-    jobs_list: list[ValidationJob] = []
-    where: list[int] = []
-    for i, f in enumerate(files):
-        try:
-            g = _checked(f, hand, n_joints)
-        except DexonomyError as exc:
-            verdicts[i] = FileVerdict(
-                f, grasp_id(f), ValidationOutcome(success=False, reason=str(exc), filter="input")
-            )
-            continue
-        jobs_list.append(
-            ValidationJob(
-                id=grasp_id(f),
-                hand=hand,
-                object_folder=str(g.obj_path),
-                scale=g.obj_scale,
-                obj_pose=g.obj_pose,
-                pregrasp=g.pregrasp_qpos,
-                grasp=g.grasp_qpos,
-                squeeze=g.squeeze_qpos,
-            )
-        )
-        where.append(i)
-    for i, job, outcome in zip(
-        where, jobs_list, validate_jobs(jobs_list, cfg, progress=progress), strict=True
-    ):
-        verdicts[i] = FileVerdict(files[i], job.id, outcome)
-    result = [v for v in verdicts if v is not None]
-    if out_dir is not None:
-        write_results(result, out_dir, cfg, hand)
-    return result
-
-
 class DexGraspBenchReader:
     """The DexGraspBench format as a grasp reader of :func:`dexonomy_core.validation.validate`
     (registered as ``dexgraspbench``). The six forces follow the file's world axes, as
@@ -275,39 +193,3 @@ def _checked(path: Path, hand: str, n_joints: int) -> DexGraspBenchGrasp:
     if not (g.obj_path / "urdf" / "meshes").is_dir():
         raise ObjectError(f"{path}: object folder {g.obj_path} has no urdf/meshes", "prepare the object")
     return g
-
-
-def _hand_joint_count(hand: str) -> int:
-    from dexonomy_core.hand import load_hand
-
-    return int(load_hand(hand).dof)
-
-
-def write_results(
-    verdicts: list[FileVerdict], out_dir: str | Path, config: MujocoValidateConfig, hand: str
-) -> None:
-    """Write ``validation.jsonl`` and ``summary.json`` into ``out_dir``."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    tmp = out / "validation.jsonl.tmp"
-    with tmp.open("w") as fh:
-        for v in verdicts:
-            fh.write(json.dumps(v.to_dict(), allow_nan=True) + "\n")
-    tmp.replace(out / "validation.jsonl")
-    n = len(verdicts)
-    ok = sum(v.outcome.success for v in verdicts)
-    by_filter: dict[str, int] = {}
-    for v in verdicts:
-        if not v.outcome.success:
-            by_filter[v.outcome.filter] = by_filter.get(v.outcome.filter, 0) + 1
-    summary = {
-        "hand": hand,
-        "friction": config.friction_name,
-        "grasps": n,
-        "successes": ok,
-        "success_rate": ok / n if n else float("nan"),
-        "failures_by_filter": by_filter,
-        "protocol": config.protocol(),
-        "cpu_seconds": sum(v.outcome.cpu_seconds for v in verdicts),
-    }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True))

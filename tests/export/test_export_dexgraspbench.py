@@ -109,7 +109,7 @@ def _validator_available() -> bool:
 )
 def test_round_trip_export_read_back_revalidate_same_verdicts(tmp_path: Path) -> None:
     """Validate real Allegro cube grasps, store them, export, read back independently, re-validate."""
-    from dexonomy_plugins.validate_mujoco.dexgraspbench import read_grasp_file, validate_dexgraspbench
+    from dexonomy_plugins.validate_mujoco.dexgraspbench import read_grasp_file
     from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
     from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
 
@@ -165,12 +165,9 @@ def test_round_trip_export_read_back_revalidate_same_verdicts(tmp_path: Path) ->
     assert sorted(report.ids) == sorted(ours)
     for path in report.files:  # the independent reader accepts every file
         assert read_grasp_file(path).grasp_qpos.shape == (7 + 16,)
-    verdicts = validate_dexgraspbench(out / "graspdata", "allegro", friction="normal")
-    file_to_id = dict(zip(report.files, report.ids, strict=True))
-    theirs = {file_to_id[v.path]: v.outcome.success for v in verdicts}
-    assert theirs == ours
-    from dexonomy_core.validation import validate  # the same through the core API and the stage
+    from dexonomy_core.validation import validate  # the reader of `dexonomy validate`, the stage
 
+    file_to_id = dict(zip(report.files, report.ids, strict=True))
     core = validate(out / "graspdata", hand="allegro", friction="normal")
     assert {file_to_id[Path(core.paths[i])]: ok for i, ok in core.verdicts().items()} == ours
 
@@ -182,5 +179,5 @@ def test_round_trip_export_read_back_revalidate_same_verdicts(tmp_path: Path) ->
             [pose_multiply(data[key][:7], np.array([-0.03, 0, 0, 1.0, 0, 0, 0])), data[key][7:]]
         )
     np.save(holds, data)
-    (bad,) = validate_dexgraspbench(holds, "allegro", friction="normal")
-    assert not bad.outcome.success
+    (bad,) = validate(holds, hand="allegro", friction="normal").grasps
+    assert not bad.success

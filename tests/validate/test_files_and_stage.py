@@ -10,12 +10,13 @@ import numpy as np
 import pytest
 from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
 from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
-from dexonomy_plugins.validate_mujoco.dexgraspbench import read_grasp_file, validate_dexgraspbench
+from dexonomy_plugins.validate_mujoco.dexgraspbench import read_grasp_file
 from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
 from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
 
 from dexonomy_core.records.grasp import HandPose, RefinedGrasp
 from dexonomy_core.stages.conformance import StageConformance
+from dexonomy_core.validation import validate
 
 EDGE = 0.04
 SCALE = EDGE / 2 * math.sqrt(3)  # the normalised cube has an AABB diagonal of 2
@@ -61,23 +62,27 @@ def write_dexgraspbench(root, folder, grasps):
 
 
 def test_dexgraspbench_files_are_judged_like_the_validator(tmp_path, cube_folder, grasps):
+    """Files read by the dexgraspbench reader get the verdicts of the validator run directly on
+    the same poses, each file under its path-derived id."""
     paths = write_dexgraspbench(tmp_path, cube_folder, grasps)
     g = read_grasp_file(paths["holds"])
     assert g.obj_path == cube_folder and g.grasp_qpos.shape == (23,)
-    (tmp_path / "graspdata" / "broken.npy").write_bytes(b"not numpy")
-    out = tmp_path / "out"
-    verdicts = validate_dexgraspbench(tmp_path / "graspdata", "allegro", friction="normal", out_dir=out)
-    by_path = {v.path: v for v in verdicts}
-    assert by_path[paths["holds"]].outcome.success
-    assert not by_path[paths["no_squeeze"]].outcome.success
-    assert by_path[paths["away"]].outcome.filter == "displacement"
-    broken = by_path[tmp_path / "graspdata" / "broken.npy"].outcome
-    assert broken.filter == "input" and "cannot be read" in broken.reason
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["grasps"] == 4 and summary["successes"] == 1 and summary["friction"] == "normal"
-    lines = (out / "validation.jsonl").read_text().splitlines()
-    ids = sorted(json.loads(line)["id"] for line in lines)
-    assert ids[0] == "broken" and ids[1:] == [f"cube/{paths['holds'].parent.name}/{i}" for i in range(3)]
+    report = validate(tmp_path / "graspdata", hand="allegro", friction="normal")
+    by_path = {Path(report.paths[g.id]): g for g in report.grasps}
+    direct = validate_jobs(
+        [
+            ValidationJob(n, "allegro", str(cube_folder), SCALE, g["obj_pose"], g["pregrasp"], g["grasp"], g["squeeze"])
+            for n, g in grasps.items()
+        ],
+        MujocoValidateConfig(force_frame="world"),
+    )  # fmt: skip
+    for (name, path), outcome in zip(paths.items(), direct, strict=True):
+        judged = by_path[path]
+        assert judged.validation is not None and judged.validation.success == outcome.success, name
+        assert judged.id == f"cube/{path.parent.name}/{path.stem}"
+    assert by_path[paths["holds"]].success and not by_path[paths["no_squeeze"]].success
+    away = by_path[paths["away"]].failed_stage
+    assert away is not None and away.filter == "displacement"
 
 
 def test_core_validate_judges_files_through_the_registered_stage_and_reader(tmp_path, cube_folder, grasps):
@@ -85,16 +90,15 @@ def test_core_validate_judges_files_through_the_registered_stage_and_reader(tmp_
     reader and judges them with the registered validate stage: the verdicts of the direct
     file path, a broken file recorded as an input failure, a batch that carries on."""
     from dexonomy_core.errors import ConfigError, UnknownNameError
-    from dexonomy_core.validation import validate
 
     paths = write_dexgraspbench(tmp_path, cube_folder, grasps)
     (tmp_path / "graspdata" / "broken.npy").write_bytes(b"not numpy")
-    direct = {
-        str(v.path): v.outcome.success for v in validate_dexgraspbench(tmp_path / "graspdata", "allegro")
-    }
     report = validate(tmp_path / "graspdata", hand="allegro", friction="normal", out=tmp_path / "out")
     assert report.source == "dexgraspbench" and len(report.grasps) == 4
-    assert {report.paths[i]: ok for i, ok in report.verdicts().items()} == direct
+    expected = {"holds": True, "no_squeeze": False, "away": False}
+    assert {report.paths[i]: ok for i, ok in report.verdicts().items() if i != "broken"} == {
+        str(paths[name]): ok for name, ok in expected.items()
+    }
     assert report.verdicts()[f"cube/{paths['holds'].parent.name}/0"] and report.successes == 1
     broken = next(g for g in report.grasps if g.id == "broken")
     assert broken.validation is not None and "cannot be read" in broken.validation.reason
@@ -115,7 +119,7 @@ def test_a_third_party_grasp_reader_plugin_feeds_the_core_validate(
     from dexonomy_core import plugins
     from dexonomy_core.hand import load_hand
     from dexonomy_core.hookspecs import hookimpl
-    from dexonomy_core.validation import ReadGrasp, validate
+    from dexonomy_core.validation import ReadGrasp
 
     joints = tuple(load_hand("allegro").joint_names)
 
@@ -172,8 +176,9 @@ def test_cli_validates_files_and_prints_the_count(tmp_path, cube_folder, grasps,
 
 def test_wrong_hand_for_the_files_is_an_input_failure(tmp_path, cube_folder, grasps):
     write_dexgraspbench(tmp_path, cube_folder, {"holds": grasps["holds"]})
-    (verdict,) = validate_dexgraspbench(tmp_path / "graspdata", "shadow")
-    assert verdict.outcome.filter == "input" and "needs 29" in verdict.outcome.reason
+    (judged,) = validate(tmp_path / "graspdata", hand="shadow").grasps
+    failed = judged.failed_stage
+    assert failed is not None and failed.filter == "input" and "needs 29" in failed.reason
 
 
 @pytest.mark.slow
