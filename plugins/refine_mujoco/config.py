@@ -56,6 +56,13 @@ class MujocoRefineConfig(StageConfig):
             penetration of 0.03-0.5 mm, mostly ``mf_tip``-``rf_distal``; with them 1 did).
         root_weld_solref: ``[timeconst s, dampratio]`` of the soft weld that holds the hand's
             free root to a mocap body at its start pose (the root yields a little to the forces).
+            At MuJoCo's default 0.02 s the root moved 0.2-0.3 mm / 1-3° while a finger stopped
+            2.1-5 mm short of the object (its joints cannot close the gap alone): re-refining the
+            126 contact-filter failures of the Allegro fingertip protocol on the thin YCB objects
+            (marker and banana at 0.05, spatula, scissors, screwdriver at 0.05), 39 passed at
+            0.05 s (root 0.5-1 mm / 3-5°), 41 at 0.2 s, 0 at 0.02 s. The full protocol (18 YCB x
+            6 scales x 20 attempts x 2 epochs, seed 0, normal): GSR 67.8 -> 69.2 %, per request
+            62.3 -> 63.8 %, OSR 95.4 -> 99.1 %, PD and SPD 0.
         hold_actuators: keep the position actuators on with their targets reset to the current
             joints every outer step (they damp the motion); False disables actuation.
         hand_self_collision: let hand links collide with each other in the simulation.
@@ -157,7 +164,7 @@ class MujocoRefineConfig(StageConfig):
     recompute_targets: bool = False
     early_stop_m: float = Field(1e-4, ge=0)
     relax_outer_steps: int = Field(5, ge=0)
-    root_weld_solref: tuple[float, float] = (0.02, 1.0)
+    root_weld_solref: tuple[float, float] = (0.05, 1.0)
     hold_actuators: bool = True
     hand_self_collision: bool = True
     self_contact_solref: tuple[float, float] | None = (0.004, 1.0)

@@ -13,7 +13,8 @@ the alignment put it. How one attempt runs:
    (``mj_jac``), written to ``qfrc_applied`` before every step (``mj_step1`` / ``mj_step2``, so
    the Jacobians are those of the current pose). The root's six free-joint columns take their
    share too: **the root is free but held** by a soft weld (``root_weld_solref``) to a mocap
-   body at its start pose, so it yields a little to the forces and no more.
+   body at its start pose, so it yields to the forces by about a millimetre and a few degrees
+   (enough for a finger whose joints cannot close its gap alone) and no more.
 3. **Quasi-static.** ``outer_steps`` (20) × ``substeps`` (10) steps of ``timestep`` (2 ms);
    before each outer step the velocities are zeroed and the position actuators' targets are set
    to the current joints (they damp, they do not pull back). Gravity off, frictionless contacts
