@@ -2,6 +2,7 @@
 
     python tools/bench/align.py --samples 10000 [--device cpu|cuda] [--objects primitives|ycb|FILE.npz]
         [--steps 100] [--repeat 2] [--json out/bench/align.json] [--save-objects FILE.npz]
+        [--align '{"keep_best": false}']
 
 ``--samples`` is the total number of initial samples of one run (split evenly over the objects).
 Templates: the synthetic 4-fingertip templates of ``dexonomy_plugins.align_warp.synthetic``
@@ -11,11 +12,14 @@ Objects: ``primitives`` (sphere, box, cylinder; numpy only), ``ycb`` (the scans 
 ``--ycb-dir``, loaded with trimesh, simplified to ``--faces`` faces, at their real size), or an
 ``.npz`` written by ``--save-objects`` (numpy only: carry it to a GPU machine without trimesh).
 The first run of each device pays the Warp compile (cached afterwards); timings exclude it.
+``--align`` takes a JSON object of further alignment settings (a comparison on the same machine:
+run the bench once with and once without them).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 from pathlib import Path
@@ -137,6 +141,7 @@ def main() -> None:
     ap.add_argument("--quality-backend", default="warp", choices=["warp", "numpy"])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--json", default="out/bench/align.json")
+    ap.add_argument("--align", default="{}", help="JSON object of alignment settings to override")
     ap.add_argument("--save-objects", default=None, help="write the loaded objects to this .npz and go on")
     ap.add_argument(
         "--templates",
@@ -175,7 +180,10 @@ def main() -> None:
     if args.save_templates:
         save_templates(Path(args.save_templates), templates)
     per_object = max(1, args.samples // len(objs))
-    stage = WarpAligner({"steps": args.steps, "quality_backend": args.quality_backend}, device=args.device)
+    overrides = json.loads(args.align)
+    stage = WarpAligner(
+        {"steps": args.steps, "quality_backend": args.quality_backend, **overrides}, device=args.device
+    )
 
     def run_all(seed: int):
         """One stage call per object (its own scale), like the CLI's per object-scale runs."""
@@ -206,7 +214,8 @@ def main() -> None:
         rows.append([r, results[0].device, samples, total, samples / total, phases["optimisation"],
                      phases["skeleton"], phases["quality"], phases["dedup"], kept])  # fmt: skip
     print_table(
-        f"align_warp throughput ({args.objects}, {len(objs)} objects, {args.steps} Adam steps)",
+        f"align_warp throughput ({args.objects}, {len(objs)} objects, {args.steps} Adam steps, "
+        f"overrides {overrides})",
         [
             "run",
             "device",
@@ -253,6 +262,7 @@ def main() -> None:
             "object_names": [o.name for o in objs],
             "scales_m": scales,
             "samples_per_run": per_object * len(objs),
+            "overrides": overrides,
             "config": warm[0].config,
             "warmup_kernel_load_s": warm[0].timings["kernel_load"],
             "runs": timed,
