@@ -62,7 +62,13 @@ class MujocoRefineConfig(StageConfig):
             (marker and banana at 0.05, spatula, scissors, screwdriver at 0.05), 39 passed at
             0.05 s (root 0.5-1 mm / 3-5°), 41 at 0.2 s, 0 at 0.02 s. The full protocol (18 YCB x
             6 scales x 20 attempts x 2 epochs, seed 0, normal): GSR 67.8 -> 69.2 %, per request
-            62.3 -> 63.8 %, OSR 95.4 -> 99.1 %, PD and SPD 0.
+            62.3 -> 63.8 %, OSR 95.4 -> 99.1 %, PD and SPD 0. Per type (all types, 18 YCB x
+            0.05/0.08 x 2 attempts), candidates validated, with palm templates at
+            ``palm_root_weld_solref``: Inspire 380 -> 403, Allegro 112 -> 144, Shadow 694 -> 707.
+        palm_root_weld_solref: the same weld for a template with a palm contact, whose palm springs
+            (``palm_contact_gain``) already move the root: Shadow 1_large_diameter (18 YCB x
+            0.05-0.14 x 4 attempts x 2 epochs, the 22 object-scales both runs reached) validated 41
+            of 76 at 0.02 s against 24 of 72 at 0.05 s (more rotations under the forces).
         hold_actuators: keep the position actuators on with their targets reset to the current
             joints every outer step (they damp the motion); False disables actuation.
         hand_self_collision: let hand links collide with each other in the simulation.
@@ -165,6 +171,7 @@ class MujocoRefineConfig(StageConfig):
     early_stop_m: float = Field(1e-4, ge=0)
     relax_outer_steps: int = Field(5, ge=0)
     root_weld_solref: tuple[float, float] = (0.05, 1.0)
+    palm_root_weld_solref: tuple[float, float] = (0.02, 1.0)
     hold_actuators: bool = True
     hand_self_collision: bool = True
     self_contact_solref: tuple[float, float] | None = (0.004, 1.0)

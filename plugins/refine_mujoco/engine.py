@@ -88,6 +88,8 @@ FILTERS = ("joint_limits", "penetration", "self_penetration", "contact", "qualit
 
 ROOT_TARGET = "refine_root_target"
 """Name of the mocap body the hand root is welded to."""
+ROOT_WELD = "dexonomy_root_weld"
+"""Name of the weld equality that holds the hand root to :data:`ROOT_TARGET`."""
 
 
 @dataclass
@@ -216,6 +218,7 @@ class Refiner:
         target = spec.worldbody.add_body(name=ROOT_TARGET)
         target.mocap = True
         eq = spec.add_equality()
+        eq.name = ROOT_WELD
         eq.type = mujoco.mjtEq.mjEQ_WELD
         eq.objtype = mujoco.mjtObj.mjOBJ_BODY
         eq.name1 = self.hand.root_body
@@ -535,6 +538,8 @@ class Refiner:
         bodies = np.array([b.body_ids[ln] for ln in links])
         palm = set(self.palm_links)
         gain = np.array([cfg.palm_contact_gain if ln in palm else 1.0 for ln in links])
+        weld = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, ROOT_WELD)
+        m.eq_solref[weld] = cfg.palm_root_weld_solref if palm & set(links) else cfg.root_weld_solref
         jacp = np.zeros((3, m.nv))
 
         def n_h_world() -> np.ndarray:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from types import SimpleNamespace
 from typing import Any
 
@@ -279,3 +280,30 @@ def test_palm_grasp_whose_fingers_cannot_open_clear_backs_the_hand_out(shadow: A
     poses = [p.as_qpos() for p in (out.pregrasp, out.grasp, out.squeeze)]
     verdict = validator.validate(obj.T_world_obj, *poses)
     assert verdict.success, verdict.reason
+
+
+def test_root_weld_is_softer_unless_the_template_has_a_palm_contact(allegro: Any) -> None:
+    """Fingertip templates get the soft weld (a finger may pull the root its last millimetres);
+    a template with a palm contact keeps the stiffer one (its palm springs move the root)."""
+    import mujoco
+    from dexonomy_plugins.refine_mujoco.engine import ROOT_WELD
+
+    from dexonomy_core.records.template import Contact, required_groups_from_contacts
+
+    cfg = {"root_weld_solref": (0.05, 1.0), "palm_root_weld_solref": (0.02, 1.0)}
+    refiner = Refiner(allegro, cfg)
+    case = make_case("allegro_tripod_sphere", allegro, gap_m=0.003)
+    palm_contact = Contact(link="palm", point=np.array([0.0, 0.0, 0.0]), normal=np.array([1.0, 0.0, 0.0]))
+    contacts = (*case.template.contacts, palm_contact)
+    fingers = {f.name: tuple(f.links) for f in allegro.description.fingers}
+    with_palm = replace(
+        case.template,
+        name="tripod_with_palm",
+        contacts=contacts,
+        required_groups=required_groups_from_contacts(contacts, fingers, allegro.description.palm_links),
+    )
+    for template, expected in ((case.template, 0.05), (with_palm, 0.02)):
+        refiner.refine(template, case.T_world_obj, case.pieces, key=case.object_id, torque_length=case.scale)
+        m = refiner.scene_for(case.object_id, case.pieces).scene.model
+        weld = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, ROOT_WELD)
+        assert m.eq_solref[weld][0] == pytest.approx(expected), template.name
