@@ -538,8 +538,9 @@ class Refiner:
         bodies = np.array([b.body_ids[ln] for ln in links])
         palm = set(self.palm_links)
         gain = np.array([cfg.palm_contact_gain if ln in palm else 1.0 for ln in links])
+        has_palm_contact = bool(palm.intersection(links))
         weld = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, ROOT_WELD)
-        m.eq_solref[weld] = cfg.palm_root_weld_solref if palm & set(links) else cfg.root_weld_solref
+        m.eq_solref[weld] = cfg.palm_root_weld_solref if has_palm_contact else cfg.root_weld_solref
         jacp = np.zeros((3, m.nv))
 
         def n_h_world() -> np.ndarray:
@@ -676,7 +677,7 @@ class Refiner:
         d.qpos[:] = grasp_qpos
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
-        palm_stays = cfg.pregrasp_palm_stays and bool(palm.intersection(links))
+        palm_stays = cfg.pregrasp_palm_stays and has_palm_contact
         out.pregrasp, out.pregrasp_clearance = self._pregrasp(b, palm_stays)
         stayed = out.pregrasp_clearance if palm_stays else None  # clearance with the palm staying
         if stayed is not None and not stayed >= cfg.pregrasp_palm_clearance_m and cfg.pregrasp_palm_fallback:

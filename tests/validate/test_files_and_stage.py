@@ -103,7 +103,10 @@ def test_core_validate_judges_files_through_the_registered_stage_and_reader(tmp_
     broken = next(g for g in report.grasps if g.id == "broken")
     assert broken.validation is not None and "cannot be read" in broken.validation.reason
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert summary["validated"] == 4 and summary["successes"] == 1
+    assert summary["validated"] == 4 and summary["successes"] == 1 and summary["friction"] == "normal"
+    lines = (tmp_path / "out" / "validation.jsonl").read_text().splitlines()
+    ids = sorted(json.loads(line)["id"] for line in lines)
+    assert ids[0] == "broken" and ids[1:] == [f"cube/{paths['holds'].parent.name}/{i}" for i in range(3)]
     assert summary["failures_by_filter"]["input"] == 1 and summary["failures_by_filter"]["displacement"] >= 1
     with pytest.raises(ConfigError, match="which hand"):
         validate(tmp_path / "graspdata")
