@@ -35,11 +35,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from dexonomy_core.errors import AssetError, DexonomyError, HandDescriptionError
-from dexonomy_core.hand.schema import SCHEMA_VERSION, HandDescription
+from dexonomy_core.hand.schema import MODEL_FRAME, SCHEMA_VERSION, HandDescription
 from dexonomy_core.paths import cache_dir
 
 if TYPE_CHECKING:
     import mujoco
+    import numpy as np
 
 LOADER_VERSION = "2"  # bump when the modifications change (part of the MJCF cache key)
 
@@ -108,6 +109,24 @@ class LoadedHand:
         import mujoco
 
         return mujoco.MjData(self.model)
+
+    def root_frame(self, name: str = MODEL_FRAME) -> np.ndarray:
+        """The root body's pose in frame ``name`` (7,: m + quat wxyz): ``T_frame_root``.
+
+        ``name`` is a key of the description's ``root_frames`` (the frame another tool puts
+        the hand's free joint on); a name not declared there falls back to ``model``, the
+        model file's world frame, which is read from the upstream file (all joints at zero)
+        unless declared.
+        """
+        import numpy as np
+
+        frames = self.description.root_frames
+        frame = frames.get(name) or frames.get(MODEL_FRAME)
+        if frame is not None:
+            return np.array([*frame.pos, *frame.quat], dtype=np.float64)
+        if "model_frame" not in self._cache:
+            self._cache["model_frame"] = _root_in_source_frame(self)
+        return np.array(self._cache["model_frame"], dtype=np.float64)
 
 
 # ------------------------------------------------------------------------------- reading
@@ -331,6 +350,27 @@ def build_hand(desc: HandDescription, yaml_path: Path) -> LoadedHand:
         yaml_path=yaml_path,
         source_path=source,
     )
+
+
+def _root_in_source_frame(hand: LoadedHand) -> np.ndarray:
+    """The root body's pose in the upstream model file's world frame, joints at zero."""
+    import mujoco
+    import numpy as np
+
+    spec = mujoco.MjSpec.from_file(str(hand.source_path))
+    spec.compiler.fusestatic = False  # the root body must survive as a body
+    _absolutise_files(spec, hand.source_path)
+    try:
+        model = spec.compile()
+    except Exception as exc:
+        raise HandDescriptionError(
+            f"{hand.yaml_path}: the root body's pose in {hand.source_path} cannot be read: {_one_line(exc)}",
+            f"declare it: root_frames: {{{MODEL_FRAME}: {{pos: [x, y, z], quat: [w, x, y, z]}}}}",
+        ) from exc
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    body = model.body(hand.root_body).id
+    return np.concatenate([data.xpos[body], data.xquat[body]])
 
 
 def _one_line(exc: BaseException) -> str:

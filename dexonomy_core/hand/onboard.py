@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from dexonomy_core.errors import ConfigError, HandDescriptionError, UnknownNameError
+from dexonomy_core.hand.schema import MODEL_FRAME
 
 MIN_ARMATURE = 1e-4
 """kg m²: a hand joint with less rotor inertia than this gets :data:`ONBOARD_ARMATURE` on onboarding."""
@@ -225,12 +226,26 @@ def describe_hand(
     path = work_dir / "hand.yaml"
     path.write_text(yaml.safe_dump(minimal, sort_keys=False))
     notes = []
-    dynamics, note = rotor_inertia(load_hand(path))
+    loaded = load_hand(path)
+    dynamics, note = rotor_inertia(loaded)
     if dynamics is not None and note is not None:
         minimal["joint_dynamics"] = dynamics
         notes.append(note)
-        path.write_text(yaml.safe_dump(minimal, sort_keys=False))
+    minimal["root_frames"] = {MODEL_FRAME: _frame_dict(loaded.root_frame(MODEL_FRAME))}
+    notes.append(
+        f"root frame: {structure.palm} sits at {minimal['root_frames'][MODEL_FRAME]} in the model file's"
+        " world frame (grasp files of tools that load this file put their free joint there)"
+    )
+    path.write_text(yaml.safe_dump(minimal, sort_keys=False))
     return {**minimal, **suggest_geometry(load_hand(path))}, notes
+
+
+def _frame_dict(pose: Any) -> dict[str, list[float]]:
+    """A ``root_frames`` entry (rounded to 0.1 µm and 1e-7) from a (7,) pose."""
+    return {
+        "pos": [round(float(x), 7) + 0.0 for x in pose[:3]],
+        "quat": [round(float(x), 7) + 0.0 for x in pose[3:]],
+    }
 
 
 def package_names(name: str) -> tuple[str, str]:

@@ -179,6 +179,30 @@ class JointDynamics(_Strict):
     damping: float | None = Field(default=None, ge=0)
 
 
+class RootFrame(_Strict):
+    """The pose of ``root_body`` in a frame another tool puts the hand's free joint on.
+
+    Attributes:
+        pos: (3,) metres, the root body's origin in that frame.
+        quat: (4,) w,x,y,z, the root body's orientation in that frame (normalised on load).
+    """
+
+    pos: Vec3 = (0.0, 0.0, 0.0)
+    quat: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
+
+    @field_validator("quat")
+    @classmethod
+    def _normalise(cls, q: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+        n = math.sqrt(sum(c * c for c in q))
+        if not n > 1e-9:
+            raise ValueError("quat must be a non-zero quaternion (w, x, y, z)")
+        return (q[0] / n, q[1] / n, q[2] / n, q[3] / n)
+
+
+MODEL_FRAME = "model"
+"""The ``root_frames`` key of the model file's own world frame."""
+
+
 class Collision(_Strict):
     """Self-collision settings.
 
@@ -263,6 +287,11 @@ class HandDescription(_Strict):
         skeleton: link -> segments ``[[p0, p1], ...]`` (metres, link frame), zero thickness,
             inside the link's collision geometry; shorter at the fingertips.
         collision: self-collision exclusions.
+        root_frames: frame name -> the root body's pose in that frame: the frame another tool
+            puts the hand's free joint on when it loads its own copy of the model (a grasp
+            file's 7 root numbers are that frame's pose). ``model`` is the model file's world
+            frame, read from the file when not given; a tool (a file-format plugin) looks up
+            its own name first and falls back to ``model``.
         description: free text (provenance lives in the hand's README.md).
     """
 
@@ -280,6 +309,7 @@ class HandDescription(_Strict):
     keypoints: list[Keypoint] = Field(default_factory=list)
     skeleton: SkeletonMap = Field(default_factory=dict)
     collision: Collision = Field(default_factory=Collision)
+    root_frames: dict[str, RootFrame] = Field(default_factory=dict)
     description: str = ""
 
     @field_validator("palm_normal")

@@ -12,6 +12,9 @@ fingers:
   - {name: little, links: [rh_lfdistal, rh_lfmiddle, rh_lfproximal, rh_lfknuckle, rh_lfmetacarpal], tip_link: rh_lfdistal}
   - {name: thumb, links: [rh_thdistal, rh_thmiddle, rh_thhub, rh_thproximal, rh_thbase], tip_link: rh_thdistal}
 palm_links: [rh_palm]
+# DexGraspBench loads its own Shadow file (forearm and wrist removed, rh_palm under <worldbody>).
+root_frames:
+  dexgraspbench: {pos: [0, 0, 0.034], quat: [1, 0, 0, 0]}
 # Menagerie drives J1+J2 of each finger through one tendon actuator and leaves their split to
 # the dynamics: in simulation the split drifts during the approach and the squeeze (the middle
 # phalanx opens while the distal curls), so grasps refined with both phalanges in contact lose
