@@ -30,6 +30,7 @@ if TYPE_CHECKING:  # heavy or circular types only for the type checker
 
     from dexonomy_core.registries import (
         CheckResult,
+        ExporterRegistry,
         GraspReaderRegistry,
         HandRegistry,
         SinkRegistry,
@@ -122,6 +123,21 @@ def dexonomy_register_grasp_readers(registry: GraspReaderRegistry) -> None:
             frame whose axes the six test forces follow for this format).
 
     Call semantics: every implementation is called once; names are unique. Since 0.1.
+    """
+
+
+@hookspec
+def dexonomy_register_exporters(registry: ExporterRegistry) -> None:
+    """Add writers of other tools' grasp formats, so that ``dexonomy export FORMAT RUN --out DIR``
+    (and :func:`dexonomy_core.export.export`) can write them.
+
+    Args:
+        registry: ``registry.add(name, exporter)`` where ``exporter`` is a callable with the
+            signature of :class:`dexonomy_core.export.Exporter`: ``exporter(run, out_dir, *,
+            objects_dir, successes_only, overwrite, hand)`` returning an
+            :class:`dexonomy_core.export.ExportReport`.
+
+    Call semantics: every implementation is called once; names are unique. Since 0.2.
     """
 
 

@@ -18,6 +18,7 @@ import pluggy
 from dexonomy_core import hookspecs
 from dexonomy_core.errors import PluginError
 from dexonomy_core.registries import (
+    ExporterRegistry,
     GraspReaderRegistry,
     HandRegistry,
     SinkRegistry,
@@ -184,6 +185,7 @@ class Registries:
     stages: StageRegistry = field(default_factory=StageRegistry)
     sinks: SinkRegistry = field(default_factory=SinkRegistry)
     grasp_readers: GraspReaderRegistry = field(default_factory=GraspReaderRegistry)
+    exporters: ExporterRegistry = field(default_factory=ExporterRegistry)
 
 
 def collect_registries(pm: pluggy.PluginManager) -> Registries:
@@ -195,6 +197,7 @@ def collect_registries(pm: pluggy.PluginManager) -> Registries:
         ("dexonomy_register_stages", regs.stages),
         ("dexonomy_register_sinks", regs.sinks),
         ("dexonomy_register_grasp_readers", regs.grasp_readers),
+        ("dexonomy_register_exporters", regs.exporters),
     ):
         hook: Any = getattr(pm.hook, hook_name)
         for impl in reversed(hook.get_hookimpls()):  # registration order, not LIFO

@@ -166,6 +166,14 @@ class GraspReaderRegistry(Registry[Any]):
         super().__init__("grasp reader")
 
 
+class ExporterRegistry(Registry[Callable[..., Any]]):
+    """Export format name -> exporter (:class:`dexonomy_core.export.Exporter`): writes a run's
+    grasps in another tool's format."""
+
+    def __init__(self) -> None:
+        super().__init__("export format")
+
+
 @dataclass(frozen=True)
 class CheckResult:
     """One row of ``dexonomy hands check``.

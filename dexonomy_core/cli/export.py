@@ -1,7 +1,7 @@
-"""``dexonomy export FORMAT RUN_DIR --out DIR``: a run's grasps in other tools' formats.
+"""``dexonomy export FORMAT RUN_DIR --out DIR``: a run's grasps in another tool's format.
 
-``dexonomy export dexgraspbench RUN_DIR --out DIR`` writes
-``DIR/graspdata/<object>/<scaleXXX>/<i>.npy`` (docs/protocol.md) for the successful grasps.
+The formats are the registered exporters (``dexonomy_register_exporters``); the built-in one is
+``dexgraspbench`` (``DIR/graspdata/<object>/<scaleXXX>/<i>.npy``, docs/protocol.md).
 """
 
 from __future__ import annotations
@@ -10,21 +10,20 @@ from pathlib import Path
 
 import typer
 
-export_app = typer.Typer(help="Export a run's grasps in other tools' formats.", no_args_is_help=True)
-
 
 def register(app: typer.Typer) -> None:
-    """Attach the ``export`` commands to the root app."""
-    app.add_typer(export_app, name="export")
+    """Attach the ``export`` command to the root app."""
+    app.command("export")(export_command)
 
 
-@export_app.command("dexgraspbench")
-def dexgraspbench_command(
+def export_command(
+    fmt: str = typer.Argument(..., metavar="FORMAT", help="A registered export format, e.g. dexgraspbench."),
     run_dir: Path = typer.Argument(..., help="A run folder (written by `dexonomy synth --out`)."),
-    out: Path = typer.Option(..., "--out", help="Export root; graspdata/ is written in it."),
+    out: Path = typer.Option(..., "--out", help="Export root (created)."),
     objects: Path | None = typer.Option(
         None, "--objects", help="Prepared objects folder (default: the one the run used)."
     ),
+    hand: str | None = typer.Option(None, "--hand", help="The hand (default: the run's)."),
     all_grasps: bool = typer.Option(
         False, "--all", help="Export every grasp with its three poses, not only the successes."
     ),
@@ -32,16 +31,16 @@ def dexgraspbench_command(
         False, "--overwrite", help="Replace grasp files already in the --out folder."
     ),
 ) -> None:
-    """DexGraspBench files (obj_path, obj_scale, obj_pose, pregrasp/grasp/squeeze_qpos) of a run."""
-    from dexonomy_plugins.export_dexgraspbench import export_dexgraspbench
-
-    report = export_dexgraspbench(
-        run_dir, out, objects_dir=objects, successes_only=not all_grasps, overwrite=overwrite
-    )
+    """Write a run's grasps in another tool's format (dexgraspbench: one .npy per grasp)."""
     from collections import Counter
 
+    from dexonomy_core.export import export
+
+    report = export(
+        fmt, run_dir, out, objects_dir=objects, successes_only=not all_grasps, overwrite=overwrite, hand=hand
+    )
     why = Counter(report.skipped.values()).most_common(3)
     skipped = f"; {len(report.skipped)} skipped: " + ", ".join(f"{n} {r}" for r, n in why) if why else ""
-    typer.echo(f"wrote {len(report.files)} grasp files under {out / 'graspdata'}{skipped}")
+    typer.echo(f"wrote {len(report.files)} grasp files under {out}{skipped}")
     if not all_grasps and report.skipped:
         typer.echo("(only successful grasps are exported; --all exports every grasp with its poses)")

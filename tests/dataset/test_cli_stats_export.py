@@ -79,7 +79,7 @@ def test_export_command(tmp_path: Path) -> None:
 
     joints = tuple(load_hand("allegro").joint_names)
     (tmp_path / "objects" / "box" / "urdf" / "meshes").mkdir(parents=True)
-    with DatasetWriter(tmp_path / "run2") as w:
+    with DatasetWriter(tmp_path / "run2", meta={"hand": "allegro"}) as w:
         w.add_unit(UnitKey("box", 0.08), [make_grasp(i, success=i != 1, joints=joints) for i in range(3)])
     args = [
         "export",

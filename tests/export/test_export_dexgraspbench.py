@@ -8,7 +8,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from dexonomy_plugins.export_dexgraspbench import KEYS, config_dirname, export_dexgraspbench
+from dexonomy_plugins.dexgraspbench.format import KEYS, RootConvention, config_dirname
+from dexonomy_plugins.dexgraspbench.writer import export_dexgraspbench
 from factory import make_grasp
 
 from dexonomy_core.dataset import DatasetError, DatasetWriter, UnitKey, load_run
@@ -21,13 +22,23 @@ def _objects(root: Path, *names: str) -> Path:
     return root
 
 
-def _run(tmp_path: Path) -> Path:
+@pytest.fixture(scope="module")
+def allegro():
+    from dexonomy_core.hand import load_hand
+
+    return load_hand("allegro")
+
+
+def _run(tmp_path: Path, joints: tuple[str, ...]) -> Path:
     run = tmp_path / "run"
-    with DatasetWriter(run, meta={"objects_dir": str(_objects(tmp_path / "objects", "box", "mug"))}) as w:
+    meta = {"objects_dir": str(_objects(tmp_path / "objects", "box", "mug")), "hand": "allegro"}
+    with DatasetWriter(run, meta=meta) as w:
         w.add_unit(
-            UnitKey("box", 0.08), [make_grasp(i, success=i != 1) for i in range(3)] + [make_grasp(3, reach=1)]
+            UnitKey("box", 0.08),
+            [make_grasp(i, success=i != 1, joints=joints) for i in range(3)]
+            + [make_grasp(3, reach=1, joints=joints)],
         )
-        w.add_unit(UnitKey("mug", 0.11), [make_grasp(10, object_id="mug", scale=0.11)])
+        w.add_unit(UnitKey("mug", 0.11), [make_grasp(10, object_id="mug", scale=0.11, joints=joints)])
     return run
 
 
@@ -41,10 +52,11 @@ def test_config_dirname() -> None:
     assert config_dirname(0.085) == "scale_0.0850"
 
 
-def test_files_have_exactly_the_protocol_keys_shapes_and_dtypes(tmp_path: Path) -> None:
-    run = _run(tmp_path)
+def test_files_have_exactly_the_protocol_keys_shapes_and_dtypes(tmp_path: Path, allegro) -> None:
+    run = _run(tmp_path, tuple(allegro.joint_names))
     out = tmp_path / "export"
-    report = export_dexgraspbench(run, out, check_joint_order=False)
+    report = export_dexgraspbench(run, out)
+    convention = RootConvention.of_hand(allegro)
     rel = sorted(str(p.relative_to(out)) for p in report.files)
     assert rel == [
         "graspdata/box/scale008/0.npy",
@@ -68,48 +80,42 @@ def test_files_have_exactly_the_protocol_keys_shapes_and_dtypes(tmp_path: Path) 
             v = data[f"{label}_qpos"]
             assert v.dtype == np.float64 and v.shape == (7 + 16,)
             pose = getattr(g, label)
+            # the file holds the hand file's world frame; the root body sits at T_frame_root in it
+            root_in_obj = convention.from_file(v)[:7]
             np.testing.assert_allclose(
-                pose_multiply(g.T_world_obj, v[:7]), pose.root_pose, atol=1e-12, err_msg=label
+                pose_multiply(g.T_world_obj, root_in_obj), pose.root_pose, atol=1e-12, err_msg=label
             )
             np.testing.assert_array_equal(v[7:], pose.qpos)
     index = json.loads((out / "export.json").read_text())
     assert index["count"] == 3 and index["files"]["graspdata/mug/scale011/0.npy"] == "a10"
 
 
-def test_all_grasps_overwrite_and_errors(tmp_path: Path) -> None:
-    run = _run(tmp_path)
+def test_all_grasps_overwrite_and_errors(tmp_path: Path, allegro) -> None:
+    run = _run(tmp_path, tuple(allegro.joint_names))
     out = tmp_path / "export"
-    export_dexgraspbench(run, out, check_joint_order=False)
+    export_dexgraspbench(run, out)
     with pytest.raises(DatasetError, match="already holds"):
-        export_dexgraspbench(run, out, check_joint_order=False)
-    report = export_dexgraspbench(run, out, successes_only=False, overwrite=True, check_joint_order=False)
+        export_dexgraspbench(run, out)
+    report = export_dexgraspbench(run, out, successes_only=False, overwrite=True)
     assert report.ids == ["a0", "a1", "a2", "a10"] and report.skipped == {"a3": "lacks a pose"}
     assert len(list((out / "graspdata" / "box" / "scale008").glob("*.npy"))) == 3
     with pytest.raises(DatasetError, match="not a prepared object folder"):
-        export_dexgraspbench(run, tmp_path / "e2", objects_dir=tmp_path / "nowhere", check_joint_order=False)
-    # the records' joints (j0..j15) are not Allegro's MuJoCo joints: refused
+        export_dexgraspbench(run, tmp_path / "e2", objects_dir=tmp_path / "nowhere")
+    # records whose joints (j0..j15) are not Allegro's MuJoCo joints: refused
+    wrong = _run(tmp_path / "wrong", tuple(f"j{i}" for i in range(16)))
     with pytest.raises(DatasetError, match="MuJoCo joints"):
-        export_dexgraspbench(run, tmp_path / "e3")
+        export_dexgraspbench(wrong, tmp_path / "e3")
+    # a hand that cannot load: the export says so instead of writing frames it cannot know
+    with pytest.raises(DatasetError, match="cannot be loaded"):
+        export_dexgraspbench(run, tmp_path / "e4", hand="no_such_hand")
 
 
 # ---------------------------------------------------------------------- round trip through the validator
 
 
-def _validator_available() -> bool:
-    try:
-        import dexonomy_plugins.validate_mujoco.dexgraspbench  # noqa: F401
-        import validate_helpers  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-@pytest.mark.skipif(
-    not _validator_available(), reason="dexonomy_plugins.validate_mujoco is not in this checkout yet"
-)
 def test_round_trip_export_read_back_revalidate_same_verdicts(tmp_path: Path) -> None:
     """Validate real Allegro cube grasps, store them, export, read back independently, re-validate."""
-    from dexonomy_plugins.validate_mujoco.dexgraspbench import read_grasp_file
+    from dexonomy_plugins.dexgraspbench.reader import read_grasp_file
     from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
     from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
 

@@ -8,9 +8,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from dexonomy_plugins.dexgraspbench.format import RootConvention
+from dexonomy_plugins.dexgraspbench.reader import read_grasp_file
 from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
 from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
-from dexonomy_plugins.validate_mujoco.dexgraspbench import read_grasp_file
 from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
 from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
 
@@ -42,6 +43,10 @@ def grasps(allegro):
 
 
 def write_dexgraspbench(root, folder, grasps):
+    """Root-body poses written the way DexGraspBench places the hand (its file's world frame)."""
+    from dexonomy_core.hand import load_hand
+
+    to_file = RootConvention.of_hand(load_hand("allegro")).to_file
     paths = {}
     for i, (name, g) in enumerate(grasps.items()):
         path = root / "graspdata" / "cube" / f"scale{round(SCALE * 100):03d}" / f"{i}.npy"
@@ -52,9 +57,9 @@ def write_dexgraspbench(root, folder, grasps):
                 "obj_path": str(folder),
                 "obj_scale": SCALE,
                 "obj_pose": g["obj_pose"],
-                "pregrasp_qpos": g["pregrasp"],
-                "grasp_qpos": g["grasp"],
-                "squeeze_qpos": g["squeeze"],
+                "pregrasp_qpos": to_file(g["pregrasp"]),
+                "grasp_qpos": to_file(g["grasp"]),
+                "squeeze_qpos": to_file(g["squeeze"]),
             },
         )
         paths[name] = path

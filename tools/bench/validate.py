@@ -140,9 +140,13 @@ def make_grasps(n: int, seed: int, root: Path) -> list[Any]:
 
 def load_files(files: str, hand: str) -> list[Any]:
     """Jobs from DexGraspBench files."""
+    from dexonomy_plugins.dexgraspbench.format import RootConvention
+    from dexonomy_plugins.dexgraspbench.reader import find_grasp_files, read_grasp_file
     from dexonomy_plugins.validate_mujoco.batch import ValidationJob
-    from dexonomy_plugins.validate_mujoco.dexgraspbench import find_grasp_files, read_grasp_file
 
+    from dexonomy_core.hand import load_hand
+
+    root = RootConvention.of_hand(load_hand(hand)).from_file
     jobs = []
     for i, f in enumerate(find_grasp_files(files)):
         g = read_grasp_file(f)
@@ -153,9 +157,9 @@ def load_files(files: str, hand: str) -> list[Any]:
                 str(g.obj_path),
                 g.obj_scale,
                 g.obj_pose,
-                g.pregrasp_qpos,
-                g.grasp_qpos,
-                g.squeeze_qpos,
+                root(g.pregrasp_qpos),
+                root(g.grasp_qpos),
+                root(g.squeeze_qpos),
             )
         )
     return jobs

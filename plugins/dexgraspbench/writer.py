@@ -1,31 +1,13 @@
-"""Write a run's grasps in the DexGraspBench format (docs/protocol.md "Export").
+"""Write a run's grasps as DexGraspBench files (the format: :mod:`.format`).
 
-Layout: ``<out>/graspdata/<object_id>/<config>/<i>.npy``, one file per grasp, each
-``np.save(path, dict)`` with exactly the keys of :data:`KEYS`:
-
-=================  ========================  ======================================================
-``obj_path``       str                       absolute path of the prepared object folder
-``obj_scale``      float                     metres per normalised unit
-``obj_pose``       (7,) float64              object position (m) + quaternion w,x,y,z in the world:
-                                             always the identity (below)
-``pregrasp_qpos``  (7 + n,) float64          hand root pose (world pose of the root body's frame,
-``grasp_qpos``                               m + quat wxyz) then the n joints in MuJoCo order
-``squeeze_qpos``
-=================  ========================  ======================================================
+Layout: ``<out>/graspdata/<object_id>/<config>/<i>.npy``, ``<config>`` from
+:func:`~.format.config_dirname`, ``i`` counting 0, 1, ... per folder in dataset order;
+``<out>/export.json`` maps each file back to its grasp id and records the root frame used.
 
 The grasps are written in the object's frame (the object at the origin in its own orientation,
-the hand around it), the frame our validator uses
-(:meth:`dexonomy_plugins.validate_mujoco.batch.ValidationJob.in_object_frame`): DexGraspBench
-pushes along the world axes, so it then pushes every grasp the way ours did.
-
-``<config>`` is ``scale011`` for scale 0.11 (hundredths, three digits); a scale that is not a
-whole number of hundredths is written ``scale_0.0850`` (four decimals). ``i`` counts 0, 1, ...
-per folder in dataset order. ``<out>/export.json`` maps each file back to its grasp id.
-
-The dataset stores these quantities in its own world (``T_world_obj``, each pose's
-``root_pose`` and ``qpos`` in ``joint_names`` = MuJoCo order); the export moves the root poses
-into the object's frame and copies the joints; when the hand can be loaded the joint order is
-checked against the MuJoCo model's.
+``obj_pose`` the identity, the hand around it): DexGraspBench pushes along the world axes, so it
+pushes every grasp the way our validator did. The root poses go through the hand's
+:class:`~.format.RootConvention`; the joints are checked against the hand's MuJoCo joints.
 """
 
 from __future__ import annotations
@@ -33,50 +15,20 @@ from __future__ import annotations
 import json
 import os
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
 
 import numpy as np
+from dexonomy_plugins.dexgraspbench.format import (
+    DEXGRASPBENCH_COMMIT,
+    FORMAT,
+    POSE_LABELS,
+    RootConvention,
+    config_dirname,
+)
 
 from dexonomy_core.dataset import DatasetError, RunDataset, load_run
+from dexonomy_core.export import ExportReport
 from dexonomy_core.records.poses import IDENTITY_POSE, qpos_in_object_frame
-
-KEYS = ("obj_path", "obj_scale", "obj_pose", "pregrasp_qpos", "grasp_qpos", "squeeze_qpos")
-"""The keys of every exported file, exactly."""
-
-
-@dataclass
-class ExportReport:
-    """What an export wrote.
-
-    Attributes:
-        out_dir: the export root.
-        files: the files written, in dataset order.
-        ids: the grasp id of each file.
-        skipped: grasps not exported, id -> reason (e.g. not a success, no pose).
-    """
-
-    out_dir: Path
-    files: list[Path] = field(default_factory=list)
-    ids: list[str] = field(default_factory=list)
-    skipped: dict[str, str] = field(default_factory=dict)
-
-    def to_dict(self) -> dict[str, Any]:
-        return {
-            "out_dir": str(self.out_dir),
-            "count": len(self.files),
-            "files": {str(p.relative_to(self.out_dir)): i for p, i in zip(self.files, self.ids, strict=True)},
-            "skipped": dict(self.skipped),
-        }
-
-
-def config_dirname(scale: float) -> str:
-    """``scale011`` for 0.11; ``scale_0.0850`` for a scale that is not whole hundredths."""
-    hundredths = scale * 100.0
-    if abs(hundredths - round(hundredths)) < 1e-6:
-        return f"scale{round(hundredths):03d}"
-    return f"scale_{scale:.4f}"
 
 
 def _object_folder(
@@ -99,23 +51,30 @@ def _object_folder(
     return path
 
 
-def _check_joint_order(ds: RunDataset) -> None:
-    """The records' joints must be the hand's MuJoCo joints, in MuJoCo order (when the hand loads)."""
-    if not ds.hand or not ds.joint_names:
-        return
+def _hand_convention(ds: RunDataset, hand: str | None) -> tuple[str, RootConvention]:
+    """The run's hand, loaded: its joints must be the records' joints; its root frame converts."""
     from dexonomy_core.errors import DexonomyError
+    from dexonomy_core.hand import load_hand
 
-    try:
-        from dexonomy_core.hand import load_hand
-
-        hand = load_hand(ds.hand)
-    except DexonomyError:
-        return  # an unregistered hand: trust the records
-    if tuple(hand.joint_names) != tuple(ds.joint_names):
+    name = hand or ds.hand
+    if not name:
         raise DatasetError(
-            f"the run's joints {list(ds.joint_names)[:3]}... are not hand {ds.hand}'s MuJoCo joints {list(hand.joint_names)[:3]}...",
+            "the run does not say which hand made it", "pass the hand (--hand NAME) to export it"
+        )
+    try:
+        loaded = load_hand(name)
+    except DexonomyError as exc:
+        raise DatasetError(
+            f"hand {name!r} cannot be loaded, and the export needs its root frame and joints: {exc.what}",
+            exc.fix,
+        ) from None
+    if ds.joint_names and tuple(loaded.joint_names) != tuple(ds.joint_names):
+        raise DatasetError(
+            f"the run's joints {list(ds.joint_names)[:3]}... are not hand {name}'s MuJoCo joints"
+            f" {list(loaded.joint_names)[:3]}...",
             "re-run with the same hand description",
         )
+    return loaded.name, RootConvention.of_hand(loaded)
 
 
 def export_dexgraspbench(
@@ -126,7 +85,7 @@ def export_dexgraspbench(
     object_folders: Mapping[str, str | os.PathLike[str]] | None = None,
     successes_only: bool = True,
     overwrite: bool = False,
-    check_joint_order: bool = True,
+    hand: str | None = None,
 ) -> ExportReport:
     """Export a run's grasps as DexGraspBench files.
 
@@ -139,13 +98,14 @@ def export_dexgraspbench(
         successes_only: export only successful grasps (default); otherwise every grasp that
             has all three poses.
         overwrite: replace ``.npy`` files already in the target folders (else an error).
-        check_joint_order: compare the joints with the hand's MuJoCo model when it loads.
+        hand: the hand (a registered name or a hand.yaml); default the run's.
 
     Returns:
         An :class:`ExportReport`; ``<out>/export.json`` holds the same.
 
     Raises:
-        DatasetError: no object folder, a target folder already holds files, wrong joints.
+        DatasetError: no object folder, a target folder already holds files, the hand does
+            not load, its joints are not the run's.
     """
     ds = run if isinstance(run, RunDataset) else load_run(run)
     out = Path(out_dir).resolve()
@@ -153,8 +113,7 @@ def export_dexgraspbench(
         objects_dir = ds.meta["objects_dir"]
     objects_path = Path(objects_dir) if objects_dir is not None else None
     folders = dict(object_folders or {})
-    if check_joint_order:
-        _check_joint_order(ds)
+    hand_name, convention = _hand_convention(ds, hand)
     cols = ds.columns
     have_poses = cols["pregrasp.present"] & cols["grasp.present"] & cols["squeeze.present"]
     chosen = cols["success"] & have_poses if successes_only else have_poses
@@ -187,14 +146,15 @@ def export_dexgraspbench(
             "obj_scale": scale,
             "obj_pose": IDENTITY_POSE.copy(),
             **{
-                f"{label}_qpos": qpos_in_object_frame(
-                    cols["T_world_obj"][i],
-                    np.concatenate([cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]]),
+                f"{label}_qpos": convention.to_file(
+                    qpos_in_object_frame(
+                        cols["T_world_obj"][i],
+                        np.concatenate([cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]]),
+                    )
                 )
-                for label in ("pregrasp", "grasp", "squeeze")
+                for label in POSE_LABELS
             },
         }
-        assert tuple(data) == KEYS
         path = folder / f"{counters[folder]}.npy"
         tmp = folder / f".tmp-{counters[folder]}.npy"
         np.save(tmp, np.array(data, dtype=object), allow_pickle=True)
@@ -205,9 +165,13 @@ def export_dexgraspbench(
     info = {
         **report.to_dict(),
         "run": str(ds.folder.parent),
-        "hand": ds.hand,
+        "hand": hand_name,
         "joint_names": list(ds.joint_names),
-        "format": "DexGraspBench graspdata (docs/protocol.md)",
+        "format": f"{FORMAT} graspdata (docs/protocol.md), checked against DexGraspBench {DEXGRASPBENCH_COMMIT}",
+        "root_frame": {
+            "T_frame_root": convention.T_frame_root.tolist(),
+            "meaning": "each *_qpos[:7] is the pose of the hand file's world frame; the root body sits at T_frame_root in it",
+        },
     }
     out.mkdir(parents=True, exist_ok=True)
     (out / "export.json").write_text(json.dumps(info, indent=1) + "\n")

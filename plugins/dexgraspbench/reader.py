@@ -1,22 +1,10 @@
-"""Read grasp files in the DexGraspBench format (docs/protocol.md "Export").
+"""Read DexGraspBench grasp files (the format: :mod:`.format`) into records our validator judges.
 
-One file per grasp, ``np.save(path, dict)`` (a pickled dict, loaded with ``allow_pickle``),
-usually under ``<root>/graspdata/<object>/<config>/<i>.npy``, with the keys
-
-=================  ========  ===============================================================
-``obj_path``       str       object folder (``urdf/meshes/convex_piece_<k>.obj``)
-``obj_scale``      float     scale applied to the normalised mesh (metres per unit)
-``obj_pose``       (7,)      object position + quaternion w,x,y,z in the world
-``pregrasp_qpos``  (7 + n,)  hand root pose (the root body's frame, world) then n joints
-``grasp_qpos``     (7 + n,)  same
-``squeeze_qpos``   (7 + n,)  same
-=================  ========  ===============================================================
-
-This reader is written from that table alone, independent of any writer, so that a round trip
-through it catches a wrong root frame or joint order in an exporter. Pickle files run code
-when loaded: validate only files you trust. Validating such files is
-:func:`dexonomy_core.validation.validate` (``dexonomy validate FILES --hand H``), which reads them
-through :class:`DexGraspBenchReader` (registered as ``dexgraspbench``).
+:func:`read_grasp_file` returns the file's numbers as they are (the root frame's pose);
+:class:`DexGraspBenchReader` (registered as the grasp reader ``dexgraspbench``) moves them to
+the hand's root body through its :class:`~.format.RootConvention`. Pickle files run code when
+loaded: validate only files you trust. Judging such files is
+:func:`dexonomy_core.validation.validate` (``dexonomy validate FILES --hand H``).
 """
 
 from __future__ import annotations
@@ -26,14 +14,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from dexonomy_plugins.validate_mujoco import DEXGRASPBENCH_FORCE_FRAME
+from dexonomy_plugins.dexgraspbench.format import FORCE_FRAME, KEYS, RootConvention
 
 from dexonomy_core.errors import ConfigError, DexonomyError, ObjectError
 from dexonomy_core.records.grasp import HandPose, RefinedGrasp
 from dexonomy_core.validation import ReadGrasp
-
-KEYS = ("obj_path", "obj_scale", "obj_pose", "pregrasp_qpos", "grasp_qpos", "squeeze_qpos")
-"""The keys every DexGraspBench grasp file must have (others are ignored)."""
 
 
 class GraspFileError(DexonomyError):
@@ -49,7 +34,8 @@ class DexGraspBenchGrasp:
         obj_path: the object folder (resolved: a file inside the folder is accepted).
         obj_scale: metres per normalised unit.
         obj_pose: (7,) float64, object pose in the world (m, quat w,x,y,z).
-        pregrasp_qpos, grasp_qpos, squeeze_qpos: (7 + n,) float64 each.
+        pregrasp_qpos, grasp_qpos, squeeze_qpos: (7 + n,) float64 each, as in the file: the
+            DexGraspBench root frame's pose, then the joints.
     """
 
     path: Path
@@ -134,7 +120,7 @@ class DexGraspBenchReader:
     (registered as ``dexgraspbench``). The six forces follow the file's world axes, as
     DexGraspBench applies them (files of ``dexonomy export`` are in the object's frame)."""
 
-    force_frame = DEXGRASPBENCH_FORCE_FRAME
+    force_frame = FORCE_FRAME
 
     def claims(self, paths: Sequence[Path]) -> bool:
         """Files ending in ``.npy``, or folders (searched for them)."""
@@ -143,7 +129,9 @@ class DexGraspBenchReader:
     def read(self, paths: Sequence[Path], hand: str) -> list[ReadGrasp]:
         from dexonomy_core.hand import load_hand
 
-        joint_names = tuple(load_hand(hand).joint_names)
+        loaded = load_hand(hand)
+        joint_names = tuple(loaded.joint_names)
+        convention = RootConvention.of_hand(loaded)
         grasp_id = _id_namer(paths)
         entries = []
         for f in find_grasp_files(paths):
@@ -161,9 +149,9 @@ class DexGraspBenchReader:
                 grasp_type="",
                 T_world_obj=g.obj_pose,
                 joint_names=joint_names,
-                pregrasp=HandPose.from_qpos(g.pregrasp_qpos),
-                grasp=HandPose.from_qpos(g.grasp_qpos),
-                squeeze=HandPose.from_qpos(g.squeeze_qpos),
+                pregrasp=HandPose.from_qpos(convention.from_file(g.pregrasp_qpos)),
+                grasp=HandPose.from_qpos(convention.from_file(g.grasp_qpos)),
+                squeeze=HandPose.from_qpos(convention.from_file(g.squeeze_qpos)),
             )
             entries.append(ReadGrasp(f, record.id, record, g.obj_path.parent))
         return entries
