@@ -208,6 +208,7 @@ def validate(
     validator: str | None = None,
     reader: str | None = None,
     config: dict[str, Any] | None = None,
+    protocol: str | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> ValidationReport:
     """Judge grasps with a registered validate stage (the protocol of docs/protocol.md).
@@ -226,6 +227,8 @@ def validate(
         validator: the registered validate stage (default: the run's, else ``mujoco``).
         reader: the registered grasp reader for files (default: the first that claims them).
         config: further settings of the validate stage (a run's own are applied first).
+        protocol: a named protocol of the validate stage (its config's ``preset``), e.g.
+            ``"dexgraspbench"``: DexGraspBench's verdicts; it fixes the settings it names.
         progress: called with (grasps done, grasps in all) after each chunk.
 
     Raises:
@@ -265,6 +268,8 @@ def validate(
         groups = list(by_dir.items())
     stage_config.update(config or {})
     stage_config.update(friction=friction, jobs=jobs)
+    if protocol is not None:
+        stage_config["preset"] = protocol
 
     judged: dict[str, Grasp] = {}
     total = sum(len(records) for _, records in groups)

@@ -38,6 +38,11 @@ def validate_command(
     reader: str | None = typer.Option(
         None, "--format", help="Registered grasp-file format (default: the first that claims the files)."
     ),
+    protocol: str | None = typer.Option(
+        None,
+        "--protocol",
+        help="A named protocol of the validator: dexgraspbench reproduces DexGraspBench's verdicts (docs/protocol.md).",
+    ),
 ) -> None:
     """Validate grasps under the six-force protocol (docs/protocol.md) and write the verdicts."""
     import json
@@ -59,6 +64,7 @@ def validate_command(
             include_rejected=include_rejected,
             validator=validator,
             reader=reader,
+            protocol=protocol,
             progress=lambda done, total: bar.update(task, completed=done, total=total),
         )
     n, ok = len(report.grasps), report.successes

@@ -272,8 +272,11 @@ def _validation_error(path: Path, exc: Any) -> HandDescriptionError:
 # ------------------------------------------------------------------------------- loading
 
 
-def load_hand(name_or_path: str | os.PathLike[str]) -> LoadedHand:
+def load_hand(name_or_path: str | os.PathLike[str], variant: str | None = None) -> LoadedHand:
     """Load a hand by registered name (``"allegro"``) or by path to its hand.yaml.
+
+    ``variant`` names one of the description's ``variants`` (the hand as another tool models
+    it); a hand without that variant loads as described.
 
     Returns:
         The :class:`LoadedHand` (description, modified spec, compiled model, saved MJCF).
@@ -294,7 +297,7 @@ def load_hand(name_or_path: str | os.PathLike[str]) -> LoadedHand:
                 f"{yaml_path}: field 'name': {desc.name!r}, but its plugin registered this file as {registered!r}",
                 "make the registered name and the file's name: agree (templates and runs go by name:)",
             )
-    return build_hand(desc, yaml_path)
+    return build_hand(desc.with_variant(variant), yaml_path)
 
 
 def build_hand(desc: HandDescription, yaml_path: Path) -> LoadedHand:
@@ -545,7 +548,7 @@ def _modify(spec: mujoco.MjSpec, desc: HandDescription, path: Path) -> None:
                 "remove kp for this actuator",
             )
         kp = g.kp if g.kp is not None else float(act.gainprm[0])
-        _set_gains(act, kp, g.forcerange or (float(act.forcerange[0]), float(act.forcerange[1])))
+        _set_gains(act, kp, g.forcerange)
 
     # Collision exclusions (checked against the kept bodies after compiling).
     existing = {frozenset((e.bodyname1, e.bodyname2)) for e in spec.excludes}
@@ -569,7 +572,8 @@ def _is_position(act: Any) -> bool:
     )
 
 
-def _set_gains(act: Any, kp: float, forcerange: tuple[float, float]) -> None:
+def _set_gains(act: Any, kp: float, forcerange: tuple[float, float] | None) -> None:
+    """Set a position actuator's gain and force limit (``None``: keep its limit)."""
     import mujoco
 
     gain = list(act.gainprm)
@@ -578,8 +582,9 @@ def _set_gains(act: Any, kp: float, forcerange: tuple[float, float]) -> None:
     bias[1] = -kp
     act.gainprm = gain
     act.biasprm = bias
-    act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
-    act.forcerange = list(forcerange)
+    if forcerange is not None:
+        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        act.forcerange = list(forcerange)
 
 
 def _check_model_names(model: mujoco.MjModel, desc: HandDescription, path: Path) -> None:

@@ -141,7 +141,8 @@ class Actuators(_Strict):
 
     Attributes:
         kp: position gain, N m / rad (or N / m).
-        forcerange: (min, max) actuator force.
+        forcerange: (min, max) actuator force; ``null`` keeps each actuator's own limit (none
+            for most models).
         remove: actuators of the model deleted first, by name (e.g. a tendon actuator that
             drives two joints, to be replaced by one actuator per joint with ``add``).
         add: joints that get a new position actuator (models that ship none, e.g. a URDF);
@@ -150,15 +151,15 @@ class Actuators(_Strict):
     """
 
     kp: float = Field(default=5.0, gt=0)
-    forcerange: tuple[float, float] = (-3.0, 3.0)
+    forcerange: tuple[float, float] | None = (-3.0, 3.0)
     remove: list[str] = Field(default_factory=list)
     add: list[str] = Field(default_factory=list)
     overrides: dict[str, ActuatorGains] = Field(default_factory=dict)
 
     @field_validator("forcerange")
     @classmethod
-    def _ordered(cls, fr: tuple[float, float]) -> tuple[float, float]:
-        if not fr[0] < fr[1]:
+    def _ordered(cls, fr: tuple[float, float] | None) -> tuple[float, float] | None:
+        if fr is not None and not fr[0] < fr[1]:
             raise ValueError("forcerange must be (min, max) with min < max")
         return fr
 
@@ -201,6 +202,21 @@ class RootFrame(_Strict):
 
 MODEL_FRAME = "model"
 """The ``root_frames`` key of the model file's own world frame."""
+
+
+class HandVariant(_Strict):
+    """The hand as another tool models it: fields that replace the description's own.
+
+    A field left out keeps the description's value; ``{}`` for ``joint_dynamics`` keeps the
+    model file's joints as they are. Loaded with ``load_hand(name, variant=...)``.
+
+    Attributes:
+        actuators: replaces ``actuators`` (e.g. the model file's own tendon actuators kept).
+        joint_dynamics: replaces ``joint_dynamics``.
+    """
+
+    actuators: Actuators | None = None
+    joint_dynamics: JointDynamics | None = None
 
 
 class Collision(_Strict):
@@ -292,6 +308,9 @@ class HandDescription(_Strict):
             file's 7 root numbers are that frame's pose). ``model`` is the model file's world
             frame, read from the file when not given; a tool (a file-format plugin) looks up
             its own name first and falls back to ``model``.
+        variants: name -> the hand as another tool models it (:class:`HandVariant`), e.g. the
+            ``dexgraspbench`` protocol of the validator; a tool whose name is not here uses the
+            description as it is.
         description: free text (provenance lives in the hand's README.md).
     """
 
@@ -310,7 +329,16 @@ class HandDescription(_Strict):
     skeleton: SkeletonMap = Field(default_factory=dict)
     collision: Collision = Field(default_factory=Collision)
     root_frames: dict[str, RootFrame] = Field(default_factory=dict)
+    variants: dict[str, HandVariant] = Field(default_factory=dict)
     description: str = ""
+
+    def with_variant(self, name: str | None) -> HandDescription:
+        """This description with variant ``name``'s fields in place (itself if it has none)."""
+        variant = self.variants.get(name) if name else None
+        if variant is None:
+            return self
+        update = {k: getattr(variant, k) for k in variant.model_fields_set if getattr(variant, k) is not None}
+        return self.model_copy(update=update)
 
     @field_validator("palm_normal")
     @classmethod

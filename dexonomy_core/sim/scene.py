@@ -42,6 +42,8 @@ FRICTION_PRESETS: dict[str, tuple[float, float]] = {
 """Friction presets of the validation protocol: (tangential, torsional) coefficients."""
 
 OBJECT_BODY = "object"
+ROOT_TARGET_BODY = "hand_root_target"
+"""The mocap body a welded hand root follows (``root_mode="weld"``)."""
 """Name of the object body in every scene."""
 
 
@@ -102,6 +104,12 @@ class ContactOptions:
             (``gap = margin`` gives distance-only detection).
         hand_self_collision: also collide hand geoms with each other (MJCF exclusions and
             parent–child filtering still apply).
+        object_priority: the object's geoms have priority, so a hand–object contact takes the
+            object's friction, solref and solimp (default). ``False``: every geom gets
+            ``friction`` and ``condim`` and MuJoCo mixes solref/solimp of the two geoms
+            (``solmix``), as DexGraspBench's scene does.
+        hand_solref: (timeconst, dampratio) set on every hand geom (None keeps the model's).
+        hand_solimp: (dmin, dmax, width) set on every hand geom (None keeps the model's).
     """
 
     friction: tuple[float, float] = FRICTION_PRESETS["normal"]
@@ -109,6 +117,25 @@ class ContactOptions:
     margin: float = 0.0
     gap: float = 0.0
     hand_self_collision: bool = False
+    object_priority: bool = True
+    hand_solref: tuple[float, float] | None = None
+    hand_solimp: tuple[float, float, float] | None = None
+
+
+@dataclass(frozen=True)
+class RootWeld:
+    """A hand root that is a free body held by a weld to a mocap target (``root_mode="weld"``).
+
+    Attributes:
+        anchor: (3,) metres, root-body frame: the point the weld holds (the origin of the frame
+            another tool welds, e.g. DexGraspBench's hand-file frame).
+        solref: (timeconst s, dampratio) of the weld.
+        solimp: (dmin, dmax, width, midpoint, power) of the weld.
+    """
+
+    anchor: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    solref: tuple[float, float] = (0.02, 1.0)
+    solimp: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5, 2.0)
 
 
 @dataclass
@@ -117,7 +144,9 @@ class Scene:
 
     Attributes:
         model: the compiled ``mujoco.MjModel``.
-        root_mode: ``"mocap"`` (root moved kinematically through ``data.mocap_*``) or
+        root_mode: ``"mocap"`` (root moved kinematically through ``data.mocap_*``), ``"weld"``
+            (a free root held by a weld to the mocap body ``root_mocap_id``; both are placed
+            by :meth:`set_hand`, the mocap moves it) or
             ``"free"`` (root on a free joint, ``qpos[root_qpos_adr : +7]``).
         joint_names: hand joints in MuJoCo order, length n (no free joint).
         hand_qpos_adr: (n,) int, ``qpos`` index of each hand joint.
@@ -184,10 +213,10 @@ class Scene:
                 "pass the root pose (position + quaternion w,x,y,z) and the joints in MuJoCo order",
             )
         quat = root_pose[3:] / np.linalg.norm(root_pose[3:])
-        if self.root_mode == "mocap":
+        if self.root_mode in ("mocap", "weld"):
             data.mocap_pos[self.root_mocap_id] = root_pose[:3]
             data.mocap_quat[self.root_mocap_id] = quat
-        else:
+        if self.root_mode != "mocap":
             data.qpos[self.root_qpos_adr : self.root_qpos_adr + 3] = root_pose[:3]
             data.qpos[self.root_qpos_adr + 3 : self.root_qpos_adr + 7] = quat
         data.qpos[self.hand_qpos_adr] = q
@@ -266,6 +295,19 @@ class Scene:
         geom = data.contact.geom[: data.ncon]
         is_obj = np.isin(geom, self.object_geom_ids)
         pair = is_obj[:, 0] ^ is_obj[:, 1]
+        if not pair.any():
+            return 0.0
+        return float(max(0.0, -dist[pair].min()))
+
+    def hand_self_penetration(self, data: mujoco.MjData) -> float:
+        """Deepest penetration between two hand geoms (m, >= 0) among the contacts of the
+        last :meth:`hand_object_penetration` (0 unless the scene has hand self-collision)."""
+        if data.ncon == 0:
+            return 0.0
+        dist = data.contact.dist[: data.ncon]
+        geom = data.contact.geom[: data.ncon]
+        in_hand = np.isin(geom, self.hand_geom_ids)
+        pair = in_hand[:, 0] & in_hand[:, 1]
         if not pair.any():
             return 0.0
         return float(max(0.0, -dist[pair].min()))
@@ -363,11 +405,12 @@ def build_scene(
     pieces: Sequence[np.ndarray],
     *,
     root_body: str | None = None,
-    root_mode: Literal["mocap", "free"] = "mocap",
+    root_mode: Literal["mocap", "free", "weld"] = "mocap",
     object_free: bool = True,
     object_mass: float = 0.1,
     contact: ContactOptions | None = None,
     solver: SolverOptions | None = None,
+    root_weld: RootWeld | None = None,
 ) -> Scene:
     """Compile a scene of ``hand`` and one object made of convex ``pieces``.
 
@@ -379,7 +422,8 @@ def build_scene(
         root_body: name of the hand's root body (default ``hand.root_body``); it must be a
             child of the world.
         root_mode: ``"mocap"``: the root is a mocap body moved kinematically (validation);
-            ``"free"``: the root keeps (or gets) a free joint.
+            ``"free"``: the root keeps (or gets) a free joint; ``"weld"``: a free root held
+            by ``root_weld`` (default :class:`RootWeld`) to a mocap target.
         object_free: give the object a free joint (validation); otherwise it is a mocap body,
             fixed where :meth:`Scene.set_object_pose` puts it (refinement).
         object_mass: kg; the density of every piece is set so that the pieces sum to this
@@ -406,8 +450,10 @@ def build_scene(
         root_name = root_body or hand.root_body
     if not root_name:
         raise HandDescriptionError("no root body given for the hand", "pass root_body= or a LoadedHand")
-    if root_mode not in ("mocap", "free"):
-        raise ConfigError(f"root_mode {root_mode!r} is not 'mocap' or 'free'", "pick one of the two")
+    if root_mode not in ("mocap", "free", "weld"):
+        raise ConfigError(
+            f"root_mode {root_mode!r} is not 'mocap', 'free' or 'weld'", "pick one of the three"
+        )
     if not pieces:
         raise ObjectError("the object has no convex pieces", "pass at least one (V, 3) vertex array")
 
@@ -431,12 +477,41 @@ def build_scene(
         root.mocap = True
     elif not free_joints:
         root.add_freejoint(name=f"{root_name}_root")
+    if root_mode == "weld":
+        weld = root_weld or RootWeld()
+        target = spec.worldbody.add_body(name=ROOT_TARGET_BODY)
+        target.mocap = True
+        eq = spec.add_equality()
+        eq.type = mujoco.mjtEq.mjEQ_WELD
+        eq.objtype = mujoco.mjtObj.mjOBJ_BODY
+        eq.name1 = ROOT_TARGET_BODY
+        eq.name2 = root_name
+        data = np.zeros(len(eq.data))
+        # MuJoCo holds body2's point `anchor` to body1's point `relpos`: the same point of the
+        # root's frame, so the target's pose is the root body's pose; relative rotation identity
+        data[:3] = weld.anchor
+        data[3:6] = weld.anchor
+        data[6] = 1.0
+        data[10] = 1.0  # torque scale
+        eq.data = data.tolist()
+        eq.solref = list(weld.solref)
+        eq.solimp = list(weld.solimp)
 
     # Hand geoms: collide only with the object (and each other when asked).
+    mu, mu_t = contact.friction
     for g in spec.geoms:
         if g.contype or g.conaffinity:
             g.contype = HAND_BIT
             g.conaffinity = OBJECT_BIT | (HAND_BIT if contact.hand_self_collision else 0)
+            if not contact.object_priority:
+                g.friction = [mu, mu_t, float(g.friction[2])]
+                g.condim = contact.condim
+            if contact.hand_solref is not None:
+                g.solref = list(contact.hand_solref)
+            if contact.hand_solimp is not None:
+                solimp = list(g.solimp)
+                solimp[:3] = contact.hand_solimp
+                g.solimp = solimp
 
     # The object: convex mesh pieces of uniform density summing to object_mass.
     pieces = [np.asarray(p, dtype=np.float64).reshape(-1, 3) for p in pieces]
@@ -447,7 +522,6 @@ def build_scene(
         body.add_freejoint(name=f"{OBJECT_BODY}_root")
     else:
         body.mocap = True
-    mu, mu_t = contact.friction
     for k, verts in enumerate(pieces):
         mesh = spec.add_mesh(name=f"{OBJECT_BODY}_piece_{k}")
         mesh.uservert = verts.ravel().tolist()
@@ -460,7 +534,7 @@ def build_scene(
         geom.conaffinity = HAND_BIT
         geom.condim = contact.condim
         geom.friction = [mu, mu_t, 0.0001]
-        geom.priority = 1
+        geom.priority = 1 if contact.object_priority else 0
         geom.margin = contact.margin
         geom.gap = contact.gap
 
@@ -492,7 +566,7 @@ def build_scene(
     )
     obj_geoms = np.array([g for g in range(model.ngeom) if model.geom_bodyid[g] == obj_id], dtype=np.int64)
     root_qpos = -1
-    if root_mode == "free":
+    if root_mode != "mocap":
         jid = next(j for j in range(model.njnt) if model.jnt_bodyid[j] == root_id)
         root_qpos = int(model.jnt_qposadr[jid])
     obj_qpos = obj_dof = -1
@@ -506,7 +580,9 @@ def build_scene(
         hand_qpos_adr=np.array([model.jnt_qposadr[j] for j in hand_joints], dtype=np.int64),
         hand_dof_adr=np.array([model.jnt_dofadr[j] for j in hand_joints], dtype=np.int64),
         root_body_id=int(root_id),
-        root_mocap_id=int(model.body_mocapid[root_id]),
+        root_mocap_id=int(
+            model.body_mocapid[model.body(ROOT_TARGET_BODY).id if root_mode == "weld" else root_id]
+        ),
         root_qpos_adr=root_qpos,
         object_body_id=int(obj_id),
         object_free=object_free,

@@ -16,6 +16,9 @@ collision:
 # Menagerie's Allegro has no rotor inertia (armature 0; Shadow's model has 2e-4 kg m2): the
 # onboarding rule of `dexonomy add-hand` (dexonomy_core.hand.onboard) applies. Its damping 0.1 stays.
 joint_dynamics: {armature: 0.0002}
+# DexGraspBench's file is Menagerie's with kp 5: no armature, no force limit.
+variants:
+  dexgraspbench: {joint_dynamics: {}, actuators: {kp: 5.0, forcerange: null}}
 
 # --- geometry, derived from the collision geoms by dexonomy_core.hand.checks.suggest_geometry (see README.md)
 # Root frame: out of the palm (outward normal of the palm surface at its centre).

@@ -15,6 +15,9 @@ palm_links: [rh_palm]
 # DexGraspBench loads its own Shadow file (forearm and wrist removed, rh_palm under <worldbody>).
 root_frames:
   dexgraspbench: {pos: [0, 0, 0.034], quat: [1, 0, 0, 0]}
+# DexGraspBench's file keeps Menagerie's tendon actuators (J1 + J2 of each finger on one).
+variants:
+  dexgraspbench: {actuators: {kp: 5.0, forcerange: [-3, 3]}}
 # Menagerie drives J1+J2 of each finger through one tendon actuator and leaves their split to
 # the dynamics: in simulation the split drifts during the approach and the squeeze (the middle
 # phalanx opens while the distal curls), so grasps refined with both phalanges in contact lose

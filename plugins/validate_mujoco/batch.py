@@ -109,7 +109,7 @@ class ValidatorCache:
         if name not in self._hands:
             from dexonomy_core.hand import load_hand
 
-            self._hands[name] = load_hand(name)
+            self._hands[name] = load_hand(name, variant=self.config.hand_variant)
         return self._hands[name]
 
     def validator(self, key: tuple[str, str, float]) -> GraspValidator:

@@ -5,10 +5,38 @@ from __future__ import annotations
 import math
 from typing import Literal
 
-from pydantic import Field, field_validator
+from pydantic import Field, field_validator, model_validator
 
 from dexonomy_core.sim.scene import FRICTION_PRESETS, friction_preset
 from dexonomy_core.stages.base import StageConfig
+
+PROTOCOLS: dict[str, dict[str, object]] = {
+    "dexonomy": {},
+    "dexgraspbench": {
+        "object_mass": 0.1,
+        "force_per_kg": 10.0,
+        "duration_s": 2.0,
+        "max_displacement_m": 0.05,
+        "max_rotation_deg": 15.0,
+        "max_penetration_m": 0.01,
+        "max_self_penetration_m": 0.01,
+        "penetration_poses": ("pregrasp",),
+        "segment_steps": 100,
+        "waypoints": 10,
+        "settle_steps": 0,
+        "check_every": 50,
+        "root": "weld",
+        "root_frame": "dexgraspbench",
+        "hand_variant": "dexgraspbench",
+        "hand_self_collision": True,
+        "object_priority": False,
+        "hand_solref": (0.005, 1.0),
+        "hand_solimp": (0.5, 0.99, 0.0001),
+        "early_exit": False,
+    },
+}
+"""Named protocols: the settings each one fixes (they win over any given value).
+``dexgraspbench`` reproduces DexGraspBench's ``task=eval`` (commit 1e7a5a6, docs/protocol.md)."""
 
 
 class MujocoValidateConfig(StageConfig):
@@ -17,6 +45,9 @@ class MujocoValidateConfig(StageConfig):
     Protocol (defaults are the paper's and must not change for reported numbers):
 
     Attributes:
+        preset: the named protocol: ``"dexonomy"`` (the defaults below) or
+            ``"dexgraspbench"``, which fixes the settings of :data:`PROTOCOLS` to reproduce
+            DexGraspBench's verdicts (``dexonomy validate --protocol dexgraspbench``).
         friction: ``"normal"`` (0.6 / 0.02), ``"hard"`` (0.3 / 0.002) or a
             ``[tangential, torsional]`` pair.
         object_mass: kg; the object's inertia comes from its convex pieces.
@@ -38,6 +69,23 @@ class MujocoValidateConfig(StageConfig):
             steps each); the earlier 50 judged the 1391 grasps of the full Allegro fingertip run
             the same within 0.3 % (1239 vs 1235 successes, the same 94 object-scales).
         settle_steps: steps holding the squeeze targets before the force is applied.
+        waypoints: 0: the root and the actuator targets move every step of a segment; k > 0:
+            they jump through k evenly spaced waypoints, each held ``segment_steps / k`` steps.
+        check_every: steps between two checks of the object pose while a force acts (1: every
+            step; a check that exceeds a limit fails the grasp).
+        max_self_penetration_m: also fail a grasp whose hand penetrates itself deeper than
+            this at one of ``penetration_poses`` (None: not checked; needs
+            ``hand_self_collision``).
+        root: ``"mocap"``: the hand root follows its trajectory exactly (kinematic);
+            ``"weld"``: a free root held by a soft weld (``root_weld_solref/solimp``) to it.
+        root_frame: the weld holds the origin of this root frame of the hand
+            (``hand.root_frame(name)``; None: the root body's origin).
+        root_weld_solref, root_weld_solimp: the weld's solver parameters.
+        hand_variant: load the hand's variant of this name (``load_hand(..., variant=)``).
+        hand_self_collision: hand links also collide with each other.
+        object_priority: hand–object contacts take the object's contact parameters (else
+            both geoms get the friction and MuJoCo mixes their solref / solimp).
+        hand_solref, hand_solimp: set on every hand geom (None keeps the model's).
 
     Speed-ups (none changes a verdict of the full protocol; ``tools/bench/validate.py`` checks it):
 
@@ -70,6 +118,19 @@ class MujocoValidateConfig(StageConfig):
     penetration_poses: tuple[Literal["pregrasp", "grasp", "squeeze"], ...] = ("pregrasp", "grasp")
     segment_steps: int = Field(100, ge=1)
     settle_steps: int = Field(0, ge=0)
+    preset: Literal["dexonomy", "dexgraspbench"] = "dexonomy"
+    waypoints: int = Field(0, ge=0)
+    check_every: int = Field(1, ge=1)
+    max_self_penetration_m: float | None = Field(None, ge=0)
+    root: Literal["mocap", "weld"] = "mocap"
+    root_frame: str | None = None
+    root_weld_solref: tuple[float, float] = (0.02, 1.0)
+    root_weld_solimp: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5, 2.0)
+    hand_variant: str | None = None
+    hand_self_collision: bool = False
+    object_priority: bool = True
+    hand_solref: tuple[float, float] | None = None
+    hand_solimp: tuple[float, float, float] | None = None
 
     stop_on_failure: bool = True
     early_exit: bool = True
@@ -82,6 +143,23 @@ class MujocoValidateConfig(StageConfig):
     objects_dir: str | None = None
     force_frame: Literal["object", "world"] = "object"
     jobs: int = Field(1, ge=1)
+
+    @model_validator(mode="before")
+    @classmethod
+    def _apply_protocol(cls, values: object) -> object:
+        if isinstance(values, dict) and values.get("preset") is not None:
+            name = str(values["preset"])
+            if name in PROTOCOLS:
+                return {**values, **PROTOCOLS[name]}
+        return values
+
+    @model_validator(mode="after")
+    def _segments_split(self) -> MujocoValidateConfig:
+        if self.waypoints and self.segment_steps % self.waypoints:
+            raise ValueError(
+                f"segment_steps {self.segment_steps} is not a multiple of waypoints {self.waypoints}"
+            )
+        return self
 
     @field_validator("friction")
     @classmethod
@@ -122,6 +200,14 @@ class MujocoValidateConfig(StageConfig):
             "penetration_poses",
             "segment_steps",
             "settle_steps",
+            "preset",
+            "waypoints",
+            "check_every",
+            "max_self_penetration_m",
+            "root",
+            "hand_variant",
+            "hand_self_collision",
+            "object_priority",
         )
         out: dict[str, object] = {k: getattr(self, k) for k in keep}
         out["friction_pair"] = list(self.friction_pair)

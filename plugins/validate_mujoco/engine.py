@@ -145,9 +145,9 @@ class GraspValidator:
 
         self.scene = scene
         self.config = config or MujocoValidateConfig()
-        if scene.root_mode != "mocap" or not scene.object_free:
+        if scene.root_mode not in ("mocap", "weld") or not scene.object_free:
             raise ConfigError(
-                "the validation scene needs a mocap hand root and a free object",
+                "the validation scene needs a mocap (or welded) hand root and a free object",
                 "build it with build_scene(hand, pieces) (the defaults)",
             )
         self.model = scene.model
@@ -173,13 +173,21 @@ class GraspValidator:
 
     def penetrations(self, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
         """(3,) deepest hand–object penetration (m) at each pose, object at ``obj_pose``."""
+        return self._penetrations(obj_pose, poses)[0]
+
+    def _penetrations(
+        self, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Deepest hand–object and hand–hand penetration (m) at each pose, (3,) each."""
         d = self.data
-        out = np.zeros(len(poses))
+        ho = np.zeros(len(poses))
+        hh = np.zeros(len(poses))
         for i, (root, q) in enumerate(poses):
             self.scene.set_hand(d, root, q)
             self.scene.set_object_pose(d, obj_pose)
-            out[i] = self.scene.hand_object_penetration(d)
-        return out
+            ho[i] = self.scene.hand_object_penetration(d)
+            hh[i] = self.scene.hand_self_penetration(d)
+        return ho, hh
 
     # ------------------------------------------------------------------ simulation pieces
 
@@ -196,16 +204,27 @@ class GraspValidator:
         mujoco.mj_forward(m, d)
         mocap = scene.root_mocap_id
         n = self.config.segment_steps
+        k = self.config.waypoints
         steps = 0
         for seg in range(len(poses) - 1):
             (r0, _), (r1, _) = poses[seg], poses[seg + 1]
             t0, t1 = targets[seg], targets[seg + 1]
-            for i in range(1, n + 1):
-                a = i / n
-                d.mocap_pos[mocap] = (1 - a) * r0[:3] + a * r1[:3]
-                d.mocap_quat[mocap] = _slerp(r0[3:], r1[3:], a)
-                d.ctrl[:] = (1 - a) * t0 + a * t1
-                mujoco.mj_step(m, d)
+            if k:  # k waypoints, each target held n / k steps
+                for j in range(1, k + 1):
+                    a = j / k
+                    d.mocap_pos[mocap] = (1 - a) * r0[:3] + a * r1[:3]
+                    d.mocap_quat[mocap] = _slerp(r0[3:], r1[3:], a)
+                    d.ctrl[:] = (1 - a) * t0 + a * t1
+                    mujoco.mj_forward(m, d)
+                    for _ in range(n // k):
+                        mujoco.mj_step(m, d)
+            else:
+                for i in range(1, n + 1):
+                    a = i / n
+                    d.mocap_pos[mocap] = (1 - a) * r0[:3] + a * r1[:3]
+                    d.mocap_quat[mocap] = _slerp(r0[3:], r1[3:], a)
+                    d.ctrl[:] = (1 - a) * t0 + a * t1
+                    mujoco.mj_step(m, d)
             steps += n
         for _ in range(self.config.settle_steps):
             mujoco.mj_step(m, d)
@@ -241,8 +260,13 @@ class GraspValidator:
         worst_dot = 1.0
         rest_since = -1
         total = self._force_steps
+        every = cfg.check_every
         for i in range(1, total + 1):
             mujoco.mj_step(m, d)
+            if every > 1 and i % every and i != total:  # the pose is checked every `every` steps
+                if qpos[a] != qpos[a]:
+                    return math.nan, math.nan, math.nan, False, i, False
+                continue
             dx = qpos[a] - p0[0]
             dy = qpos[a + 1] - p0[1]
             dz = qpos[a + 2] - p0[2]
@@ -327,16 +351,26 @@ class GraspValidator:
             for x, label in zip((pregrasp_qpos, grasp_qpos, squeeze_qpos), POSES, strict=True)
         ]
         out = ValidationOutcome(success=True)
-        out.penetration = self.penetrations(obj_pose, poses)
+        out.penetration, self_penetration = self._penetrations(obj_pose, poses)
         checked = np.array([label in cfg.penetration_poses for label in POSES])
         worst = int(np.argmax(np.where(checked, out.penetration, -np.inf)))
+        worst_self = int(np.argmax(np.where(checked, self_penetration, -np.inf)))
         if out.penetration[worst] > cfg.max_penetration_m:
-            out.success = False
-            out.filter = "penetration"
             out.reason = (
                 f"hand penetrates the object {out.penetration[worst] * 100:.1f} cm at the {POSES[worst]} pose "
                 f"(limit {cfg.max_penetration_m * 100:g} cm)"
             )
+        elif (
+            cfg.max_self_penetration_m is not None
+            and self_penetration[worst_self] > cfg.max_self_penetration_m
+        ):
+            out.reason = (
+                f"hand penetrates itself {self_penetration[worst_self] * 100:.1f} cm at the"
+                f" {POSES[worst_self]} pose (limit {cfg.max_self_penetration_m * 100:g} cm)"
+            )
+        if out.reason:
+            out.success = False
+            out.filter = "penetration"
             out.seconds = time.perf_counter() - start
             out.cpu_seconds = time.process_time() - cpu_start
             return out
@@ -386,11 +420,28 @@ class GraspValidator:
 
 def scene_for(hand: Any, pieces: list[np.ndarray], config: MujocoValidateConfig) -> Scene:
     """The validation scene of ``hand`` and an object made of ``pieces`` (metres, object frame)."""
-    from dexonomy_core.sim.scene import ContactOptions, build_scene
+    from dexonomy_core.records.poses import pose_inverse
+    from dexonomy_core.sim.scene import ContactOptions, RootWeld, build_scene
 
+    weld = None
+    if config.root == "weld":
+        anchor: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        if config.root_frame:
+            x, y, z = (float(v) for v in pose_inverse(hand.root_frame(config.root_frame))[:3])
+            anchor = (x, y, z)
+        weld = RootWeld(anchor=anchor, solref=config.root_weld_solref, solimp=config.root_weld_solimp)
     return build_scene(
         hand,
         pieces,
+        root_mode=config.root,
         object_mass=config.object_mass,
-        contact=ContactOptions(friction=config.friction_pair, condim=4),
+        contact=ContactOptions(
+            friction=config.friction_pair,
+            condim=4,
+            hand_self_collision=config.hand_self_collision,
+            object_priority=config.object_priority,
+            hand_solref=config.hand_solref,
+            hand_solimp=config.hand_solimp,
+        ),
+        root_weld=weld,
     )
