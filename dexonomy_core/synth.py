@@ -157,10 +157,22 @@ def _check_run_folder(out: Path, config: SynthConfig) -> str:
         ``"new"`` (no config.json), ``"resume"`` (this run's) or ``"take_over"``.
 
     Raises:
-        ConfigError: ``out`` holds finished units of a run with another configuration.
+        ConfigError: ``out`` holds finished units of a run with another configuration, is a
+            file, or is a folder holding other things than a run.
     """
+    if out.exists() and not out.is_dir():
+        raise ConfigError(
+            f"--out {out} is a file, not a folder", "give a new folder (or a run folder to resume)"
+        )
     config_path = out / "config.json"
     if not config_path.exists():
+        others = sorted(p.name for p in out.iterdir()) if out.is_dir() else []
+        if others:
+            shown = ", ".join(others[:3]) + (", ..." if len(others) > 3 else "")
+            raise ConfigError(
+                f"--out {out} holds {len(others)} other entries ({shown}) and no run",
+                "give a new or empty folder, or a run folder to resume",
+            )
         return "new"
     try:
         previous = json.loads(config_path.read_text()).get("synth")

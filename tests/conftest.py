@@ -3,6 +3,11 @@
 Offline asset roots: where ``../shared`` exists beside the checkout (the developers' machines
 and CI), point ``MENAGERIE_ROOT`` and ``DEXONOMY_ASSETS`` at it unless already set. Tests that
 need the YCB scans use the ``ycb_dir`` fixture, which skips cleanly when they are absent.
+
+Hand models: at the start the session checks that the bundled hands' model files can be had
+(local roots, the cache, or one download). If not, it says so once, forbids further downloads,
+and every test that then fails for want of a hand model is reported as skipped with that one
+reason (naming ``MENAGERIE_ROOT`` / ``DEXONOMY_ASSETS``) instead of erroring.
 """
 
 from __future__ import annotations
@@ -20,6 +25,69 @@ if (SHARED / "menagerie").is_dir():
 if (SHARED / "assets").is_dir():
     os.environ.setdefault("DEXONOMY_ASSETS", str(SHARED / "assets"))
 os.environ.setdefault("WARP_CACHE_PATH", str(Path.home() / ".cache" / "dexonomy-warp-tests"))
+
+
+HAND_MODELS_MISSING: str | None = None
+"""Why the hand models cannot be had on this machine (None: they can)."""
+
+
+def _probe_hand_models() -> str | None:
+    from dexonomy_core.errors import DexonomyError
+    from dexonomy_core.hand.assets import resolve_model_file
+    from dexonomy_core.hand.loader import read_description, resolve_hand_path
+
+    for name in ("allegro", "shadow", "inspire"):
+        path = resolve_hand_path(name)
+        try:
+            model = resolve_model_file(read_description(path).model, path.parent)
+        except DexonomyError as exc:
+            return f"{name}: {exc.what}"
+        if not model.is_file():
+            return f"{name}: {model} does not exist"
+    return None
+
+
+def _skip_reason(detail: str) -> str:
+    return (
+        f"hand models unavailable ({detail}); set MENAGERIE_ROOT to a MuJoCo Menagerie checkout"
+        " and DEXONOMY_ASSETS to an asset root (README), or allow the one-time download"
+    )
+
+
+def pytest_sessionstart(session: pytest.Session) -> None:
+    global HAND_MODELS_MISSING
+    detail = _probe_hand_models()
+    if detail is not None:
+        HAND_MODELS_MISSING = _skip_reason(detail)
+        os.environ["DEXONOMY_ASSETS_OFFLINE"] = "1"  # fail fast from here on
+
+
+def pytest_report_header(config: pytest.Config) -> str | None:
+    return f"dexonomy: {HAND_MODELS_MISSING}" if HAND_MODELS_MISSING else None
+
+
+def _caused_by_missing_model(excinfo: pytest.ExceptionInfo[BaseException]) -> bool:
+    from dexonomy_core.errors import AssetError
+
+    exc: BaseException | None = excinfo.value
+    while exc is not None:
+        if isinstance(exc, AssetError):
+            return True
+        text = str(exc)
+        if "MENAGERIE_ROOT" in text or "DEXONOMY_ASSETS" in text:
+            return True
+        exc = exc.__cause__ or exc.__context__
+    return False
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item: pytest.Item, call: pytest.CallInfo[None]):
+    outcome = yield
+    report = outcome.get_result()
+    missing = HAND_MODELS_MISSING and report.failed and call.excinfo is not None
+    if missing and _caused_by_missing_model(call.excinfo):
+        report.outcome = "skipped"
+        report.longrepr = (str(item.path), item.location[1] or 0, f"Skipped: {HAND_MODELS_MISSING}")
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -11,7 +11,8 @@ Pinned asset folders (``model: {asset: ...}`` in a hand.yaml) are resolved like
    one ``os.replace``. Any failure removes the staging folder, so the cache never holds a
    half-written or unverified folder.
 
-``DEXONOMY_ASSETS_OFFLINE=1`` forbids downloading (step 3 raises instead).
+``DEXONOMY_ASSETS_OFFLINE=1`` forbids downloading (step 3 raises instead), for Menagerie
+models too (they then come from ``MENAGERIE_ROOT`` or mujoco-menagerie's cache).
 """
 
 from __future__ import annotations
@@ -169,6 +170,12 @@ def _menagerie_xml(source: MenagerieSource) -> Path:
             f"Menagerie has no robot {source.menagerie!r} ({exc})",
             "use a name from mujoco_menagerie.names() (e.g. shadow_hand, wonik_allegro, leap_hand)",
         ) from exc
+    offline = os.environ.get(OFFLINE_ENV, "") not in ("", "0")
+    if offline and not os.environ.get("MENAGERIE_ROOT") and not mujoco_menagerie.Cache().is_cached(robot):
+        raise AssetError(
+            f"Menagerie {source.menagerie!r} is not available offline ({OFFLINE_ENV} is set)",
+            f"set MENAGERIE_ROOT to a Menagerie checkout holding {source.menagerie}/ or unset {OFFLINE_ENV}",
+        )
     try:
         return Path(robot.xml(source.entry))
     except Exception as exc:

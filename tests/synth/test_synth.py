@@ -107,6 +107,40 @@ def test_unknown_type_and_missing_templates_say_what_to_do(tmp_path: Path, demo_
         )
 
 
+def test_out_that_is_a_file_or_a_folder_of_other_things_is_refused_in_one_line(
+    tmp_path: Path, demo_objects: Path
+) -> None:
+    """`--out` naming a file, or a folder holding other files and no run, is refused before any
+    work; nothing is written there."""
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("mine")
+    with pytest.raises(ConfigError, match="is a file, not a folder"):
+        synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), out=str(a_file)))
+    busy = tmp_path / "papers"
+    busy.mkdir()
+    (busy / "draft.tex").write_text("x")
+    with pytest.raises(ConfigError, match="holds 1 other entries"):
+        synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), out=str(busy)))
+    assert sorted(p.name for p in busy.iterdir()) == ["draft.tex"] and a_file.read_text() == "mine"
+    args = [
+        "synth",
+        "--hand",
+        "allegro",
+        "--type",
+        "fingertip",
+        "--objects",
+        str(demo_objects),
+        "--out",
+        str(a_file),
+    ]
+    proc = subprocess.run(
+        [sys.executable, "-m", "dexonomy_core.cli.app", *args], capture_output=True, text=True
+    )
+    assert (
+        proc.returncode != 0 and "Traceback" not in proc.stderr and "is a file" in proc.stderr + proc.stdout
+    )
+
+
 def test_a_mistyped_first_command_does_not_block_the_corrected_one(
     tmp_path: Path, demo_objects: Path
 ) -> None:
