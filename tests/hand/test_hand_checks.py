@@ -122,8 +122,10 @@ def _cli(args: list[str]) -> int:
 def test_cli_check_passes_and_fails(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     import yaml
 
+    from dexonomy_core.hand import load_hand
     from dexonomy_core.paths import bundled_dir
 
+    load_hand("allegro")  # without its model the test skips (conftest) instead of reading exit 1
     assert _cli(["hands", "check", "allegro"]) == 0
     assert "allegro:" in capsys.readouterr().out
 
