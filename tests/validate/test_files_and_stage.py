@@ -373,3 +373,23 @@ def test_cli_names_a_missing_input_instead_of_asking_for_a_hand(tmp_path, capsys
     err = capsys.readouterr().err
     assert "no such file or folder" in err and "no_such_run" in err and "--hand" not in err
     assert not (tmp_path / "v").exists()
+
+
+def test_cli_protocol_dexgraspbench_judges_files_and_refuses_an_unknown_one(
+    tmp_path, cube_folder, grasps, capsys
+):
+    from dexonomy_core.cli.app import main
+
+    paths = write_dexgraspbench(tmp_path, cube_folder, {"holds": grasps["holds"], "away": grasps["away"]})
+    with pytest.raises(SystemExit) as exit_:
+        main(["validate", str(tmp_path / "graspdata"), "--hand", "allegro", "--protocol", "dexgraspbench",
+              "--out", str(tmp_path / "v")])  # fmt: skip
+    assert exit_.value.code == 0
+    lines = [json.loads(x) for x in (tmp_path / "v" / "validation.jsonl").read_text().splitlines()]
+    assert {Path(x["path"]): x["success"] for x in lines} == {paths["holds"]: True, paths["away"]: False}
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exit_:
+        main(["validate", str(tmp_path / "graspdata"), "--hand", "allegro", "--protocol", "dexgrasbench",
+              "--out", str(tmp_path / "w")])  # fmt: skip
+    err = capsys.readouterr()
+    assert exit_.value.code != 0 and "Traceback" not in err.err and "dexgraspbench" in err.err + err.out

@@ -68,6 +68,38 @@ def table(ours: list[bool], theirs: list[bool]) -> dict[str, Any]:
     }
 
 
+GROUPS = {
+    "welded root": ("root", "root_frame"),
+    "hand variant (armature, actuators)": ("hand_variant",),
+    "contact parameters": ("object_priority", "hand_solref", "hand_solimp"),
+    "hand self-collision and self-penetration": ("hand_self_collision", "max_self_penetration_m"),
+    "10 waypoints": ("waypoints",),
+    "1.0 N": ("force_per_kg",),
+    "pose checked every 50 steps": ("check_every",),
+    "penetration at pre-grasp only": ("penetration_poses",),
+}
+"""The differences of the dexgraspbench preset from our default, as the ablation reverts them."""
+
+
+def ablate(export: Path, files: list[str], hand: str, dgb: list[bool], jobs: int) -> dict[str, Any]:
+    """Agreement with DexGraspBench of the preset with one group of settings back at our default."""
+    from dexonomy_plugins.validate_mujoco.config import PROTOCOLS, MujocoValidateConfig
+
+    from dexonomy_core.validation import validate
+
+    preset = dict(PROTOCOLS["dexgraspbench"])
+    default = MujocoValidateConfig().model_dump()
+    out = {}
+    for name, keys in GROUPS.items():
+        config = {**preset, **{k: default[k] for k in keys}}
+        report = validate([export / f for f in files], hand=hand, config=config, jobs=jobs)
+        by_path = {Path(report.paths[g.id]).resolve(): bool(g.success) for g in report.grasps}
+        verdicts = [by_path[(export / f).resolve()] for f in files]
+        out[f"without {name}"] = table(verdicts, dgb)
+        print(f"  without {name}: agreement {out[f'without {name}']['agreement']:.2%}", flush=True)
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--run", required=True, help="our run folder (dexonomy synth --out)")
@@ -77,6 +109,11 @@ def main() -> None:
     ap.add_argument("--dgb-workers", type=int, default=None, help="its n_worker")
     ap.add_argument("--dgb-command", default="", help="the DexGraspBench command line, for the record")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument(
+        "--ablate",
+        action="store_true",
+        help="also judge with the preset less one difference at a time (back to our default)",
+    )
     ap.add_argument("--json", default="out/bench/dexgraspbench.json")
     args = ap.parse_args()
 
@@ -105,6 +142,8 @@ def main() -> None:
         "default_vs_dexgraspbench": table(default, dgb),
         "dexgraspbench_protocol_vs_dexgraspbench": table([mode[i] for i in ids], dgb),
     }
+    if args.ablate:
+        results["ablation"] = ablate(export, [file_of[i] for i in ids], hand, dgb, args.jobs)
     per_object: dict[str, Counter[str]] = defaultdict(Counter)
     reasons: Counter[str] = Counter()
     for i, d, t in zip(ids, default, dgb, strict=True):
@@ -124,7 +163,9 @@ def main() -> None:
         "dexgraspbench_workers": args.dgb_workers,
     }
     rows = []
-    for name, t in results.items():
+    for name, t in [*results.items(), *results.get("ablation", {}).items()]:
+        if name == "ablation":
+            continue
         rows.append(
             [
                 name,
