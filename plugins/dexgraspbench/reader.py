@@ -47,9 +47,16 @@ class DexGraspBenchGrasp:
     squeeze_qpos: np.ndarray
 
 
-def _object_folder(obj_path: str) -> Path:
-    """The object folder for ``obj_path`` (a folder, or a file somewhere inside one)."""
+def _object_folder(obj_path: str, grasp_file: Path) -> Path:
+    """The object folder for ``obj_path`` (a folder, or a file somewhere inside one). A relative
+    path is taken from the working directory, else from the nearest folder above the grasp
+    file that holds it (DexGraspBench's own files are relative to its checkout)."""
     p = Path(obj_path)
+    if not p.is_absolute() and not p.exists():
+        for base in grasp_file.resolve().parents:
+            if (base / p).exists():
+                p = base / p
+                break
     for cand in [p, *p.parents] if p.suffix else [p]:
         if (cand / "urdf" / "meshes").is_dir():
             return cand
@@ -94,7 +101,7 @@ def read_grasp_file(path: str | Path) -> DexGraspBenchGrasp:
         )
     return DexGraspBenchGrasp(
         path=path,
-        obj_path=_object_folder(str(data["obj_path"])),
+        obj_path=_object_folder(str(data["obj_path"]), path),
         obj_scale=float(data["obj_scale"]),
         **vecs,
     )

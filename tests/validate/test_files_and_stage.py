@@ -393,3 +393,22 @@ def test_cli_protocol_dexgraspbench_judges_files_and_refuses_an_unknown_one(
               "--out", str(tmp_path / "w")])  # fmt: skip
     err = capsys.readouterr()
     assert exit_.value.code != 0 and "Traceback" not in err.err and "dexgraspbench" in err.err + err.out
+
+
+def test_a_relative_obj_path_is_found_above_the_grasp_file(tmp_path, cube_folder, grasps, monkeypatch):
+    """DexGraspBench's own files name objects relative to its checkout
+    (``assets/example_object/<id>``): read from anywhere, the folder above the file is used."""
+    import shutil
+
+    checkout = tmp_path / "checkout"
+    shutil.copytree(cube_folder, checkout / "assets" / "objects" / "cube")
+    paths = write_dexgraspbench(checkout / "output" / "ex", checkout / "assets" / "objects" / "cube", grasps)
+    for path in paths.values():
+        data = np.load(path, allow_pickle=True).item()
+        data["obj_path"] = "assets/objects/cube"
+        np.save(path, data)
+    monkeypatch.chdir(tmp_path)
+    g = read_grasp_file(paths["holds"])
+    assert g.obj_path == checkout / "assets" / "objects" / "cube"
+    report = validate(checkout / "output" / "ex" / "graspdata", hand="allegro")
+    assert {Path(report.paths[x.id]): x.success for x in report.grasps}[paths["holds"]]
