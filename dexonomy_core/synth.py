@@ -191,6 +191,23 @@ def _check_run_folder(out: Path, config: SynthConfig) -> str:
     )
 
 
+MAX_OBJECT_TO_HAND = 3.0
+"""An object more than this many times the hand's span across cannot be grasped by it."""
+
+
+def _check_scales_fit(scales: list[float], hand: Any) -> None:
+    """Refuse scales whose objects (``2 * scale`` across) dwarf the hand."""
+    span = hand.span_m
+    too_big = [s for s in scales if 2 * s > MAX_OBJECT_TO_HAND * span]
+    if too_big:
+        limit = MAX_OBJECT_TO_HAND * span / 2
+        raise ConfigError(
+            f"--scales {','.join(f'{s:g}' for s in too_big)}: objects {2 * max(too_big):.2f} m across,"
+            f" but hand {hand.name} spans {span:.2f} m",
+            f"scales are metres (half the object's diagonal); use scales up to {limit:.2f}, e.g. 0.05,0.08",
+        )
+
+
 def _write_run_config(out: Path, record: dict[str, Any], claim: str) -> None:
     """Write ``RUN_DIR/config.json`` (atomically) as :func:`_check_run_folder`'s ``claim`` says:
     nothing to write on a resume; on a take-over (unless that run is still going) the old
@@ -236,6 +253,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     claim = _check_run_folder(out, config)  # before loading anything: a mismatch is the cheapest error
 
     hand = load_hand(config.hand)
+    _check_scales_fit(config.scales, hand)
     types = resolve_grasp_types(config.types)
     slugs = [t.slug for t in types]
     library = TemplateLibrary(hand)

@@ -110,6 +110,25 @@ class LoadedHand:
 
         return mujoco.MjData(self.model)
 
+    @property
+    def span_m(self) -> float:
+        """Metres across the hand at its reference pose: the diagonal of the box around its
+        collision geoms (their bounding spheres)."""
+        import mujoco
+        import numpy as np
+
+        if "span_m" not in self._cache:
+            d = mujoco.MjData(self.model)
+            mujoco.mj_kinematics(self.model, d)
+            solid = (self.model.geom_contype != 0) | (self.model.geom_conaffinity != 0)
+            if not solid.any():
+                solid[:] = True
+            r = self.model.geom_rbound[solid][:, None]
+            lo = (d.geom_xpos[solid] - r).min(axis=0)
+            hi = (d.geom_xpos[solid] + r).max(axis=0)
+            self._cache["span_m"] = float(np.linalg.norm(hi - lo))
+        return float(self._cache["span_m"])
+
     def root_frame(self, name: str = MODEL_FRAME) -> np.ndarray:
         """The root body's pose in frame ``name`` (7,: m + quat wxyz): ``T_frame_root``.
 

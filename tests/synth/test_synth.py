@@ -122,6 +122,14 @@ def test_out_that_is_a_file_or_a_folder_of_other_things_is_refused_in_one_line(
     with pytest.raises(ConfigError, match="holds 1 other entries"):
         synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), out=str(busy)))
     assert sorted(p.name for p in busy.iterdir()) == ["draft.tex"] and a_file.read_text() == "mine"
+    # 5 m is not a scale any hand grasps: refused with the hand's span, nothing written
+    with pytest.raises(ConfigError, match=r"objects 10.00 m across, but hand allegro spans 0\.\d\d m"):
+        synthesize(
+            SynthConfig(
+                **{**BASE, "scales": [0.05, 5.0]}, objects_dir=str(demo_objects), out=str(tmp_path / "s")
+            )
+        )
+    assert not (tmp_path / "s" / "config.json").exists()
     args = [
         "synth",
         "--hand",
