@@ -263,6 +263,9 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
             f"hand {hand.name} has no template of {', '.join(slugs)}",
             "author one with `dexonomy templates new`, or pick a type `dexonomy templates list` shows",
         )
+    # a group (all, power, ...) or a list means the types of it this hand has templates for
+    skipped_types = [s for s in slugs if not library.of_types([s])]
+    slugs = [s for s in slugs if s not in skipped_types]
     objects = prepared_object_records(
         Path(config.objects_dir), ",".join(config.objects) if config.objects else None
     )
@@ -292,7 +295,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
 
     meta = {
         "hand": hand.name,
-        "type": {"given": config.types, "slugs": slugs},
+        "type": {"given": config.types, "slugs": slugs, "skipped_without_templates": skipped_types},
         "friction": config.friction,
         "seed": config.seed,
         "versions": record["versions"],

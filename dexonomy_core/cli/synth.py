@@ -54,6 +54,11 @@ def print_summary(summary: dict, title: str) -> None:
                 ),
             )
         console.print(pt)
+    skipped = (summary.get("type") or {}).get("skipped_without_templates") or []
+    if skipped:
+        console.print(
+            f"{len(skipped)} type(s) skipped, the hand has no template of them: {', '.join(skipped)}"
+        )
 
 
 def _progress():

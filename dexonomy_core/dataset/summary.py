@@ -109,6 +109,12 @@ def _as_dataset(
     return None, cols, [], {}, tried
 
 
+def _taxonomy_order(slug: str) -> tuple[float, str]:
+    """Numbered types in number order (``2_...`` before ``10_...``), then the others by name."""
+    head = slug.split("_", 1)[0]
+    return (float(head) if head.isdigit() else float("inf"), slug)
+
+
 def summarise_run(
     run: str | os.PathLike[str] | RunDataset | Sequence[Any],
     *,
@@ -219,11 +225,15 @@ def summarise_run(
     if isinstance(type_meta, Mapping):
         slugs_meta = [str(s) for s in type_meta.get("slugs", [])]
     type_out: dict[str, Any] = (
-        {"id": type_meta.get("id", type_meta.get("given")), "slugs": slugs_meta}
+        {
+            "id": type_meta.get("id", type_meta.get("given")),
+            "slugs": slugs_meta,
+            "skipped_without_templates": list(type_meta.get("skipped_without_templates", [])),
+        }
         if isinstance(type_meta, Mapping)
         else {"id": type_meta, "slugs": sorted(set(grasp_type.tolist()))}
     )
-    slugs = sorted(set(slugs_meta) | set(grasp_type.tolist()))
+    slugs = sorted(set(slugs_meta) | set(grasp_type.tolist()), key=_taxonomy_order)
     by_type_req = meta.get("attempts_requested_by_type") or {}
     per_type: dict[str, dict[str, Any]] = {}
     for slug in slugs:

@@ -93,7 +93,12 @@ def test_summary_keys_and_values(tmp_path: Path) -> None:
     assert s["validated"] == 5 and s["validated_per_second"] == pytest.approx(5 / 3.0)
     assert s["peak_rss_mb"] == 320.0
     assert (s["hand"], s["friction"], s["seed"], s["versions"]) == ("allegro", "normal", 7, {"mujoco": "x"})
-    assert s["type"] == {"id": "fingertip,1", "slugs": ["fingertip", "1_large_diameter"]}
+    assert s["type"] == {
+        "id": "fingertip,1",
+        "slugs": ["fingertip", "1_large_diameter"],
+        "skipped_without_templates": [],
+    }
+    assert list(s["per_type"]) == ["1_large_diameter", "fingertip"]  # numbered types first
     assert s["failed_at"] == {"refine": 2, "validate": 2}
     ft, ld = s["per_type"]["fingertip"], s["per_type"]["1_large_diameter"]
     assert set(PER_TYPE_KEYS) == set(ft)

@@ -149,6 +149,20 @@ def test_out_that_is_a_file_or_a_folder_of_other_things_is_refused_in_one_line(
     )
 
 
+def test_a_type_list_runs_the_types_the_hand_has_and_says_which_it_skipped(
+    tmp_path: Path, demo_objects: Path
+) -> None:
+    """Allegro has no template of 19 (distal type): "fingertip,19" runs fingertip and records
+    19 as skipped instead of sharing the budget with an empty type."""
+    config = {**BASE, "types": "19,fingertip", "epochs": 1, "attempts": 2}
+    summary = synthesize(
+        SynthConfig(**config, objects_dir=str(demo_objects), out=str(tmp_path / "r"), sinks=[])
+    )
+    assert summary["type"]["slugs"] == ["fingertip"]
+    assert summary["type"]["skipped_without_templates"] == ["19_distal_type"]
+    assert list(summary["per_type"]) == ["fingertip"]
+
+
 def test_a_mistyped_first_command_does_not_block_the_corrected_one(
     tmp_path: Path, demo_objects: Path
 ) -> None:
