@@ -64,8 +64,13 @@ def prepare(
             )
             if record["status"] == "failed":
                 progress.console.print(f"[red]failed[/red] {record['reason']}")
-            elif not progress.disable:
-                pass
+            elif record.get("repairs"):
+                kinds = ", ".join(dict.fromkeys(record["repairs"]))
+                progress.console.print(
+                    f"repaired {record.get('id')}: {kinds} (details: dexonomy objects show {out} {record.get('id')})",
+                    soft_wrap=True,
+                    highlight=False,
+                )
 
         result = prepare_batch(
             inputs,

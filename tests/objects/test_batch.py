@@ -173,3 +173,25 @@ def test_cli_prepare_list_show_and_exit_status(inputs: Path, tmp_path: Path):
     missing = runner.invoke(app, ["objects", "show", str(out), "bal"])
     assert missing.exit_code != 0
     assert os.path.isdir(out / "ball")
+
+
+def test_a_repair_that_changes_the_shape_is_printed(tmp_path: Path):
+    """A box with a NaN corner loses the triangles at that corner: the batch says so per object."""
+    import numpy as np
+    import trimesh
+
+    from dexonomy_core.cli.app import build_app
+
+    box = trimesh.creation.box(extents=[0.1, 0.1, 0.1])
+    v = box.vertices.copy()
+    v[0] = np.nan
+    src = tmp_path / "nanbox.obj"
+    src.write_text(
+        "".join(f"v {x} {y} {z}\n" for x, y, z in v)
+        + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in box.faces)
+    )
+    result = CliRunner().invoke(
+        build_app(), ["objects", "prepare", str(src), "--out", str(tmp_path / "o"), "--jobs", "1"]
+    )
+    assert result.exit_code == 0, result.output
+    assert "repaired nanbox: nonfinite_vertices" in result.output
