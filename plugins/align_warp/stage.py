@@ -382,6 +382,24 @@ def skeleton_hits(scene: WarpScene, params: np.ndarray, sample: np.ndarray, cfg:
     return hit.numpy()[:k]
 
 
+def _check_device(device: str) -> None:
+    """Refuse a CUDA device this machine lacks before any work (Warp itself would print native
+    errors first)."""
+    if not device.startswith("cuda"):
+        return
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
+    count = int(wp.get_cuda_device_count()) if wp.is_cuda_available() else 0
+    index = int(device.split(":", 1)[1]) if ":" in device else 0
+    if index >= count:
+        have = f"{count} CUDA device(s)" if count else "no CUDA device (no NVIDIA GPU or driver)"
+        raise StageError(
+            f"Warp device {device!r} is not available: this machine has {have}",
+            "use --device cpu, or cuda / cuda:N on a machine with an NVIDIA GPU",
+        )
+
+
 class WarpAligner:
     """Global alignment on Warp.
 
@@ -405,6 +423,7 @@ class WarpAligner:
         quality_fn: QualityFn | Callable[..., np.ndarray] | None = None,
     ) -> None:
         self.config = config if isinstance(config, AlignConfig) else AlignConfig.from_mapping(config)
+        _check_device(device)
         self.device = device
         self.quality_fn = quality_fn
         if quality_fn is None and self.config.quality:

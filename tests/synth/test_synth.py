@@ -130,6 +130,17 @@ def test_out_that_is_a_file_or_a_folder_of_other_things_is_refused_in_one_line(
             )
         )
     assert not (tmp_path / "s" / "config.json").exists()
+    # a CUDA device this machine lacks: one error, no half-made run folder
+    from dexonomy_core.errors import DexonomyError
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
+    missing = f"cuda:{wp.get_cuda_device_count() if wp.is_cuda_available() else 0}"
+    with pytest.raises(DexonomyError, match="is not available: this machine has"):
+        synthesize(
+            SynthConfig(**{**BASE, "device": missing}, objects_dir=str(demo_objects), out=str(tmp_path / "g"))
+        )
+    assert not (tmp_path / "g").exists()
     args = [
         "synth",
         "--hand",
