@@ -183,8 +183,10 @@ def demo_command(
     out: Path = typer.Option(
         Path("runs/demo"), "--out", help="Demo folder: OUT/objects (the objects made) and OUT/run (the run)."
     ),
-    attempts: int = typer.Option(4, "--attempts", min=1),
-    jobs: Optional[int] = typer.Option(None, "--jobs", min=1),  # noqa: UP045
+    attempts: int = typer.Option(4, "--attempts", min=1, help="Attempts per object and scale in each epoch."),
+    jobs: Optional[int] = typer.Option(  # noqa: UP045
+        None, "--jobs", min=1, help="Worker processes (default: one per core)."
+    ),
 ) -> None:
     """A real synthesis on a bundled default: objects made here (box, cylinder, sphere, mug),
     Allegro fingertip grasps, a few attempts, two epochs — a minute or two on 2 cores. Look at
@@ -192,8 +194,10 @@ def demo_command(
     from rich.console import Console
 
     from dexonomy_core.demo import make_demo_objects
+    from dexonomy_core.hand import load_hand
 
     console = Console()
+    load_hand("allegro")  # a missing hand model is reported before the objects are made
     objects_dir = out / "objects"
     console.print(f"preparing the demo objects in {objects_dir} ...")
     make_demo_objects(objects_dir)
