@@ -247,6 +247,7 @@ def prepare_batch(
         result,
         processed={str(s.resolve()) for s in sources} | {r["source"] for r in early_failures},
     )
+    layout.clean_stale_tmp(objects_dir)
     return result
 
 

@@ -92,6 +92,10 @@ def clean_stale_tmp(objects_dir: Path) -> int:
             continue
         shutil.rmtree(child, ignore_errors=True)
         removed += 1
+    try:
+        root.rmdir()  # gone once empty: a finished batch leaves no .tmp/ behind
+    except OSError:
+        pass  # another process is still writing there
     return removed
 
 

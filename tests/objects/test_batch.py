@@ -195,3 +195,4 @@ def test_a_repair_that_changes_the_shape_is_printed(tmp_path: Path):
     )
     assert result.exit_code == 0, result.output
     assert "repaired nanbox: nonfinite_vertices" in result.output
+    assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["nanbox"]  # no empty .tmp/ left
