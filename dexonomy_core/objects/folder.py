@@ -19,6 +19,7 @@ place (:func:`publish`). Every length is in normalised units; multiply by the ob
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -92,10 +93,8 @@ def clean_stale_tmp(objects_dir: Path) -> int:
             continue
         shutil.rmtree(child, ignore_errors=True)
         removed += 1
-    try:
+    with contextlib.suppress(OSError):  # another process may still be writing there
         root.rmdir()  # gone once empty: a finished batch leaves no .tmp/ behind
-    except OSError:
-        pass  # another process is still writing there
     return removed
 
 

@@ -165,13 +165,21 @@ class DexGraspBenchReader:
 
 
 def _id_namer(paths: str | Path | Iterable[str | Path]) -> Callable[[Path], str]:
-    """A grasp's id: its path below the folder given, without suffix (a file: its stem)."""
+    """A grasp's id: its path below the folder given, without suffix; files given one by one:
+    their path below the deepest folder they share (one file: its stem), so ids stay unique."""
+    import os
+
     roots = [Path(p) for p in ([paths] if isinstance(paths, (str, Path)) else paths)]
+    loose = [r.resolve().parent for r in roots if not r.is_dir()]
+    shared = Path(os.path.commonpath(loose)) if loose else None
 
     def grasp_id(path: Path) -> str:
         for r in roots:
             if r.is_dir() and path.is_relative_to(r):
                 return path.relative_to(r).with_suffix("").as_posix()
+        full = path.resolve()
+        if shared is not None and full.is_relative_to(shared):
+            return full.relative_to(shared).with_suffix("").as_posix()
         return path.with_suffix("").name
 
     return grasp_id

@@ -412,3 +412,14 @@ def test_a_relative_obj_path_is_found_above_the_grasp_file(tmp_path, cube_folder
     assert g.obj_path == checkout / "assets" / "objects" / "cube"
     report = validate(checkout / "output" / "ex" / "graspdata", hand="allegro")
     assert {Path(report.paths[x.id]): x.success for x in report.grasps}[paths["holds"]]
+
+
+def test_files_given_one_by_one_from_several_folders_keep_unique_ids(tmp_path, cube_folder, grasps):
+    """`dexonomy validate graspdata/*/*/*.npy`: files of the same name in different folders."""
+    a = write_dexgraspbench(tmp_path / "a", cube_folder, {"holds": grasps["holds"]})["holds"]
+    b = write_dexgraspbench(tmp_path / "b", cube_folder, {"away": grasps["away"]})["away"]
+    assert a.name == b.name
+    report = validate([a, b], hand="allegro")
+    ids = {Path(report.paths[g.id]): g.id for g in report.grasps}
+    assert len(set(ids.values())) == 2 and ids[a].startswith("a/") and ids[b].startswith("b/")
+    assert {ids[a]: True, ids[b]: False} == report.verdicts()
