@@ -81,8 +81,11 @@ GROUPS = {
 """The differences of the dexgraspbench preset from our default, as the ablation reverts them."""
 
 
-def ablate(export: Path, files: list[str], hand: str, dgb: list[bool], jobs: int) -> dict[str, Any]:
-    """Agreement with DexGraspBench of the preset with one group of settings back at our default."""
+def ablate(
+    export: Path, files: list[str], hand: str, dgb: list[bool], jobs: int, direction: str
+) -> dict[str, Any]:
+    """Agreement with DexGraspBench when one group of settings changes: ``"add"``: our default
+    with that group of the preset; ``"remove"``: the preset with that group back at our default."""
     from dexonomy_plugins.validate_mujoco.config import PROTOCOLS, MujocoValidateConfig
 
     from dexonomy_core.validation import validate
@@ -91,12 +94,20 @@ def ablate(export: Path, files: list[str], hand: str, dgb: list[bool], jobs: int
     default = MujocoValidateConfig().model_dump()
     out = {}
     for name, keys in GROUPS.items():
-        config = {**preset, **{k: default[k] for k in keys}}
+        if direction == "add":
+            label = f"default with {name}"
+            config = {k: preset[k] for k in keys if k in preset}
+            if "root" in keys:
+                config["early_exit"] = False
+        else:
+            label = f"preset without {name}"
+            config = {**preset, **{k: default[k] for k in keys}}
         report = validate([export / f for f in files], hand=hand, config=config, jobs=jobs)
         by_path = {Path(report.paths[g.id]).resolve(): bool(g.success) for g in report.grasps}
         verdicts = [by_path[(export / f).resolve()] for f in files]
-        out[f"without {name}"] = table(verdicts, dgb)
-        print(f"  without {name}: agreement {out[f'without {name}']['agreement']:.2%}", flush=True)
+        out[label] = table(verdicts, dgb)
+        print(f"  {label}: agreement {out[label]['agreement']:.2%}, our ok accepted"
+              f" {out[label]['our_successes_accepted']:.2%}, successes {sum(verdicts)}", flush=True)  # fmt: skip
     return out
 
 
@@ -111,8 +122,12 @@ def main() -> None:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument(
         "--ablate",
-        action="store_true",
-        help="also judge with the preset less one difference at a time (back to our default)",
+        choices=("add", "remove"),
+        default=None,
+        help="also judge with one difference at a time: added to our default, or removed from the preset",
+    )
+    ap.add_argument(
+        "--ablate-sample", type=int, default=0, help="ablate on this many grasps (seeded), 0: all"
     )
     ap.add_argument("--json", default="out/bench/dexgraspbench.json")
     args = ap.parse_args()
@@ -143,7 +158,15 @@ def main() -> None:
         "dexgraspbench_protocol_vs_dexgraspbench": table([mode[i] for i in ids], dgb),
     }
     if args.ablate:
-        results["ablation"] = ablate(export, [file_of[i] for i in ids], hand, dgb, args.jobs)
+        pick = np.arange(len(ids))
+        if 0 < args.ablate_sample < len(ids):
+            pick = np.sort(np.random.default_rng(0).choice(len(ids), args.ablate_sample, replace=False))
+        sub = [ids[k] for k in pick]
+        results["ablation"] = {
+            "grasps": len(sub),
+            "baseline_default": table([bool(judged[i].success) for i in sub], [dgb[k] for k in pick]),
+            **ablate(export, [file_of[i] for i in sub], hand, [dgb[k] for k in pick], args.jobs, args.ablate),
+        }
     per_object: dict[str, Counter[str]] = defaultdict(Counter)
     reasons: Counter[str] = Counter()
     for i, d, t in zip(ids, default, dgb, strict=True):
@@ -164,7 +187,7 @@ def main() -> None:
     }
     rows = []
     for name, t in [*results.items(), *results.get("ablation", {}).items()]:
-        if name == "ablation":
+        if not isinstance(t, dict) or "agreement" not in t:
             continue
         rows.append(
             [
