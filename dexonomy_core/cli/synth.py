@@ -131,6 +131,11 @@ def synth_command(
     only: Optional[str] = typer.Option(None, "--only", help="Comma-separated object ids."),  # noqa: UP045
     no_evolve: bool = typer.Option(False, "--no-evolve", help="Do not grow the template library."),
     log: str = typer.Option("mcap", "--log", help="Comma-separated sinks ('' for none)."),
+    protocol: Optional[str] = typer.Option(  # noqa: UP045
+        None,
+        "--protocol",
+        help="A named validation protocol: dexgraspbench judges as DexGraspBench does (docs/protocol.md).",
+    ),
 ) -> None:
     """Synthesise grasps of the given types: align, refine, validate, evolve; resumable."""
     import json
@@ -175,6 +180,8 @@ def synth_command(
     }  # fmt: skip
     if jobs is not None:
         values["jobs"] = jobs
+    if protocol is not None:
+        values["validate"] = {"preset": protocol}
     summary = run_synthesis(values)
     print_summary(summary, f"dexonomy synth {hand} {grasp_type} -> {out}")
 

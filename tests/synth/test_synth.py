@@ -174,6 +174,28 @@ def test_a_type_list_runs_the_types_the_hand_has_and_says_which_it_skipped(
     assert list(summary["per_type"]) == ["fingertip"]
 
 
+def test_synth_protocol_dexgraspbench_validates_and_rejudges_with_that_protocol(
+    tmp_path: Path, demo_objects: Path
+) -> None:
+    """`synth --protocol dexgraspbench`: the run's validator uses the preset, the run records it,
+    and `dexonomy validate RUN` re-judges with it (the same verdicts)."""
+    from typer.testing import CliRunner
+
+    from dexonomy_core.cli.app import build_app
+    from dexonomy_core.validation import validate
+
+    out = tmp_path / "r"
+    args = ["synth", "--hand", "allegro", "--type", "fingertip", "--objects", str(demo_objects),
+            "--out", str(out), "--scales", "0.04", "--attempts", "3", "--epochs", "1", "--jobs", "1",
+            "--log", "", "--protocol", "dexgraspbench"]  # fmt: skip
+    result = CliRunner().invoke(build_app(), args)
+    assert result.exit_code == 0, result.output
+    assert json.loads((out / "config.json").read_text())["synth"]["validate"] == {"preset": "dexgraspbench"}
+    ds = load_run(out)
+    ours = {g.id: g.success for g in ds.grasps() if g.validation is not None}
+    assert ours and validate(out).verdicts() == ours
+
+
 def test_a_mistyped_first_command_does_not_block_the_corrected_one(
     tmp_path: Path, demo_objects: Path
 ) -> None:
