@@ -42,7 +42,8 @@ PROTOCOLS: dict[str, dict[str, object]] = {
 class MujocoValidateConfig(StageConfig):
     """Settings of the validation protocol (docs/protocol.md) and of its speed-ups.
 
-    Protocol (defaults are the paper's and must not change for reported numbers):
+    Protocol (the defaults are the reported numbers' protocol: the paper's checks on
+    DexGraspBench's physics of hand and contacts; ``docs/decisions/0001-validation-physics.md``):
 
     Attributes:
         preset: the named protocol: ``"dexonomy"`` (the defaults below) or
@@ -64,10 +65,7 @@ class MujocoValidateConfig(StageConfig):
             pre-grasp and grasp poses are checked, as DexGraspBench checks its start pose;
             add ``"squeeze"`` for the stricter reading. All three depths are recorded.
         segment_steps: simulation steps of each trajectory segment (pre-grasp → grasp and
-            grasp → squeeze); the hand root (mocap) and the actuator targets are interpolated
-            every step. 100 (0.4 s), as long as the reference's segments (10 waypoints held 10
-            steps each); the earlier 50 judged the 1391 grasps of the full Allegro fingertip run
-            the same within 0.3 % (1239 vs 1235 successes, the same 94 object-scales).
+            grasp → squeeze), 0.4 s at 100.
         settle_steps: steps holding the squeeze targets before the force is applied.
         waypoints: 0: the root and the actuator targets move every step of a segment; k > 0:
             they jump through k evenly spaced waypoints, each held ``segment_steps / k`` steps.
@@ -121,16 +119,16 @@ class MujocoValidateConfig(StageConfig):
     preset: Literal["dexonomy", "dexgraspbench"] = "dexonomy"
     waypoints: int = Field(0, ge=0)
     check_every: int = Field(1, ge=1)
-    max_self_penetration_m: float | None = Field(None, ge=0)
-    root: Literal["mocap", "weld"] = "mocap"
-    root_frame: str | None = None
+    max_self_penetration_m: float | None = Field(0.01, ge=0)
+    root: Literal["mocap", "weld"] = "weld"
+    root_frame: str | None = "dexgraspbench"
     root_weld_solref: tuple[float, float] = (0.02, 1.0)
     root_weld_solimp: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5, 2.0)
-    hand_variant: str | None = None
-    hand_self_collision: bool = False
-    object_priority: bool = True
-    hand_solref: tuple[float, float] | None = None
-    hand_solimp: tuple[float, float, float] | None = None
+    hand_variant: str | None = "dexgraspbench"
+    hand_self_collision: bool = True
+    object_priority: bool = False
+    hand_solref: tuple[float, float] | None = (0.005, 1.0)
+    hand_solimp: tuple[float, float, float] | None = (0.5, 0.99, 0.0001)
 
     stop_on_failure: bool = True
     early_exit: bool = True

@@ -116,7 +116,13 @@ def test_the_preset_fixes_its_settings_over_given_values() -> None:
     cfg = MujocoValidateConfig(preset="dexgraspbench", force_per_kg=9.8, penetration_poses=("grasp",))
     for key, value in PROTOCOLS["dexgraspbench"].items():
         assert getattr(cfg, key) == value, key
-    assert MujocoValidateConfig().root == "mocap" and MujocoValidateConfig().waypoints == 0
+    default = MujocoValidateConfig()  # shares DexGraspBench's physics, keeps stricter checks
+    assert (default.root, default.hand_variant, default.object_priority) == ("weld", "dexgraspbench", False)
+    assert (default.waypoints, default.check_every, default.penetration_poses) == (
+        0,
+        1,
+        ("pregrasp", "grasp"),
+    )
     with pytest.raises(ConfigError, match="preset"):
         from dexonomy_core.plugins import registries
 
@@ -169,10 +175,12 @@ def test_each_push_ends_where_dexgraspbenchs_scene_leaves_the_object(allegro_dgb
     assert moved.max() > 1e-4  # the pushes move the object: the comparison means something
     # within 0.5 mm of 4.5-9.7 mm (constraint order differs between the two scenes)
     np.testing.assert_allclose(out.final_displacement, moved, atol=5e-4)
-    # the test can fail: our default protocol (kinematic root, object-priority contacts) ends
-    # 1-5 mm elsewhere
-    default = MujocoValidateConfig(stop_on_failure=False, early_exit=False, force_per_kg=10.0)
-    plain = GraspValidator(scene_for(load_hand("allegro"), [box], default), default).validate(
+    # the test can fail: a kinematic root with object-priority contacts ends 1-5 mm elsewhere
+    kinematic = MujocoValidateConfig(
+        stop_on_failure=False, early_exit=False, force_per_kg=10.0, root="mocap", root_frame=None,
+        object_priority=True, hand_solref=None, hand_solimp=None, hand_self_collision=False, hand_variant=None,
+    )  # fmt: skip
+    plain = GraspValidator(scene_for(load_hand("allegro"), [box], kinematic), kinematic).validate(
         obj_pose, *poses
     )
     assert np.abs(plain.final_displacement - moved).max() > 1e-3
