@@ -204,26 +204,20 @@ class GraspValidator:
         mujoco.mj_forward(m, d)
         mocap = scene.root_mocap_id
         n = self.config.segment_steps
-        k = self.config.waypoints
+        waypoints = self.config.waypoints or n  # 0: a new target every step
+        hold = n // waypoints
         steps = 0
         for seg in range(len(poses) - 1):
             (r0, _), (r1, _) = poses[seg], poses[seg + 1]
             t0, t1 = targets[seg], targets[seg + 1]
-            if k:  # k waypoints, each target held n / k steps
-                for j in range(1, k + 1):
-                    a = j / k
-                    d.mocap_pos[mocap] = (1 - a) * r0[:3] + a * r1[:3]
-                    d.mocap_quat[mocap] = _slerp(r0[3:], r1[3:], a)
-                    d.ctrl[:] = (1 - a) * t0 + a * t1
-                    mujoco.mj_forward(m, d)
-                    for _ in range(n // k):
-                        mujoco.mj_step(m, d)
-            else:
-                for i in range(1, n + 1):
-                    a = i / n
-                    d.mocap_pos[mocap] = (1 - a) * r0[:3] + a * r1[:3]
-                    d.mocap_quat[mocap] = _slerp(r0[3:], r1[3:], a)
-                    d.ctrl[:] = (1 - a) * t0 + a * t1
+            for j in range(1, waypoints + 1):
+                a = j / waypoints
+                d.mocap_pos[mocap] = (1 - a) * r0[:3] + a * r1[:3]
+                d.mocap_quat[mocap] = _slerp(r0[3:], r1[3:], a)
+                d.ctrl[:] = (1 - a) * t0 + a * t1
+                if self.config.waypoints:
+                    mujoco.mj_forward(m, d)  # as DexGraspBench does at each waypoint
+                for _ in range(hold):
                     mujoco.mj_step(m, d)
             steps += n
         for _ in range(self.config.settle_steps):
