@@ -136,14 +136,19 @@ def list_command() -> None:
     table = Table(title="dexonomy hands")
     for col in ("name", "plugin", "DoF", "actuators", "model source"):
         table.add_column(col, overflow="fold")
+    loaded = broken = 0
     for entry in registries().hands.entries():
         try:
             desc = read_description(entry.item)
             hand = build_hand(desc, entry.item)
             table.add_row(entry.name, entry.source, str(hand.dof), str(hand.model.nu), _source_text(desc))
+            loaded += 1
         except DexonomyError as exc:
             table.add_row(entry.name, entry.source, "-", "-", f"[red]does not load: {exc}[/red]")
+            broken += 1
     Console().print(table)
+    if broken and not loaded:
+        raise typer.Exit(code=1)  # not one hand usable: a script must see it
 
 
 @hands_app.command("check")

@@ -120,7 +120,9 @@ def synth_command(
         help="Validation friction: normal (tangential 0.6, torsional 0.02) or hard (0.3, 0.002).",
     ),
     seed: int = typer.Option(0, "--seed", help="Root seed: every random draw of the run derives from it."),
-    jobs: Optional[int] = typer.Option(None, "--jobs", min=1, help="Validation processes (default: cores)."),  # noqa: UP045
+    jobs: Optional[int] = typer.Option(  # noqa: UP045
+        None, "--jobs", min=0, help="Validation processes (default or 0: one per core)."
+    ),
     device: str = typer.Option("cpu", "--device", help="Alignment device: cpu, cuda or cuda:N."),
     samples: int | None = typer.Option(
         None,
@@ -178,7 +180,7 @@ def synth_command(
         "objects": [x.strip() for x in only.split(",")] if only else None,
         "sinks": [s for s in log.split(",") if s.strip()],
     }  # fmt: skip
-    if jobs is not None:
+    if jobs:  # 0: one per core, the default (as `objects prepare --jobs 0`)
         values["jobs"] = jobs
     if protocol is not None:
         values["validate"] = {"preset": protocol}

@@ -252,7 +252,7 @@ class Finger(_Strict):
             import difflib
 
             close = difflib.get_close_matches(self.tip_link, self.links, n=1, cutoff=0.6)
-            hint = f" ({close[0]!r} there looks like a misspelling of it)" if close else ""
+            hint = f" (the links have {close[0]!r}: fix whichever of the two is misspelled)" if close else ""
             raise ValueError(
                 f"tip_link {self.tip_link!r} must be one of the finger's links {self.links}{hint}"
             )

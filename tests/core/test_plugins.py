@@ -212,3 +212,19 @@ def test_a_hand_registered_under_another_name_or_a_relative_path_is_refused(tmp_
         [sys.executable, "-m", "dexonomy_core", "hands", "list"], env=env, capture_output=True, text=True
     )
     assert proc.returncode == 2 and "hands/rel/hand.yaml is a relative path" in proc.stderr, proc.stderr
+
+
+def test_hands_list_fails_when_no_hand_loads(tmp_path: Path) -> None:
+    """Every model unreachable (offline, no local roots): the table says why, the exit code is 1."""
+    env = {
+        **_clean_env(),
+        "MENAGERIE_ROOT": str(tmp_path / "no_menagerie"),
+        "DEXONOMY_ASSETS": str(tmp_path / "no_assets"),
+        "DEXONOMY_ASSETS_OFFLINE": "1",
+        "XDG_CACHE_HOME": str(tmp_path / "cache"),
+        "COLUMNS": "300",
+    }
+    proc = subprocess.run(
+        [sys.executable, "-m", "dexonomy_core", "hands", "list"], env=env, capture_output=True, text=True
+    )
+    assert proc.returncode == 1 and "does not load" in proc.stdout, proc.stdout + proc.stderr

@@ -73,7 +73,7 @@ CASES = {
     "misspelled link": (_misspelled_link, ["fingers[0].links[1]", "'ff_distl'", "did you mean 'ff_distal'"]),
     "misspelled tip link": (
         _misspelled_tip_link,
-        ["tip_link 'ff_tip'", "'ff_tpi' there looks like a misspelling of it"],
+        ["tip_link 'ff_tip'", "the links have 'ff_tpi': fix whichever of the two is misspelled"],
     ),
     "missing joint": (_missing_joint, ["locked_joints[0]", "'ffj9'", "valid joints: ffj0"]),
     "misspelled actuator": (
