@@ -15,45 +15,14 @@ def register(app: typer.Typer) -> None:
 
 
 def print_summary(summary: dict, title: str) -> None:
-    """The closing table: per-stage counts and timings, then the metrics."""
+    """The closing tables, as ``dexonomy stats`` prints them, under ``title``."""
     from rich.console import Console
-    from rich.table import Table
+
+    from dexonomy_core.cli.stats import render_summary
 
     console = Console()
-    stages = Table(title=title)
-    for col in ("stage", "in", "out", "seconds"):
-        stages.add_column(col)
-    for stage, counts in (summary.get("stage_counts") or {}).items():
-        secs = (summary.get("seconds_by_stage") or {}).get(stage)
-        stages.add_row(
-            stage, str(counts.get("in")), str(counts.get("out")), f"{secs:.2f}" if secs is not None else "-"
-        )
-    console.print(stages)
-    table = Table(title="metrics (contact metrics over successful grasps)")
-    table.add_column("metric")
-    table.add_column("value")
-    for key in (
-        "attempts_requested", "attempts", "successes", "gsr", "gsr_requested", "osr", "cln_mean",
-        "cdc_median_mm", "cdc_mean_mm", "pd_max_mm", "pd_mean_mm", "spd_max_mm", "diversity",
-        "attempts_per_second", "validated_per_second", "peak_rss_mb",
-    ):  # fmt: skip
-        value = summary.get(key)
-        table.add_row(key, f"{value:.4g}" if isinstance(value, float) else str(value))
-    console.print(table)
-    per_type = summary.get("per_type") or {}
-    if len(per_type) > 1:
-        pt = Table(title="per type")
-        for col in ("type", "attempts", "successes", "gsr", "osr", "cln_mean"):
-            pt.add_column(col)
-        for slug, row in per_type.items():
-            pt.add_row(
-                slug,
-                *(
-                    f"{row.get(k):.3g}" if isinstance(row.get(k), float) else str(row.get(k))
-                    for k in ("attempts", "successes", "gsr", "osr", "cln_mean")
-                ),
-            )
-        console.print(pt)
+    console.print(title)
+    console.print(render_summary(summary))
     skipped = (summary.get("type") or {}).get("skipped_without_templates") or []
     if skipped:
         console.print(

@@ -19,7 +19,7 @@ def test_demo_runs_and_summarises(tmp_path: Path) -> None:
         text=True,
     )
     assert proc.returncode == 0, proc.stderr
-    assert "gsr" in proc.stdout
+    assert "GSR" in proc.stdout and "OSR" in proc.stdout
     summary = json.loads((out / "run" / "summary.json").read_text())
     assert summary["attempts_requested"] == 4 * 2 * 2
     assert sorted(p.name for p in (out / "objects").iterdir() if (p / "info").is_dir()) == [
