@@ -46,6 +46,7 @@ def run_synthesis(config_values: dict) -> dict:
     from dexonomy_core.synth import load_config, synthesize
 
     config = load_config(config_values)
+    done_before = _units_done(Path(config.out))
     with _progress() as bar:
         task = bar.add_task("synthesising", total=None)
 
@@ -53,7 +54,30 @@ def run_synthesis(config_values: dict) -> dict:
             bar.update(task, description=what, completed=done - 1, total=total)
 
         summary = synthesize(config, progress=report)
+    planned = summary.get("units_planned")
+    if done_before and planned:
+        from rich.console import Console
+
+        Console(stderr=True).print(
+            f"the run was already complete ({planned} units): nothing was redone"
+            if done_before >= planned
+            else f"resumed at unit {done_before + 1}/{planned}"
+        )
     return summary
+
+
+def _units_done(out: Path) -> int:
+    """Units a run folder already holds (0: none, or not a run)."""
+    from dexonomy_core.errors import DexonomyError
+
+    if not (out / "config.json").is_file():
+        return 0
+    try:
+        from dexonomy_core.dataset import load_run
+
+        return len(load_run(out).done_keys())
+    except DexonomyError:
+        return 0
 
 
 def synth_command(

@@ -194,6 +194,8 @@ def test_synth_protocol_dexgraspbench_validates_and_rejudges_with_that_protocol(
     ds = load_run(out)
     ours = {g.id: g.success for g in ds.grasps() if g.validation is not None}
     assert ours and validate(out).verdicts() == ours
+    again = CliRunner().invoke(build_app(), args)  # the same command: nothing to redo, and it says so
+    assert again.exit_code == 0 and "already complete" in again.output, again.output
 
 
 def test_a_mistyped_first_command_does_not_block_the_corrected_one(
