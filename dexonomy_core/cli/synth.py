@@ -42,16 +42,29 @@ def _progress():
     )
 
 
+PLAIN_EVERY_S = 5.0
+"""Seconds between two progress lines when stderr is not a terminal."""
+
+
 def run_synthesis(config_values: dict) -> dict:
+    import sys
+    import time
+
     from dexonomy_core.synth import load_config, synthesize
 
     config = load_config(config_values)
     done_before = _units_done(Path(config.out))
+    plain = not sys.stderr.isatty()  # no live bar when redirected: a line every PLAIN_EVERY_S
+    last = [-PLAIN_EVERY_S]
     with _progress() as bar:
         task = bar.add_task("synthesising", total=None)
 
         def report(what: str, done: int, total: int) -> None:
             bar.update(task, description=what, completed=done - 1, total=total)
+            now = time.monotonic()
+            if plain and (now - last[0] >= PLAIN_EVERY_S or done == total):
+                last[0] = now
+                print(f"[{done}/{total}] {what}", file=sys.stderr, flush=True)
 
         summary = synthesize(config, progress=report)
     planned = summary.get("units_planned")
