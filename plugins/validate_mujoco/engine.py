@@ -1,14 +1,15 @@
 """The validation protocol on one compiled scene: trajectory, six external forces, verdict.
 
-Protocol (docs/protocol.md, paper §IV-D): a free 0.1 kg object, the hand root moved kinematically
-(a mocap body) and its joints driven by position actuators along pre-grasp → grasp → squeeze;
+Protocol (docs/protocol.md, paper §IV-D): a free 0.1 kg object, the hand root following a mocap
+target (welded to it by default, or kinematic) and its joints driven by position actuators along
+pre-grasp → grasp → squeeze;
 then, from that state, an external force of ``mass × 9.8`` N along each of the world's ±x, ±y,
 ±z for 2 s (the stage and ``dexonomy validate RUN`` pose each grasp in its object's frame first,
 as the reference does: :meth:`~dexonomy_plugins.validate_mujoco.batch.ValidationJob.in_object_frame`).
 The grasp succeeds iff, in every direction and at every step while the force acts, the object
 origin stays within 5 cm of its initial position and its orientation within 15° of the
-initial one. A hand–object penetration deeper than 1 cm at any of the three poses fails the
-grasp before any simulation.
+initial one. A penetration deeper than 1 cm (hand–object, or hand–hand) at a checked pose fails
+the grasp before any simulation.
 
 Speed: the scene is compiled once (:func:`dexonomy_core.sim.build_scene`) and reused; the
 trajectory, shared by the six directions, is simulated once and its full integration state is
