@@ -58,27 +58,36 @@ def _chosen_templates(name: str | None, hand: str | None) -> list[tuple[LoadedHa
 
 @templates_app.command("list")
 def list_command(hand: Optional[str] = typer.Option(None, "--hand", help="Only this hand.")) -> None:  # noqa: UP045
-    """Every template: hand, name, type, contacts, required groups, n_evo, file."""
+    """Every template: hand, name, type, contacts, required groups, n_evo, file.
+
+    Read from the template files and the hand descriptions alone: listing needs no hand model
+    (``templates check`` loads the model and checks each template against it)."""
     from rich.console import Console
     from rich.table import Table
 
-    from dexonomy_core.hand import load_hand
-    from dexonomy_core.templates import TemplateLibrary
+    from dexonomy_core.hand.loader import read_description, resolve_hand_path
+    from dexonomy_core.records import required_groups_from_contacts
+    from dexonomy_core.taxonomy import resolve_grasp_type
+    from dexonomy_core.templates import read_template_file
+    from dexonomy_core.templates.library import template_files
 
     table = Table(title="dexonomy templates")
     for col in ("hand", "name", "type", "contacts", "groups", "n_evo", "file"):
         table.add_column(col, overflow="fold")
     for name in _hands(hand):
-        library = TemplateLibrary(load_hand(name))
-        for t in library:
+        desc = read_description(resolve_hand_path(name))
+        fingers = {f.name: list(f.links) for f in desc.fingers}
+        for path in template_files(name):
+            tf = read_template_file(path)
+            groups = required_groups_from_contacts(tf.contacts, fingers, list(desc.palm_links))  # type: ignore[arg-type]
             table.add_row(
                 name,
-                t.name,
-                t.grasp_type,
-                str(len(t.contacts)),
-                ", ".join(g.name for g in t.required_groups),
-                str(t.n_evo),
-                t.source,
+                path.stem,
+                resolve_grasp_type(tf.type).slug,
+                str(len(tf.contacts)),
+                ", ".join(g.name for g in groups),
+                str(tf.n_evo),
+                str(path),
             )
     Console().print(table)
 

@@ -228,3 +228,21 @@ def test_hands_list_fails_when_no_hand_loads(tmp_path: Path) -> None:
         [sys.executable, "-m", "dexonomy_core", "hands", "list"], env=env, capture_output=True, text=True
     )
     assert proc.returncode == 1 and "does not load" in proc.stdout, proc.stdout + proc.stderr
+
+
+def test_templates_list_needs_no_hand_model(tmp_path: Path) -> None:
+    """Listing reads the template files and hand descriptions only: it works offline."""
+    env = {
+        **_clean_env(),
+        "MENAGERIE_ROOT": str(tmp_path / "no_menagerie"),
+        "DEXONOMY_ASSETS": str(tmp_path / "no_assets"),
+        "DEXONOMY_ASSETS_OFFLINE": "1",
+        "XDG_CACHE_HOME": str(tmp_path / "cache"),
+        "COLUMNS": "300",
+    }
+    proc = subprocess.run(
+        [sys.executable, "-m", "dexonomy_core", "templates", "list", "--hand", "allegro"],
+        env=env, capture_output=True, text=True,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    assert "fingertip_wide" in proc.stdout and "index, middle, ring, thumb" in proc.stdout
