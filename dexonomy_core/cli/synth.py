@@ -94,17 +94,23 @@ def _units_done(out: Path) -> int:
 
 
 def synth_command(
-    hand: Optional[str] = typer.Option(None, "--hand", help="Hand name (`dexonomy hands list`)."),  # noqa: UP045
+    hand: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--hand", help="Required (or --config): hand name (`dexonomy hands list`)."
+    ),
     grasp_type: Optional[str] = typer.Option(  # noqa: UP045
         None,
         "--type",
-        help="Grasp-type id: number, slug, name, fingertip, power|intermediate|precision|all, or a comma list.",
+        help="Required (or --config): grasp-type id — number, slug, name, fingertip, power|intermediate|precision|all, or a comma list.",
     ),
     objects: Optional[Path] = typer.Option(  # noqa: UP045
-        None, "--objects", help="Folder of prepared objects (`dexonomy objects prepare`)."
+        None,
+        "--objects",
+        help="Required (or --config): folder of prepared objects (`dexonomy objects prepare`).",
     ),
     out: Optional[Path] = typer.Option(  # noqa: UP045
-        None, "--out", help="Run folder (created; an existing run with the same parameters is resumed)."
+        None,
+        "--out",
+        help="Required (or --config): run folder (created; a run with the same parameters is resumed).",
     ),
     config: Optional[Path] = typer.Option(  # noqa: UP045
         None,
