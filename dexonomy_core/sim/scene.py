@@ -18,7 +18,7 @@ hand–object contact whatever the hand model sets.
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
@@ -289,28 +289,23 @@ class Scene:
 
         mujoco.mj_kinematics(self.model, data)
         mujoco.mj_collision(self.model, data)
-        if data.ncon == 0:
-            return 0.0
-        dist = data.contact.dist[: data.ncon]
-        geom = data.contact.geom[: data.ncon]
-        is_obj = np.isin(geom, self.object_geom_ids)
-        pair = is_obj[:, 0] ^ is_obj[:, 1]
-        if not pair.any():
-            return 0.0
-        return float(max(0.0, -dist[pair].min()))
+        return _deepest(data, lambda g: np.logical_xor(*np.isin(g, self.object_geom_ids).T))
 
     def hand_self_penetration(self, data: mujoco.MjData) -> float:
         """Deepest penetration between two hand geoms (m, >= 0) among the contacts of the
         last :meth:`hand_object_penetration` (0 unless the scene has hand self-collision)."""
-        if data.ncon == 0:
-            return 0.0
-        dist = data.contact.dist[: data.ncon]
-        geom = data.contact.geom[: data.ncon]
-        in_hand = np.isin(geom, self.hand_geom_ids)
-        pair = in_hand[:, 0] & in_hand[:, 1]
-        if not pair.any():
-            return 0.0
-        return float(max(0.0, -dist[pair].min()))
+        return _deepest(data, lambda g: np.logical_and(*np.isin(g, self.hand_geom_ids).T))
+
+
+def _deepest(data: mujoco.MjData, pairs: Callable[[np.ndarray], np.ndarray]) -> float:
+    """Deepest penetration (m, >= 0) among the current contacts whose (ncon, 2) geom ids
+    ``pairs`` selects (a function of them returning a mask)."""
+    if data.ncon == 0:
+        return 0.0
+    chosen = pairs(data.contact.geom[: data.ncon])
+    if not chosen.any():
+        return 0.0
+    return float(max(0.0, -data.contact.dist[: data.ncon][chosen].min()))
 
 
 # ---------------------------------------------------------------------- object pieces

@@ -7,7 +7,7 @@ from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
 
-from dexonomy_core.sim.scene import FRICTION_PRESETS, friction_preset
+from dexonomy_core.sim.scene import FRICTION_PRESETS, RootWeld, friction_preset
 from dexonomy_core.stages.base import StageConfig
 
 PROTOCOLS: dict[str, dict[str, object]] = {
@@ -122,8 +122,8 @@ class MujocoValidateConfig(StageConfig):
     max_self_penetration_m: float | None = Field(0.01, ge=0)
     root: Literal["mocap", "weld"] = "weld"
     root_frame: str | None = "dexgraspbench"
-    root_weld_solref: tuple[float, float] = (0.02, 1.0)
-    root_weld_solimp: tuple[float, float, float, float, float] = (0.9, 0.95, 0.001, 0.5, 2.0)
+    root_weld_solref: tuple[float, float] = RootWeld().solref
+    root_weld_solimp: tuple[float, float, float, float, float] = RootWeld().solimp
     hand_variant: str | None = "dexgraspbench"
     hand_self_collision: bool = True
     object_priority: bool = False

@@ -214,9 +214,9 @@ def test_a_hand_registered_under_another_name_or_a_relative_path_is_refused(tmp_
     assert proc.returncode == 2 and "hands/rel/hand.yaml is a relative path" in proc.stderr, proc.stderr
 
 
-def test_hands_list_fails_when_no_hand_loads(tmp_path: Path) -> None:
-    """Every model unreachable (offline, no local roots): the table says why, the exit code is 1."""
-    env = {
+def _offline_env(tmp_path: Path) -> dict[str, str]:
+    """No hand model reachable: local roots that do not exist, downloads forbidden, an empty cache."""
+    return {
         **_clean_env(),
         "MENAGERIE_ROOT": str(tmp_path / "no_menagerie"),
         "DEXONOMY_ASSETS": str(tmp_path / "no_assets"),
@@ -224,6 +224,11 @@ def test_hands_list_fails_when_no_hand_loads(tmp_path: Path) -> None:
         "XDG_CACHE_HOME": str(tmp_path / "cache"),
         "COLUMNS": "300",
     }
+
+
+def test_hands_list_fails_when_no_hand_loads(tmp_path: Path) -> None:
+    """Every model unreachable (offline, no local roots): the table says why, the exit code is 1."""
+    env = _offline_env(tmp_path)
     proc = subprocess.run(
         [sys.executable, "-m", "dexonomy_core", "hands", "list"], env=env, capture_output=True, text=True
     )
@@ -232,14 +237,7 @@ def test_hands_list_fails_when_no_hand_loads(tmp_path: Path) -> None:
 
 def test_templates_list_needs_no_hand_model(tmp_path: Path) -> None:
     """Listing reads the template files and hand descriptions only: it works offline."""
-    env = {
-        **_clean_env(),
-        "MENAGERIE_ROOT": str(tmp_path / "no_menagerie"),
-        "DEXONOMY_ASSETS": str(tmp_path / "no_assets"),
-        "DEXONOMY_ASSETS_OFFLINE": "1",
-        "XDG_CACHE_HOME": str(tmp_path / "cache"),
-        "COLUMNS": "300",
-    }
+    env = _offline_env(tmp_path)
     proc = subprocess.run(
         [sys.executable, "-m", "dexonomy_core", "templates", "list", "--hand", "allegro"],
         env=env, capture_output=True, text=True,
