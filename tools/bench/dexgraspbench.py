@@ -81,14 +81,21 @@ GROUPS = {
 """The differences of the dexgraspbench preset from our default, as the ablation reverts them."""
 
 
+def judge_files(export: Path, files: list[str], hand: str, jobs: int, **options: Any) -> list[Any]:
+    """Our judged grasp for each export file, in ``files`` order (``options``: of ``validate``)."""
+    from dexonomy_core.validation import validate
+
+    report = validate([export / f for f in files], hand=hand, jobs=jobs, **options)
+    by_path = {Path(report.paths[g.id]).resolve(): g for g in report.grasps}
+    return [by_path[(export / f).resolve()] for f in files]
+
+
 def ablate(
     export: Path, files: list[str], hand: str, dgb: list[bool], jobs: int, direction: str
 ) -> dict[str, Any]:
     """Agreement with DexGraspBench when one group of settings changes: ``"add"``: our default
     with that group of the preset; ``"remove"``: the preset with that group back at our default."""
     from dexonomy_plugins.validate_mujoco.config import PROTOCOLS, MujocoValidateConfig
-
-    from dexonomy_core.validation import validate
 
     preset = dict(PROTOCOLS["dexgraspbench"])
     default = MujocoValidateConfig().model_dump()
@@ -102,9 +109,7 @@ def ablate(
         else:
             label = f"preset without {name}"
             config = {**preset, **{k: default[k] for k in keys}}
-        report = validate([export / f for f in files], hand=hand, config=config, jobs=jobs)
-        by_path = {Path(report.paths[g.id]).resolve(): bool(g.success) for g in report.grasps}
-        verdicts = [by_path[(export / f).resolve()] for f in files]
+        verdicts = [bool(g.success) for g in judge_files(export, files, hand, jobs, config=config)]
         out[label] = table(verdicts, dgb)
         print(f"  {label}: agreement {out[label]['agreement']:.2%}, our ok accepted"
               f" {out[label]['our_successes_accepted']:.2%}, successes {sum(verdicts)}", flush=True)  # fmt: skip
@@ -133,7 +138,6 @@ def main() -> None:
     args = ap.parse_args()
 
     from dexonomy_core.dataset import load_run
-    from dexonomy_core.validation import validate
 
     export = Path(args.export)
     index = json.loads((export / "export.json").read_text())
@@ -146,10 +150,15 @@ def main() -> None:
     ids = [i for i in judged if file_of[i] in theirs]
 
     t0 = time.perf_counter()
-    report = validate([export / file_of[i] for i in ids], hand=hand, protocol="dexgraspbench", jobs=args.jobs)
+    ours = dict(
+        zip(
+            ids,
+            judge_files(export, [file_of[i] for i in ids], hand, args.jobs, protocol="dexgraspbench"),
+            strict=True,
+        )
+    )
     our_dgb_s = time.perf_counter() - t0
-    by_path = {Path(report.paths[g.id]).resolve(): g for g in report.grasps}
-    mode = {i: bool(by_path[(export / file_of[i]).resolve()].success) for i in ids}
+    mode = {i: bool(g.success) for i, g in ours.items()}
 
     default = [bool(judged[i].success) for i in ids]
     dgb = [theirs[file_of[i]]["success"] for i in ids]
@@ -175,10 +184,9 @@ def main() -> None:
         per_object[obj]["default_disagrees"] += d != t
         per_object[obj]["protocol_disagrees"] += mode[i] != t
         if mode[i] != t:
-            g = by_path[(export / file_of[i]).resolve()]
-            failed = g.failed_stage
-            ours = failed.reason.split(" under ")[0] if failed is not None else "success"
-            reasons[f"ours: {ours.split(' (')[0]} / dexgraspbench: {'success' if t else 'fail'}"] += 1
+            failed = ours[i].failed_stage
+            why = failed.reason.split(" under ")[0] if failed is not None else "success"
+            reasons[f"ours: {why.split(' (')[0]} / dexgraspbench: {'success' if t else 'fail'}"] += 1
     seconds = {
         "dexonomy_dexgraspbench_protocol_s_per_grasp": our_dgb_s / len(ids) if ids else None,
         "dexonomy_jobs": args.jobs,
