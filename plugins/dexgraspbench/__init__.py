@@ -17,8 +17,8 @@ if TYPE_CHECKING:
     from dexonomy_core.registries import ExporterRegistry, GraspReaderRegistry
 
 FORCE_FRAME = "world"
-"""The six forces follow the file's world axes (the same value as :data:`.format.FORCE_FRAME`,
-kept here so that registering the reader imports nothing)."""
+"""The frame whose axes the six test forces follow for these files: the file's world, as
+DexGraspBench applies them (defined here so that registering the reader imports nothing)."""
 
 
 def export(run: Any, out_dir: Any, **options: Any) -> Any:

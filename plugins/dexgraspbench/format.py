@@ -20,7 +20,7 @@ frame at ``T_frame_root = hand.root_frame("dexgraspbench")``: the hand descripti
 else the root body's pose in the model file's world frame (Allegro, LEAP: the Menagerie files
 DexGraspBench also uses). Hence ``T_world_file = T_world_root · T_frame_root⁻¹``.
 
-The six test forces follow the file's world axes (:data:`FORCE_FRAME`), as DexGraspBench applies
+The six test forces follow the file's world axes (``dexonomy_plugins.dexgraspbench.FORCE_FRAME``), as DexGraspBench applies
 them. Checked against DexGraspBench at commit 1e7a5a6 (docs/protocol.md).
 """
 
@@ -41,8 +41,6 @@ KEYS = ("obj_path", "obj_scale", "obj_pose", "pregrasp_qpos", "grasp_qpos", "squ
 POSE_LABELS = ("pregrasp", "grasp", "squeeze")
 """The three hand poses of a grasp, in protocol order (``<label>_qpos`` keys)."""
 
-FORCE_FRAME = "world"
-"""The frame whose axes the six test forces follow for these files: the file's world."""
 
 DEXGRASPBENCH_COMMIT = "1e7a5a6"
 """The DexGraspBench commit the conventions here were checked against."""

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from dexonomy_plugins.dexgraspbench.format import FORCE_FRAME, KEYS, RootConvention
+from dexonomy_plugins.dexgraspbench import FORCE_FRAME
+from dexonomy_plugins.dexgraspbench.format import KEYS, RootConvention
 
 from dexonomy_core.errors import ConfigError, DexonomyError, ObjectError
 from dexonomy_core.records.grasp import HandPose, RefinedGrasp
