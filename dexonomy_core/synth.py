@@ -19,7 +19,6 @@ import json
 import math
 import os
 import re
-import sys
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -235,15 +234,14 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     Raises:
         ConfigError: a bad parameter, or ``out`` holds a run with a different configuration.
     """
-    from dexonomy_core.dataset import DatasetWriter, load_run, peak_rss_mb, summarise_run, write_summary
+    from dexonomy_core.dataset import DatasetWriter, load_run, summarise_run, write_summary
     from dexonomy_core.dataset.schema import UnitKey
     from dexonomy_core.grasp_metrics import GraspMetricsEvaluator
     from dexonomy_core.hand import load_hand
-    from dexonomy_core.logging import RunInfo, RunSinks, make_stage_log
+    from dexonomy_core.logging import RunInfo
     from dexonomy_core.objects.folder import prepared_object_records
     from dexonomy_core.plugins import registries
-    from dexonomy_core.records import AlignmentRequest, Grasp, StageVerdict
-    from dexonomy_core.sim.scene import load_convex_pieces
+    from dexonomy_core.stages import Pipeline, RunContext
     from dexonomy_core.taxonomy import resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
 
@@ -270,26 +268,33 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
         Path(config.objects_dir), ",".join(config.objects) if config.objects else None
     )
     regs = registries()
+    objects_dir = Path(config.objects_dir).resolve()
 
     per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))
-    align_cfg = {"device": config.device, "dedup_max_per_group": per_epoch, **config.align}
-    aligner = regs.stages.get_stage("align", config.aligner)(align_cfg)
-    refiner = regs.stages.get_stage("refine", config.refiner)(
-        {"objects_dir": str(Path(config.objects_dir).resolve()), **config.refine}
+    stages = [
+        regs.stages.get_stage("align", config.aligner)(  # the device now: a missing GPU fails first
+            {"device": config.device, "dedup_max_per_group": per_epoch, **config.align}
+        ),
+        regs.stages.get_stage("refine", config.refiner)(dict(config.refine)),
+        regs.stages.get_stage("validate", config.validator)(
+            {"friction": config.friction, "jobs": config.jobs, **config.validate_}
+        ),
+    ]
+    evolving = config.evolve and f"evolve:{config.evolver}" in regs.stages
+    if evolving:
+        stages.append(regs.stages.get_stage("evolve", config.evolver)(dict(config.evolve_config)))
+    run = RunInfo(run_id=out.name, run_dir=out, seed=config.seed, config=record)
+    context = RunContext(
+        hand=hand,
+        templates=library,
+        objects=tuple(objects),
+        objects_dir=objects_dir,
+        seed=config.seed,
+        device=config.device,
+        registries=regs,
     )
-    validator = regs.stages.get_stage("validate", config.validator)(
-        {
-            "objects_dir": str(Path(config.objects_dir).resolve()),
-            "friction": config.friction,
-            "jobs": config.jobs,
-            **config.validate_,
-        }
-    )
-    evolver = None
-    if config.evolve and f"evolve:{config.evolver}" in regs.stages:
-        evolver = regs.stages.get_stage("evolve", config.evolver)(dict(config.evolve_config))
-
-    sinks = RunSinks(list(config.sinks), regs.sinks)  # an unknown --log name is an error now
+    # an unknown --log name or a stage that breaks the protocol is an error now, before any output
+    pipeline = Pipeline(stages, sinks=list(config.sinks), run=run, registries=regs, context=context)
 
     _write_run_config(out, record, claim)  # the inputs are valid: the folder is now this run's
 
@@ -304,7 +309,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
         "units_planned": len(objects) * len(config.scales) * config.epochs,
         "attempts_requested": len(objects) * len(config.scales) * config.attempts,
         "attempts_requested_by_type": {s: len(objects) * len(config.scales) * config.attempts for s in slugs},
-        "objects_dir": str(Path(config.objects_dir).resolve()),
+        "objects_dir": str(objects_dir),
     }
     writer = DatasetWriter(out, meta=meta, flush_units=1)
     # a resumed run gets back the templates it evolved
@@ -312,116 +317,23 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
         for t in load_run(out).templates():
             if t.name not in library.names():
                 library.add(t)
-    refiner.provide(templates=list(library), objects=objects)
     evaluator = GraspMetricsEvaluator(hand)
-    run = RunInfo(run_id=out.name, run_dir=out, seed=config.seed, config=record)
 
     units = [(e, o, s) for e in range(config.epochs) for o in objects for s in config.scales]
-    done = 0
     try:
-        sinks.open(run)
-        for epoch, obj, scale in units:
-            key = UnitKey(obj.id, scale, epoch)
-            done += 1
-            if writer.is_done(key):
-                continue
-            if progress:
-                progress(f"epoch {epoch} {obj.id} @ {scale:g} m", done, len(units))
-            wanted = config.attempts_in_epoch(epoch)
-            if wanted == 0:
-                writer.add_unit(key, [], stats={})
-                continue
-            eligible = tuple(library.of_types(slugs, max_n_evo=config.max_n_evo))
-            request = AlignmentRequest(
-                batch_id=f"e{epoch}:{obj.id}:{scale:g}",
-                hand=hand.name,
-                templates=eligible,
-                objects=(obj,),
-                scales=(scale,),
-                samples=config.samples or min(8192, max(1024, 256 * wanted)),
-            )
-            seconds: dict[str, float] = {}
-            t0 = time.perf_counter()
-            align_result, _raw = aligner.run_request(
-                request, hand, seed=_unit_seed(config.seed, obj.id, scale, epoch)
-            )
-            seconds["align"] = time.perf_counter() - t0
-            candidates = align_result.output.candidates()[:wanted]
-            t0 = time.perf_counter()
-            refine_result = refiner.run(candidates)
-            seconds["refine"] = time.perf_counter() - t0
-            t0 = time.perf_counter()
-            validate_result = validator.run(refine_result.output)
-            seconds["validate"] = time.perf_counter() - t0
-            for stage_result in (align_result, refine_result, validate_result):
-                sinks.write(make_stage_log(stage_result, epoch=epoch, sample_size=run.log_sample_size))
-
-            pieces = load_convex_pieces(Path(obj.folder), scale)
-            cobj = evaluator.object((obj.id, scale), pieces)
-            refine_drops = {d.id: d for d in refine_result.drops}
-            validated = {g.id: g for g in validate_result.output}
-            validate_drops = {d.id: d for d in validate_result.drops}
-            n_evo = {t.name: t.n_evo for t in library}
-            grasps = []
-            align_ok = StageVerdict("align", config.aligner, True, "")
-            for c in candidates:
-                if c.id in refine_drops:
-                    d = refine_drops[c.id]
-                    verdicts = (align_ok, StageVerdict("refine", config.refiner, False, d.reason, d.filter))
-                    g = Grasp.from_stages(
-                        c, n_evo=n_evo.get(c.template, 0), refined=d.record, verdicts=verdicts
-                    )
-                else:
-                    refine_ok = StageVerdict("refine", config.refiner, True, "")
-                    g = validated.get(c.id) or validate_drops[c.id].record
-                    g = g.replace(verdicts=(align_ok, refine_ok, *g.verdicts), n_evo=n_evo.get(c.template, 0))
-                    if g.grasp is not None:
-                        g = g.replace(
-                            metrics=evaluator.evaluate(
-                                np.asarray(g.grasp.root_pose),
-                                np.asarray(g.grasp.qpos),
-                                np.asarray(g.T_world_obj),
-                                cobj,
-                            )
-                        )
-                grasps.append(g)
-
-            new_templates: list[Any] = []
-            successes = [g for g in grasps if g.success]
-            if evolver is not None and successes:
-                t0 = time.perf_counter()
-                parents = {t.name: t for t in library}
-                evolve_in = [
-                    g
-                    for g in successes
-                    if parents.get(g.template) is not None and parents[g.template].n_evo < config.max_n_evo
-                ]
-                if evolve_in:
-                    evolve_result = _run_evolver(evolver, evolve_in, parents, hand)
-                    for t in evolve_result:
-                        if t.name not in library.names():
-                            library.add(t)
-                            new_templates.append(t)
-                    if new_templates:
-                        refiner.provide(templates=new_templates)
-                seconds["evolve"] = time.perf_counter() - t0
-            stats = {
-                "stage_counts": {
-                    "align": {"in": align_result.n_in, "out": len(candidates)},
-                    "refine": {"in": refine_result.n_in, "out": len(refine_result.output)},
-                    "validate": {"in": validate_result.n_in, "out": len(validate_result.output)},
-                },
-                "seconds_by_stage": seconds,
-                "peak_rss_mb": peak_rss_mb(),
-            }
-            writer.add_unit(key, grasps, stats=stats, templates=new_templates)
+        with pipeline:
+            for done, (epoch, obj, scale) in enumerate(units, start=1):
+                key = UnitKey(obj.id, scale, epoch)
+                if writer.is_done(key):
+                    continue
+                if progress:
+                    progress(f"epoch {epoch} {obj.id} @ {scale:g} m", done, len(units))
+                grasps, new_templates, stats = _run_unit(
+                    pipeline, config, library, slugs, evaluator, epoch, obj, scale, evolving
+                )
+                writer.add_unit(key, grasps, stats=stats, templates=new_templates)
     finally:
         writer.close()
-        sinks.close(quiet=sys.exc_info()[0] is not None)
-        for stage in (aligner, refiner, validator, evolver):
-            close = getattr(stage, "close", None)  # optional for stages not built on BaseStage
-            if callable(close):
-                close()
 
     summary = summarise_run(out)
     summary["seconds_total"] = time.perf_counter() - started
@@ -429,9 +341,110 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     return summary
 
 
-def _run_evolver(evolver: Any, grasps: Sequence[Any], parents: dict[str, Any], hand: Any) -> list[Any]:
-    """Call the evolve stage with the context it needs (parents by name, the hand)."""
-    if hasattr(evolver, "provide"):
-        evolver.provide(templates=list(parents.values()))
-    result = evolver.run(list(grasps))
-    return list(result.output)
+def _run_unit(
+    pipeline: Any,
+    config: SynthConfig,
+    library: Any,
+    slugs: list[str],
+    evaluator: Any,
+    epoch: int,
+    obj: Any,
+    scale: float,
+    evolving: bool,
+) -> tuple[list[Any], list[Any], dict[str, Any]]:
+    """One (object, scale, epoch) unit: align → refine → validate through the pipeline, one
+    Grasp record per attempt, then evolve on its successes (new templates join ``library``).
+
+    Returns:
+        the unit's grasps, the templates it evolved, and its stats for the dataset.
+    """
+    from dexonomy_core.dataset import peak_rss_mb
+    from dexonomy_core.records import AlignmentRequest
+    from dexonomy_core.sim.scene import load_convex_pieces
+
+    wanted = config.attempts_in_epoch(epoch)
+    if wanted == 0:
+        return [], [], {}
+    request = AlignmentRequest(
+        batch_id=f"e{epoch}:{obj.id}:{scale:g}",
+        hand=library.hand.name,
+        templates=tuple(library.of_types(slugs, max_n_evo=config.max_n_evo)),
+        objects=(obj,),
+        scales=(scale,),
+        samples=config.samples or min(8192, max(1024, 256 * wanted)),
+        seed=_unit_seed(config.seed, obj.id, scale, epoch),
+    )
+    chain = pipeline.run(request, epoch=epoch, kinds=("align", "refine", "validate"), take=wanted)
+    align_result, refine_result, validate_result = chain.results
+    candidates = align_result.output.candidates()[:wanted]
+    cobj = evaluator.object((obj.id, scale), load_convex_pieces(Path(obj.folder), scale))
+    grasps = attempt_records(
+        candidates, align_result, refine_result, validate_result, library, evaluator, cobj
+    )
+    seconds = {r.kind: r.seconds for r in chain.results}
+
+    new_templates: list[Any] = []
+    parents = {t.name: t for t in library}
+    evolve_in = [
+        g
+        for g in grasps
+        if g.success and parents.get(g.template) is not None and parents[g.template].n_evo < config.max_n_evo
+    ]
+    if evolving and evolve_in:
+        evolve_result = pipeline.run_stage("evolve", evolve_in, epoch=epoch)
+        for t in evolve_result.output:
+            if t.name not in library.names():
+                library.add(t)
+                new_templates.append(t)
+        seconds["evolve"] = evolve_result.seconds
+    stats = {
+        "stage_counts": {
+            "align": {"in": align_result.n_in, "out": len(candidates)},
+            "refine": {"in": refine_result.n_in, "out": len(refine_result.output)},
+            "validate": {"in": validate_result.n_in, "out": len(validate_result.output)},
+        },
+        "seconds_by_stage": seconds,
+        "peak_rss_mb": peak_rss_mb(),
+    }
+    return grasps, new_templates, stats
+
+
+def attempt_records(
+    candidates: Sequence[Any],
+    align_result: Any,
+    refine_result: Any,
+    validate_result: Any,
+    library: Any,
+    evaluator: Any,
+    cobj: Any,
+) -> list[Any]:
+    """One :class:`~dexonomy_core.records.Grasp` per attempt, with every stage's verdict: a
+    refinement failure keeps its refined record, a validated attempt gets its metrics."""
+    from dexonomy_core.records import Grasp, StageVerdict
+
+    refine_drops = {d.id: d for d in refine_result.drops}
+    validated = {g.id: g for g in validate_result.output}
+    validate_drops = {d.id: d for d in validate_result.drops}
+    n_evo = {t.name: t.n_evo for t in library}
+    align_ok = StageVerdict("align", align_result.name, True, "")
+    grasps = []
+    for c in candidates:
+        if c.id in refine_drops:
+            d = refine_drops[c.id]
+            verdicts = (align_ok, StageVerdict("refine", refine_result.name, False, d.reason, d.filter))
+            g = Grasp.from_stages(c, n_evo=n_evo.get(c.template, 0), refined=d.record, verdicts=verdicts)
+        else:
+            refine_ok = StageVerdict("refine", refine_result.name, True, "")
+            g = validated.get(c.id) or validate_drops[c.id].record
+            g = g.replace(verdicts=(align_ok, refine_ok, *g.verdicts), n_evo=n_evo.get(c.template, 0))
+            if g.grasp is not None:
+                g = g.replace(
+                    metrics=evaluator.evaluate(
+                        np.asarray(g.grasp.root_pose),
+                        np.asarray(g.grasp.qpos),
+                        np.asarray(g.T_world_obj),
+                        cobj,
+                    )
+                )
+        grasps.append(g)
+    return grasps

@@ -235,7 +235,7 @@ def validate(
         ConfigError: a missing path, an unknown stage or format, files without ``hand``.
     """
     from dexonomy_core.plugins import registries
-    from dexonomy_core.stages.base import StageResult
+    from dexonomy_core.stages import Pipeline, RunContext, StageResult
 
     paths = _as_paths(grasps)
     regs = registries()
@@ -276,12 +276,17 @@ def validate(
     done = 0
     factory = regs.stages.get_stage("validate", validator or "mujoco")
     friction_name = friction
+    loaded = _hand_of(hand, groups) if total else None
     for objects_dir, records in groups:
-        stage = factory({**stage_config, "objects_dir": str(Path(objects_dir).resolve())})
+        if not records:
+            continue
+        stage = factory(dict(stage_config))
         friction_name = getattr(stage.config, "friction_name", friction)
-        try:
+        assert loaded is not None
+        context = RunContext(hand=loaded, objects_dir=Path(objects_dir).resolve(), registries=regs)
+        with Pipeline([stage], registries=regs, context=context) as pipeline:
             for i in range(0, len(records), FILE_CHUNK):
-                result: StageResult[list[Grasp]] = stage.run(records[i : i + FILE_CHUNK])
+                result: StageResult[list[Grasp]] = pipeline.run_stage(stage, records[i : i + FILE_CHUNK])
                 for g in result.output:
                     judged[g.id] = g
                 for d in result.drops:
@@ -289,10 +294,6 @@ def validate(
                 done += result.n_in
                 if progress is not None:
                     progress(done, total)
-        finally:
-            close = getattr(stage, "close", None)
-            if close is not None:
-                close()
     report = ValidationReport(
         grasps=[judged.get(i) or failed[i] for i in order],
         source=source,
@@ -304,6 +305,16 @@ def validate(
         report.out = Path(out)
         _write(report, report.out, paths, hand, validator or "mujoco")
     return report
+
+
+def _hand_of(hand: str | None, groups: Sequence[tuple[Path, list[RefinedGrasp]]]) -> Any:
+    """The loaded hand the grasps name (the one given, else the first record's)."""
+    from dexonomy_core.hand import load_hand
+
+    name = hand or next((r.hand for _, records in groups for r in records), None)
+    if name is None:
+        raise ConfigError("no grasp to validate names a hand", "pass the hand (--hand NAME)")
+    return load_hand(name)
 
 
 def _write(report: ValidationReport, out: Path, inputs: list[Path], hand: str | None, validator: str) -> None:

@@ -61,15 +61,16 @@ def align_command(
     from rich.table import Table
 
     from dexonomy_core.hand import load_hand
-    from dexonomy_core.logging import RunInfo, RunSinks, make_stage_log, new_run_id
+    from dexonomy_core.logging import RunInfo, new_run_id
+    from dexonomy_core.objects.folder import prepared_object_records
     from dexonomy_core.plugins import registries
     from dexonomy_core.records import AlignmentRequest
+    from dexonomy_core.stages import Pipeline, RunContext
     from dexonomy_core.templates import TemplateLibrary
 
     loaded = load_hand(hand)
-    chosen = TemplateLibrary(loaded).resolve(template)
-    from dexonomy_core.objects.folder import prepared_object_records
-
+    library = TemplateLibrary(loaded)
+    chosen = library.resolve(template)
     objs = prepared_object_records(objects, only)
     request = AlignmentRequest(
         batch_id="align",
@@ -78,25 +79,9 @@ def align_command(
         objects=tuple(objs),
         scales=tuple(parse_scales(scales)),
         samples=samples,
+        seed=seed,
     )
     regs = registries()
-    sinks = RunSinks([s.strip() for s in log.split(",") if s.strip()], regs.sinks)  # names checked now
-    stage = regs.stages.get_stage("align", aligner)({"device": device})
-    stage_result, result = stage.run_request(request, loaded, seed=seed)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = result.save(out)
-    summary = json.loads(paths["summary"].read_text())
-    summary.update(
-        {
-            "hand": loaded.name,
-            "template": template,
-            "templates": [t.name for t in chosen],
-            "scales": list(request.scales),
-            "samples_per_object_scale": samples,
-        }
-    )
-    paths["summary"].write_text(json.dumps(summary, indent=2) + "\n")
-
     config = {
         "command": "align",
         "hand": loaded.name,
@@ -107,21 +92,48 @@ def align_command(
         "seed": seed,
         "device": device,
         "aligner": aligner,
-        "stage_config": result.config,
     }
     run = RunInfo(run_id=f"align-{new_run_id()}", run_dir=out, seed=seed, config=config)
-    with sinks.open(run):
-        sinks.write(make_stage_log(stage_result, sample_size=run.log_sample_size))
+    context = RunContext(
+        hand=loaded, templates=library, objects=tuple(objs), objects_dir=objects.resolve(),
+        seed=seed, device=device, registries=regs,
+    )  # fmt: skip
+    stage = regs.stages.get_stage("align", aligner)({})
+    sink_names = [s.strip() for s in log.split(",") if s.strip()]
+    out.mkdir(parents=True, exist_ok=True)
+    with Pipeline([stage], sinks=sink_names, run=run, registries=regs, context=context) as pipeline:
+        result = pipeline.run_stage(stage, request)
+    full = result.detail if result.detail is not None else result.output
+    full.kept().save_npz(out / "candidates.npz")
+    seconds = float(result.timings.get("total", result.seconds))
+    summary = {
+        "samples": result.n_in,
+        "kept": result.n_out,
+        "removed_by": result.removed_by(),
+        "seconds_total": seconds,
+        "samples_per_second": result.n_in / seconds if seconds > 0 else float("nan"),
+        "timings": dict(result.timings),
+        "device": device,
+        "seed": seed,
+        "config": stage.config.model_dump(mode="json"),
+        "hand": loaded.name,
+        "template": template,
+        "templates": [t.name for t in chosen],
+        "objects": [o.id for o in objs],
+        "scales": list(request.scales),
+        "samples_per_object_scale": samples,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
 
-    table = Table(title=f"align {loaded.name} / {template}: {result.samples} samples on {result.device}")
+    table = Table(title=f"align {loaded.name} / {template}: {result.n_in} samples on {device}")
     for col in ("filter", "reached", "removed", "pass rate"):
         table.add_column(col)
-    for f in stage_result.filters:
+    for f in result.filters:
         table.add_row(
             f.name, str(f.n_in), str(f.removed), f"{(f.n_in - f.removed) / f.n_in:.3f}" if f.n_in else "-"
         )
     console = Console()
     console.print(table)
     console.print(
-        f"kept {result.kept} candidates in {summary['seconds_total']:.2f} s ({summary['samples_per_second']:.0f} samples/s); wrote {out}"
+        f"kept {result.n_out} candidates in {seconds:.2f} s ({summary['samples_per_second']:.0f} samples/s); wrote {out}"
     )

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from pathlib import Path
+from typing import Any, ClassVar
 
 import numpy as np
 
@@ -37,6 +38,8 @@ class AlignmentRequest(Record):
         objects: the prepared objects.
         scales: object scales (metres per normalised unit) to try; every object is tried at each.
         samples: initial samples per object-scale.
+        seed: seed of the request's random draws (a run derives one per unit; the stage's own
+            ``config.seed`` is added to it).
     """
 
     batch_id: str
@@ -45,6 +48,7 @@ class AlignmentRequest(Record):
     objects: tuple[PreparedObject, ...] = records(PreparedObject)
     scales: tuple[float, ...] = (0.1,)
     samples: int = 1024
+    seed: int = 0
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -239,6 +243,52 @@ class AlignmentBatch(Record):
     def kept(self) -> AlignmentBatch:
         """The samples that passed every filter."""
         return self.subset(self.kept_mask)
+
+    # ------------------------------------------------------------------ file
+
+    _NPZ_ARRAYS: ClassVar[tuple[str, ...]] = (
+        "sample_id",
+        "object_index",
+        "template_index",
+        "scale",
+        "T_hand_obj",
+        "energy",
+        "rejected_by",
+    )
+
+    def save_npz(self, path: str | Path) -> Path:
+        """Write the batch to one ``.npz``: its arrays by field name, each of ``values`` as
+        ``value.<name>``, the names and reasons as JSON under ``meta``."""
+        import json
+
+        meta = {
+            k: getattr(self, k)
+            for k in (
+                "batch_id",
+                "hand",
+                "object_ids",
+                "template_names",
+                "template_types",
+                "filter_names",
+                "filter_reasons",
+            )
+        }
+        arrays = {k: getattr(self, k) for k in self._NPZ_ARRAYS}
+        arrays.update({f"value.{k}": v for k, v in self.values.items()})
+        path = Path(path)
+        np.savez_compressed(path, meta=np.array(json.dumps(meta)), **arrays)
+        return path
+
+    @classmethod
+    def load_npz(cls, path: str | Path) -> AlignmentBatch:
+        """Read a batch written by :meth:`save_npz`."""
+        import json
+
+        with np.load(Path(path)) as data:
+            meta = json.loads(str(data["meta"]))
+            arrays = {k: data[k] for k in cls._NPZ_ARRAYS}
+            values = {k.split(".", 1)[1]: data[k] for k in data.files if k.startswith("value.")}
+        return cls(**meta, **arrays, values=values)
 
     def candidate(self, i: int) -> AlignmentCandidate:
         """Row ``i`` as a candidate record."""

@@ -30,12 +30,16 @@ import abc
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, ClassVar, Generic, Protocol, TypeVar, runtime_checkable
+from typing import TYPE_CHECKING, Any, ClassVar, Generic, Protocol, TypeVar, runtime_checkable
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from dexonomy_core.errors import ConfigError, StageError
 from dexonomy_core.records.alignment import AlignmentBatch
+
+if TYPE_CHECKING:
+    from dexonomy_core.records import AlignmentCandidate, AlignmentRequest, Grasp, GraspTemplate, RefinedGrasp
+    from dexonomy_core.stages.context import RunContext
 
 In = TypeVar("In")
 Out = TypeVar("Out")
@@ -287,7 +291,11 @@ def id_accounting_problems(
 
 @runtime_checkable
 class Stage(Protocol):
-    """What the pipeline needs of a stage (plugins may implement it without subclassing).
+    """What the orchestrator needs of a stage (plugins may implement it without subclassing).
+
+    Life cycle: built from its config by the registered factory; :meth:`open` once with the
+    run's :class:`~dexonomy_core.stages.context.RunContext` (when there is a run); :meth:`run`
+    once per batch; :meth:`close` once at the end, also after an error.
 
     Attributes:
         kind: one of ``align``, ``refine``, ``validate``, ``evolve``.
@@ -299,9 +307,58 @@ class Stage(Protocol):
     name: str
     config: StageConfig
 
+    def open(self, context: RunContext) -> None:
+        """Take the run's hand, templates, objects, seed and device before the first batch."""
+        ...
+
     def run(self, batch: Any) -> StageResult[Any]:
         """Process one batch; every dropped item carries its id and a reason."""
         ...
+
+    def close(self) -> None:
+        """Release what the stage holds (worker processes, devices); called once per run."""
+        ...
+
+
+@runtime_checkable
+class Aligner(Stage, Protocol):
+    """``align``: an :class:`AlignmentRequest` in; a result over the full
+    :class:`AlignmentBatch` out (``output``: kept rows; ``detail``: every row with the filter
+    that removed it). The request carries its unit's seed."""
+
+    def run(self, batch: AlignmentRequest) -> StageResult[AlignmentBatch]: ...
+
+
+@runtime_checkable
+class Refiner(Stage, Protocol):
+    """``refine``: alignment candidates in, refined grasps (pre-grasp, grasp, squeeze) out."""
+
+    def run(self, batch: Sequence[AlignmentCandidate]) -> StageResult[list[RefinedGrasp]]: ...
+
+
+@runtime_checkable
+class Validator(Stage, Protocol):
+    """``validate``: refined grasps in, successful grasps out; each failure is a drop whose
+    ``record`` is the failed :class:`Grasp`."""
+
+    def run(self, batch: Sequence[RefinedGrasp]) -> StageResult[list[Grasp]]: ...
+
+
+@runtime_checkable
+class Evolver(Stage, Protocol):
+    """``evolve``: validated grasps in, new templates out (the orchestrator adds them to the
+    run's library)."""
+
+    def run(self, batch: Sequence[Grasp]) -> StageResult[list[GraspTemplate]]: ...
+
+
+STAGE_PROTOCOLS: dict[str, type] = {
+    "align": Aligner,
+    "refine": Refiner,
+    "validate": Validator,
+    "evolve": Evolver,
+}
+"""Stage kind -> its protocol."""
 
 
 class BaseStage(abc.ABC, Generic[In, Out]):
@@ -323,6 +380,12 @@ class BaseStage(abc.ABC, Generic[In, Out]):
 
     def __init__(self, config: Mapping[str, Any] | StageConfig | None = None) -> None:
         self.config = validate_config(self.Config, config, f"{self.kind}:{self.name}")
+        self.context: RunContext | None = None
+
+    def open(self, context: RunContext) -> None:
+        """Keep the run's context as ``self.context``; override to prepare more (and call
+        ``super().open(context)``)."""
+        self.context = context
 
     @abc.abstractmethod
     def run(self, batch: In) -> StageResult[Out]:
@@ -330,7 +393,7 @@ class BaseStage(abc.ABC, Generic[In, Out]):
 
     def close(self) -> None:
         """Release what the stage keeps between batches (worker processes, devices); the
-        synthesis loop calls it once at the end of a run. Default: nothing to release."""
+        orchestrator calls it once at the end of a run. Default: nothing to release."""
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.kind}:{self.name}, {self.config!r})"

@@ -18,6 +18,7 @@ from dexonomy_core.stages.base import Stage, StageResult
 if TYPE_CHECKING:  # dexonomy_core.logging imports dexonomy_core.stages.base: no import cycle at run time
     from dexonomy_core.logging.run import RunInfo
     from dexonomy_core.logging.sink import Sink
+    from dexonomy_core.stages.context import RunContext
 
 
 class StageSpec(BaseModel):
@@ -74,7 +75,7 @@ def build_stage(spec: StageSpec | Mapping[str, Any], registries: Any = None) -> 
     if not isinstance(stage, Stage):
         raise StageError(
             f"factory of stage {spec.kind}:{spec.name} returned a {type(stage).__name__}, not a Stage",
-            "return an object with kind, name, config and run(batch)",
+            "return an object with kind, name, config, open(context), run(batch) and close()",
         )
     if stage.kind != spec.kind:
         raise StageError(
@@ -83,14 +84,16 @@ def build_stage(spec: StageSpec | Mapping[str, Any], registries: Any = None) -> 
     return stage
 
 
-def adapt(output: Any, next_kind: str) -> Any:
+def adapt(output: Any, next_kind: str, take: int | None = None) -> Any:
     """Turn one stage's output into the next stage's input.
 
     The only conversion: an :class:`AlignmentBatch` feeds a per-item stage as the list of its
-    kept candidates. Everything else is passed on unchanged.
+    kept candidates (the first ``take`` of them, if given). Everything else is passed on
+    unchanged.
     """
     if isinstance(output, AlignmentBatch) and next_kind != "align":
-        return output.candidates()
+        candidates = output.candidates()
+        return candidates if take is None else candidates[:take]
     return output
 
 
@@ -137,14 +140,17 @@ class PipelineResult:
 
 
 class Pipeline:
-    """Stages chained in order, with sinks that see every stage's output.
+    """The orchestrator: stages opened with the run's context, run in order, each timed, every
+    result sent to every sink; stages and sinks closed at the end, also after an error.
 
-    Use as a context manager around one or more runs (epochs) of one run folder::
+    ``synthesize()``, ``dexonomy align``, ``dexonomy validate`` and the conformance suite run
+    stages through it. Use as a context manager around the batches of one run::
 
-        run = RunInfo.create("runs/demo", seed=0, config=config)
-        with Pipeline(config["stages"], sinks=["mcap"], run=run) as pipeline:
+        context = RunContext(hand=hand, templates=library, objects=objects, seed=0)
+        with Pipeline(stages, sinks=["mcap"], run=run, context=context) as pipeline:
             for epoch in range(3):
-                result = pipeline.run(request, epoch=epoch)
+                chain = pipeline.run(request, epoch=epoch, kinds=("align", "refine", "validate"))
+                pipeline.run_stage("evolve", successes, epoch=epoch)
 
     Args:
         stages: built stages, or specs (``{"kind", "name", "config"}``) looked up by kind and
@@ -153,6 +159,7 @@ class Pipeline:
             ``factory(run)`` when the pipeline opens.
         run: the run the sinks record; required when there are sinks.
         registries: registries to look names up in (default: the process-wide plugin registries).
+        context: the run's context, given to every stage's ``open`` (none: stages run as built).
     """
 
     def __init__(
@@ -162,8 +169,12 @@ class Pipeline:
         sinks: Sequence[Sink | str] = (),
         run: RunInfo | None = None,
         registries: Any = None,
+        context: RunContext | None = None,
     ) -> None:
-        self.stages: list[Stage] = [s if isinstance(s, Stage) else build_stage(s, registries) for s in stages]
+        self.stages: list[Stage] = [
+            build_stage(s, registries) if isinstance(s, (StageSpec, Mapping)) else _as_stage(s)
+            for s in stages
+        ]
         if not self.stages:
             raise ConfigError("the pipeline has no stages", "give at least one {kind, name, config}")
         from dexonomy_core.logging.sink import RunSinks
@@ -174,9 +185,11 @@ class Pipeline:
             list(sinks), registries.sinks if registries is not None else None
         )  # an unknown sink name is an error now
         self.run_info = run
+        self.context = context
         self._open = False
+        self._opened: list[Stage] = []
 
-    # ------------------------------------------------------------------ sinks
+    # ------------------------------------------------------------------ life cycle
 
     @property
     def sinks(self) -> list[Sink]:
@@ -184,18 +197,44 @@ class Pipeline:
         return self._sinks.sinks
 
     def open(self) -> Pipeline:
-        """Build and open every sink (idempotent); a sink that fails to open closes the others."""
-        if not self._open:
+        """Open every sink, then every stage with the context (idempotent); a failure closes
+        what was opened."""
+        if self._open:
+            return self
+        try:
             if self._sinks:
                 assert self.run_info is not None
                 self._sinks.open(self.run_info)
-            self._open = True
+            if self.context is not None:
+                for stage in self.stages:
+                    stage.open(self.context)
+                    self._opened.append(stage)
+        except BaseException:
+            self._close(quiet=True)
+            raise
+        self._open = True
         return self
 
     def close(self) -> None:
-        """Close every opened sink (a failure in one does not stop the others; the first is raised)."""
+        """Close every stage and sink (a failure in one does not stop the others; the first is
+        raised)."""
+        self._close(quiet=False)
+
+    def _close(self, *, quiet: bool) -> None:
         self._open = False
-        self._sinks.close()
+        first: BaseException | None = None
+        for stage in self.stages:
+            try:
+                stage.close()
+            except Exception as exc:
+                first = first or exc
+        self._opened.clear()
+        try:
+            self._sinks.close(quiet=quiet)
+        except Exception as exc:
+            first = first or exc
+        if first is not None and not quiet:
+            raise first
 
     def __enter__(self) -> Pipeline:
         return self.open()
@@ -203,39 +242,80 @@ class Pipeline:
     def __exit__(
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
-        self._open = False
-        self._sinks.close(quiet=exc_type is not None)  # the run's own error matters more
+        self._close(quiet=exc_type is not None)  # the run's own error matters more
 
     # ------------------------------------------------------------------ running
 
-    def run(self, batch: Any, *, epoch: int = 0) -> PipelineResult:
-        """Run every stage in order on ``batch``; returns every stage's result.
+    def stage(self, kind: str) -> Stage:
+        """The (first) stage of ``kind``."""
+        for stage in self.stages:
+            if stage.kind == kind:
+                return stage
+        raise StageError(
+            f"this pipeline has no {kind} stage", f"stages: {', '.join(s.kind for s in self.stages)}"
+        )
 
-        Each stage is timed (wall seconds into ``StageResult.seconds``) and its result goes, as a
-        :class:`~dexonomy_core.logging.StageLog`, to every sink. An empty output still flows on,
-        so every stage logs its (zero) counts.
-        """
+    def run_stage(self, stage: Stage | str, batch: Any, *, epoch: int = 0) -> StageResult[Any]:
+        """Run one stage (or the stage of a kind) on ``batch``: timed (wall seconds into
+        ``StageResult.seconds``), checked, and sent to every sink as a
+        :class:`~dexonomy_core.logging.StageLog`."""
         from dexonomy_core.logging.sink import make_stage_log
 
-        if self._sinks and not self._open:
+        if not self._open:
             self.open()
+        if isinstance(stage, str):
+            stage = self.stage(stage)
+        t0 = time.perf_counter()
+        result = stage.run(batch)
+        elapsed = time.perf_counter() - t0
+        if not isinstance(result, StageResult):
+            raise StageError(
+                f"stage {stage.kind}:{stage.name} returned a {type(result).__name__}, not a StageResult",
+                "return StageResult.from_items(...) or StageResult.from_alignment(...)",
+            )
+        result.seconds = elapsed
+        if self.sinks:
+            sample_size = self.run_info.log_sample_size if self.run_info is not None else 256
+            self._sinks.write(make_stage_log(result, epoch=epoch, sample_size=sample_size))
+        return result
+
+    def run(
+        self,
+        batch: Any,
+        *,
+        epoch: int = 0,
+        kinds: Sequence[str] | None = None,
+        take: int | None = None,
+    ) -> PipelineResult:
+        """Run the stages in order on ``batch`` (only those of ``kinds``, if given), each
+        through :meth:`run_stage`; an empty output still flows on, so every stage logs its
+        (zero) counts.
+
+        Args:
+            batch: the first stage's input.
+            epoch: recorded with every stage's log.
+            kinds: the stage kinds to chain (default: every stage).
+            take: at most this many alignment candidates go on from the align stage (the
+                attempts of a unit); None passes them all.
+        """
         out = PipelineResult(epoch=epoch)
         current = batch
-        sample_size = self.run_info.log_sample_size if self.run_info is not None else 256
         for stage in self.stages:
-            current = adapt(current, stage.kind)
-            t0 = time.perf_counter()
-            result = stage.run(current)
-            elapsed = time.perf_counter() - t0
-            if not isinstance(result, StageResult):
-                raise StageError(
-                    f"stage {stage.kind}:{stage.name} returned a {type(result).__name__}, not a StageResult",
-                    "return StageResult.from_items(...) or StageResult.from_alignment(...)",
-                )
-            result.seconds = elapsed
+            if kinds is not None and stage.kind not in kinds:
+                continue
+            current = adapt(current, stage.kind, take)
+            result = self.run_stage(stage, current, epoch=epoch)
             out.results.append(result)
-            if self.sinks:
-                self._sinks.write(make_stage_log(result, epoch=epoch, sample_size=sample_size))
             current = result.output
         out.output = current
         return out
+
+
+def _as_stage(stage: Any) -> Stage:
+    if not isinstance(stage, Stage):
+        missing = [m for m in ("kind", "name", "config", "open", "run", "close") if not hasattr(stage, m)]
+        raise StageError(
+            f"a {type(stage).__name__} is not a stage (it lacks {', '.join(missing)})",
+            "give it kind, name, config, open(context), run(batch) and close() (or subclass BaseStage)",
+        )
+    return stage

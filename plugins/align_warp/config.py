@@ -6,17 +6,18 @@ Every length is in metres, every angle in degrees, unless the field name says ot
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
+from pydantic import model_validator
+
 from dexonomy_core.errors import ConfigError
+from dexonomy_core.stages.base import StageConfig, validate_config
 
 DEDUP_GROUPS = ("object", "object_template")
 
 
-@dataclass(frozen=True)
-class AlignConfig:
-    """Knobs of the alignment stage.
+class AlignConfig(StageConfig):
+    """Knobs of the alignment stage ``align:warp``.
 
     Energy (summed over the template's contacts, as in the paper)::
 
@@ -37,6 +38,8 @@ class AlignConfig:
     translation in metres, and (optionally) the scale as ``log s``.
 
     Attributes:
+        seed: added to each request's seed (a run gives every unit its own).
+        device: Warp device (``cpu``, ``cuda``, ``cuda:N``); None: the run's device, else cpu.
         k_p: weight of the squared contact distance, 1/m².
         k_n: weight of the squared normal difference (dimensionless).
         palm_contact_weight: factor on both terms for contacts on the hand's palm links: put
@@ -100,6 +103,7 @@ class AlignConfig:
         dedup_group: ``"object"`` (one pool per object, as the reference) or ``"object_template"``.
     """
 
+    device: str | None = None
     k_p: float = 1000.0
     k_n: float = 1.0
     palm_contact_weight: float = 20.0
@@ -137,9 +141,9 @@ class AlignConfig:
     dedup_w_trans: float = 10.0
     dedup_w_scale: float = 10.0
     dedup_group: str = "object"
-    extra: dict[str, Any] = field(default_factory=dict)
 
-    def __post_init__(self) -> None:
+    @model_validator(mode="after")
+    def _check(self) -> AlignConfig:
         positive = (
             "k_p",
             "palm_contact_weight",
@@ -194,27 +198,13 @@ class AlignConfig:
             raise ConfigError(
                 f"align config scale_bounds={self.scale_bounds!r} is invalid", "give 0 < min <= max"
             )
+        return self
 
     @classmethod
     def from_mapping(cls, values: Mapping[str, Any] | None) -> AlignConfig:
-        """Build from a plain mapping (CLI / YAML); unknown keys are an error that lists the valid ones."""
-        values = dict(values or {})
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(values) - known)
-        if unknown:
-            raise ConfigError(
-                f"unknown align config key(s): {', '.join(unknown)}",
-                f"valid keys: {', '.join(sorted(known))}",
-            )
-        for key in ("scale_bounds", "quality_mu"):
-            if values.get(key) is not None:
-                values[key] = tuple(float(v) for v in values[key])
-        return cls(**values)
+        """Build from a plain mapping (CLI / YAML); an unknown key is an error that lists the valid ones."""
+        return validate_config(cls, values, "align:warp")
 
     def to_dict(self) -> dict[str, Any]:
         """Plain, JSON-serialisable dict (for ``summary.json``)."""
-        out = asdict(self)
-        for key in ("scale_bounds", "quality_mu"):
-            if out[key] is not None:
-                out[key] = list(out[key])
-        return out
+        return self.model_dump(mode="json")

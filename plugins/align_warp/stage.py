@@ -1,7 +1,9 @@
 """The Warp global-alignment stage: sample → optimise → post-filter (paper §IV-B).
 
-``WarpAligner(config, device=...).run(inputs) -> AlignmentResult``. Only warp and numpy are
-needed at run time, so the same code runs on ``device="cpu"`` (CI) and ``device="cuda"``.
+``WarpAligner(config).run(request) -> StageResult`` is the stage;
+``WarpAligner(config, device=...).align_arrays(inputs) -> AlignmentResult`` the plain-array engine
+under it. Only warp and numpy are needed at run time, so the same code runs on ``device="cpu"``
+(CI) and ``device="cuda"``.
 """
 
 from __future__ import annotations
@@ -401,11 +403,16 @@ def _check_device(device: str) -> None:
 
 
 class WarpAligner:
-    """Global alignment on Warp.
+    """Stage ``align:warp``: global alignment on Warp (the :class:`~dexonomy_core.stages.Aligner`
+    protocol).
+
+    :meth:`run` takes an :class:`~dexonomy_core.records.AlignmentRequest` and returns a
+    :class:`~dexonomy_core.stages.StageResult` over the full AlignmentBatch;
+    :meth:`align_arrays` is the plain-array engine under it (warp + numpy only).
 
     Args:
         config: an :class:`AlignConfig` or a mapping of its fields.
-        device: Warp device (``"cpu"``, ``"cuda"``, ``"cuda:1"``).
+        device: Warp device (``"cpu"``, ``"cuda"``, ``"cuda:1"``); overrides ``config.device``.
         quality_fn: batched grasp-quality QP (:class:`QualityFn`); None uses
             :class:`~dexonomy_plugins.align_warp.quality.CoreQuality` (the core's batched QP) when
             ``config.quality`` is on; with it off the filter is skipped (reported in
@@ -419,19 +426,37 @@ class WarpAligner:
         self,
         config: AlignConfig | Mapping[str, Any] | None = None,
         *,
-        device: str = "cpu",
+        device: str | None = None,
         quality_fn: QualityFn | Callable[..., np.ndarray] | None = None,
     ) -> None:
         self.config = config if isinstance(config, AlignConfig) else AlignConfig.from_mapping(config)
+        if device is not None:
+            self.config = self.config.model_copy(update={"device": device})
+        self.context: Any = None
+        self._quality_fn = quality_fn
+        self.quality_fn: Any = None
+        self.device = "cpu"
+        self._set_device(self.config.device or "cpu")
+
+    def _set_device(self, device: str) -> None:
         _check_device(device)
         self.device = device
-        self.quality_fn = quality_fn
-        if quality_fn is None and self.config.quality:
+        self.quality_fn = self._quality_fn
+        if self.quality_fn is None and self.config.quality:
             from dexonomy_plugins.align_warp.quality import CoreQuality
 
             self.quality_fn = CoreQuality(
                 self.config.quality_backend, device, torque_length=self.config.quality_torque_length
             )
+
+    def open(self, context: Any) -> None:
+        """Take the run's hand and (unless the config names one) its device."""
+        self.context = context
+        if self.config.device is None and context.device != self.device:
+            self._set_device(context.device)
+
+    def close(self) -> None:
+        """Nothing is held between requests (Warp keeps its kernel cache)."""
 
     def warmup(self, device: str | None = None) -> None:
         """Compile (or load from the kernel cache) the stage's Warp kernels for ``device``."""
@@ -454,27 +479,28 @@ class WarpAligner:
         lo, hi = min(scales), max(scales)
         return (lo * 0.8, hi * 1.25) if lo == hi else (lo, hi)
 
-    def run_request(self, request: Any, hand: Any = None, seed: int = 0) -> Any:
-        """The framework's stage interface: an :class:`~dexonomy_core.records.AlignmentRequest`
-        in, a :class:`~dexonomy_core.stages.StageResult` over the full
-        :class:`~dexonomy_core.records.AlignmentBatch` (its ``output`` holds the kept rows,
-        ``detail`` every row with the filter that removed it), and the plain-array
-        :class:`AlignmentResult`."""
+    def run(self, batch: Any) -> Any:
+        """An :class:`~dexonomy_core.records.AlignmentRequest` in; a
+        :class:`~dexonomy_core.stages.StageResult` out whose ``output`` holds the kept rows of
+        the :class:`~dexonomy_core.records.AlignmentBatch` and ``detail`` every row with the
+        filter that removed it. Draws use ``request.seed + config.seed``."""
         from dexonomy_plugins.align_warp.request import batch_from_result, inputs_from_request
 
         from dexonomy_core.stages import StageResult
 
-        if hand is None:
+        request = batch
+        hand = getattr(self.context, "hand", None)
+        if hand is None or hand.name != request.hand:
             from dexonomy_core.hand import load_hand
 
             hand = load_hand(request.hand)
-        result = self.run(inputs_from_request(request, hand, seed, self.config.palm_contact_weight))
-        batch = batch_from_result(request, result)
-        stage_result = StageResult.from_alignment(self.kind, self.name, batch, timings=result.timings)
-        return stage_result, result
+        seed = (int(request.seed) + int(self.config.seed)) % 2**32
+        result = self.align_arrays(inputs_from_request(request, hand, seed, self.config.palm_contact_weight))
+        full = batch_from_result(request, result)
+        return StageResult.from_alignment(self.kind, self.name, full, timings=result.timings)
 
-    def run(self, inputs: AlignmentInputs) -> AlignmentResult:
-        """Sample, optimise and filter; see :class:`AlignmentResult`."""
+    def align_arrays(self, inputs: AlignmentInputs) -> AlignmentResult:
+        """Sample, optimise and filter plain arrays; see :class:`AlignmentResult`."""
         from dexonomy_core.warp_support import import_warp
 
         wp = import_warp()
@@ -681,8 +707,7 @@ def filter_reports(result: AlignmentResult) -> list[Any]:
 
 def make_stage(config: Mapping[str, Any] | None = None) -> WarpAligner:
     """Stage factory registered as ``align:warp``: ``config`` holds :class:`AlignConfig` fields
-    plus optional ``device`` (default ``"cpu"``) and ``quality_fn`` (a :class:`QualityFn`)."""
+    plus, from Python, an optional ``quality_fn`` (a :class:`QualityFn`)."""
     values = dict(config or {})
-    device = str(values.pop("device", "cpu"))
     quality_fn = values.pop("quality_fn", None)
-    return WarpAligner(values, device=device, quality_fn=quality_fn)
+    return WarpAligner(values, quality_fn=quality_fn)

@@ -202,7 +202,8 @@ class ContactEvolver(BaseStage[Sequence[Grasp], list[GraspTemplate]]):
         templates: the template library to find parents in and to keep names unique against (a
             :class:`~dexonomy_core.templates.TemplateLibrary`, a name -> template mapping, or an
             iterable of templates); read afresh on every run, so a growing library is seen.
-            Can also be given later with :meth:`bind`.
+            Can also be given later with :meth:`bind`; in a run, :meth:`open` binds the run's
+            library.
     """
 
     kind = "evolve"
@@ -220,9 +221,10 @@ class ContactEvolver(BaseStage[Sequence[Grasp], list[GraspTemplate]]):
         self._library = _Library(templates)
         return self
 
-    def provide(self, *, templates: Any) -> None:
-        """Same as :meth:`bind` (the keyword form the ``synth`` loop uses for its stages)."""
-        self.bind(templates)
+    def open(self, context: Any) -> None:
+        """Find parents in the run's (live) template library."""
+        super().open(context)
+        self.bind(context.templates)
 
     def run(self, batch: Sequence[Grasp]) -> StageResult[list[GraspTemplate]]:
         cfg: EvolveContactsConfig = self.config
@@ -230,7 +232,8 @@ class ContactEvolver(BaseStage[Sequence[Grasp], list[GraspTemplate]]):
         items = list(batch)
         if items and self._library is None:
             raise StageError(
-                "stage evolve:contacts has no template library", "call stage.bind(library) before running it"
+                "stage evolve:contacts has no template library",
+                "open it with the run's context, or call stage.bind(library) before running it",
             )
         library = self._library.snapshot() if self._library is not None else {}
         taken = set(library)

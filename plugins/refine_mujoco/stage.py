@@ -7,14 +7,17 @@ on a :class:`~dexonomy_core.records.RefinedGrasp` per candidate that passed; eve
 candidate is a :class:`~dexonomy_core.stages.Drop` with the failed filter, a one-line reason and
 the RefinedGrasp as it stood (its poses and metrics, for the dataset).
 
-Context: the templates and objects the candidates name are given with :meth:`provide` (the
-pipeline's templates, including evolved ones, and its prepared objects); an object not given is
-read from ``config.objects_dir/<object_id>/``. A candidate whose template, object or hand cannot
-be found is dropped (filter ``"input"``), never crashing the batch.
+Context: in a run the templates and objects come from the run's context (:meth:`open`; its
+template library is live, so evolved templates are found too); used alone, the stage is given
+them with :meth:`provide` or its constructor. An object not given is read from
+``config.objects_dir/<object_id>/`` (else the context's ``objects_dir``). A candidate whose
+template, object or hand cannot be found is dropped (filter ``"input"``), never crashing the
+batch.
 """
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
@@ -30,6 +33,7 @@ from dexonomy_core.records.grasp import RefinedGrasp
 from dexonomy_core.records.objects import PreparedObject
 from dexonomy_core.records.template import GraspTemplate
 from dexonomy_core.stages.base import BaseStage, Drop, StageConfig, StageResult
+from dexonomy_core.stages.context import RunContext
 
 
 class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGrasp]]):
@@ -83,6 +87,12 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
         for key in [k for k in self._pieces if k[0] in changed]:
             del self._pieces[key]
 
+    def open(self, context: RunContext) -> None:
+        """Refine the run's candidates: its hand, its (live) template library, its objects."""
+        super().open(context)
+        self.provide(objects=context.objects)
+        self._refiners.setdefault(context.hand.name, Refiner(context.hand, self.config))
+
     # ------------------------------------------------------------------ lookups
 
     def _refiner(self, hand: str) -> Refiner:
@@ -91,6 +101,23 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
 
             self._refiners[hand] = Refiner(load_hand(hand), self.config)
         return self._refiners[hand]
+
+    def _template(self, hand: str, name: str) -> GraspTemplate:
+        from dexonomy_core.errors import ConfigError
+
+        template = self._templates.get((hand, name))
+        if template is None and self.context is not None and self.context.hand.name == hand:
+            with contextlib.suppress(ConfigError):
+                template = self.context.template(name)
+        if template is None:
+            known = sorted(n for h, n in self._templates if h == hand)
+            if self.context is not None and self.context.hand.name == hand:
+                known = sorted({*known, *(t.name for t in self.context.templates)})
+            raise ConfigError(
+                f"template {name!r} of hand {hand!r} was not given to the stage",
+                f"pass it with provide(templates=...) or the run's library; known: {', '.join(known[:20]) or 'none'}",
+            )
+        return template
 
     def _object_pieces(self, object_id: str, scale: float) -> list[np.ndarray]:
         key = (object_id, float(scale))
@@ -103,12 +130,13 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
                 return self._pieces[key]
             source: Any = self._objects.get(object_id)
             if source is None:
-                if self.config.objects_dir is None:
+                objects_dir = self.config.objects_dir or (self.context.objects_dir if self.context else None)
+                if objects_dir is None:
                     raise ObjectError(
                         f"object {object_id!r} was not given to the stage",
                         "pass it with provide(objects=...) or set objects_dir",
                     )
-                source = Path(self.config.objects_dir) / object_id
+                source = Path(objects_dir) / object_id
             self._pieces[key] = load_convex_pieces(source, scale)
         return self._pieces[key]
 
@@ -116,15 +144,7 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
 
     def refine_candidate(self, c: AlignmentCandidate) -> tuple[RefineOutcome, GraspTemplate]:
         """Refine one candidate (raises DexonomyError on bad input)."""
-        from dexonomy_core.errors import ConfigError
-
-        template = self._templates.get((c.hand, c.template))
-        if template is None:
-            known = sorted(n for h, n in self._templates if h == c.hand)
-            raise ConfigError(
-                f"template {c.template!r} of hand {c.hand!r} was not given to the stage",
-                f"pass it with provide(templates=...); known: {', '.join(known) or 'none'}",
-            )
+        template = self._template(c.hand, c.template)
         pieces = self._object_pieces(c.object_id, c.scale)
         outcome = self._refiner(c.hand).refine(
             template,

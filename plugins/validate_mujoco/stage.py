@@ -28,7 +28,7 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
     Every input is either kept (a successful :class:`Grasp`) or dropped with the failed
     :class:`Grasp` as the drop's record (``filter``: ``penetration``, ``displacement``,
     ``rotation``, ``unstable`` or ``input``). Objects are read from
-    ``<config.objects_dir>/<object_id>/``.
+    ``<config.objects_dir>/<object_id>/`` (default: the run context's ``objects_dir``).
     """
 
     kind = "validate"
@@ -39,6 +39,13 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
         super().__init__(config)
         self._cache = ValidatorCache(self.config)
         self._pool: ValidationPool | None = None
+
+    def open(self, context: Any) -> None:
+        """Judge the run's grasps: its objects folder unless the config names one."""
+        super().open(context)
+        if not self.config.objects_dir and context.objects_dir is not None:
+            self.config = self.config.model_copy(update={"objects_dir": str(context.objects_dir)})
+            self._cache = ValidatorCache(self.config)
 
     def close(self) -> None:
         """Stop the worker processes kept for this stage's batches."""

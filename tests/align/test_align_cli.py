@@ -10,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
+from dexonomy_core.records import AlignmentBatch
+
 
 def test_align_cli_writes_candidates_summary_and_mcap(tmp_path: Path, demo_objects: Path) -> None:
     out = tmp_path / "align"
@@ -45,10 +47,12 @@ def test_align_cli_writes_candidates_summary_and_mcap(tmp_path: Path, demo_objec
         "fingertip_xxxl",
         "fingertip_xxxxl",
     ]
-    with np.load(out / "candidates.npz") as c:
-        assert len(c["obj_pos"]) == summary["kept"]
-        # four-contact templates: every contact must be tight (ceil(0.8 * 4) = 4)
-        assert np.all(c["max_contact_dist"] <= 0.015) and np.all(c["max_contact_angle_deg"] <= 30)
+    kept = AlignmentBatch.load_npz(out / "candidates.npz")
+    assert len(kept) == summary["kept"] and bool(kept.kept_mask.all())
+    # four-contact templates: every contact must be tight (ceil(0.8 * 4) = 4)
+    assert np.all(kept.values["max_contact_distance_m"] <= 0.015)
+    assert np.all(kept.values["max_contact_angle_deg"] <= 30)
+    assert {c.template for c in kept.candidates()} <= set(summary["templates"])
     from dexonomy_plugins.log_mcap.reader import read_mcap
 
     log = read_mcap(next(out.glob("*.mcap")))

@@ -29,7 +29,7 @@ def _run(shape: str, samples: int = 192, seed: int = 0, **config):
     make_obj, make_tpl = CASES[shape]
     obj, scale = make_obj()
     inputs = AlignmentInputs([make_tpl()], [obj], [scale], samples=samples, seed=seed)
-    return WarpAligner(config).run(inputs), obj, scale
+    return WarpAligner(config).align_arrays(inputs), obj, scale
 
 
 @pytest.mark.parametrize("shape", sorted(CASES))
@@ -85,7 +85,7 @@ def test_quality_filter_is_pluggable_and_counts_what_it_removes() -> None:
     obj, scale = box()
     inputs = AlignmentInputs([box_template()], [obj], [scale], samples=64, seed=1)
     cfg = {"steps": 40, "quality_threshold": 0.5, "dedup_max_per_group": None, "dedup_min_distance": 1e-9}
-    res = WarpAligner(cfg, quality_fn=quality).run(inputs)
+    res = WarpAligner(cfg, quality_fn=quality).align_arrays(inputs)
     assert calls and calls[0][1] == (0.2, 0.001) and calls[0][0][1:] == (4, 3)
     assert np.allclose(calls[0][2], scale)
     reached = (
@@ -110,7 +110,9 @@ def test_quality_filter_rejects_contacts_that_all_push_one_way() -> None:
     one_sided = TemplateArrays("one_face", pts, np.tile([-1.0, 0.0, 0.0], (4, 1)))
     obj, scale = box()
     inputs = AlignmentInputs([one_sided, box_template()], [obj], [scale], samples=96, seed=2)
-    res = WarpAligner({"steps": 60, "dedup_max_per_group": None, "dedup_min_distance": 1e-9}).run(inputs)
+    res = WarpAligner({"steps": 60, "dedup_max_per_group": None, "dedup_min_distance": 1e-9}).align_arrays(
+        inputs
+    )
     assert res.removed_by["quality"] > 0
     assert res.kept > 0 and set(res.candidates.template_index) == {1}  # only the opposed grasp survives
     assert np.all(res.candidates.quality < 0.01)
@@ -157,7 +159,9 @@ def test_bad_config_and_inputs_say_what_to_do() -> None:
     with pytest.raises(StageError, match="scales"):
         AlignmentInputs([box_template()], [obj], [0.0], samples=4)
     with pytest.raises(StageError, match="not available"):
-        WarpAligner(device="cuda:7").run(AlignmentInputs([box_template()], [obj], [scale], samples=4))
+        WarpAligner(device="cuda:7").align_arrays(
+            AlignmentInputs([box_template()], [obj], [scale], samples=4)
+        )
 
 
 def test_registered_as_align_stage() -> None:
@@ -179,8 +183,8 @@ def test_cuda_runs_the_same_code() -> None:
         pytest.skip("no CUDA device")
     obj, scale = box()
     inputs = AlignmentInputs([box_template()], [obj], [scale], samples=192, seed=0)
-    cpu = WarpAligner().run(inputs)
-    gpu = WarpAligner(device="cuda").run(inputs)
+    cpu = WarpAligner().align_arrays(inputs)
+    gpu = WarpAligner(device="cuda").align_arrays(inputs)
     assert gpu.device.startswith("cuda")
     best = int(np.argmin(gpu.candidates.energy))
     assert gpu.candidates.max_contact_dist[best] < 1e-3 and gpu.candidates.max_contact_angle_deg[best] < 5.0

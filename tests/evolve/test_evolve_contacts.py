@@ -210,9 +210,14 @@ class TestContactEvolverConformance(StageConformance):
         ]
 
 
-def test_provide_is_bind_for_the_synth_loop(allegro, library) -> None:
+def test_open_binds_the_runs_live_library(allegro, library) -> None:
+    from dexonomy_core.stages import RunContext
+
     stage = make_stage({})
-    stage.provide(templates=list(library))
+    stage.open(RunContext(hand=allegro, templates=library))
     wide = library.get("fingertip_wide")
     (child,) = stage.run([validated("p", wide, allegro.joint_names, [])]).output
     assert child.parent == "fingertip_wide" and child.n_evo == 1
+    library.add(child)  # the run adds it between units: the next batch sees it as a parent
+    (grandchild,) = stage.run([validated("q", child, allegro.joint_names, [])]).output
+    assert grandchild.parent == child.name and grandchild.n_evo == 2

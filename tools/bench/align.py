@@ -192,10 +192,10 @@ def main() -> None:
             inputs = AlignmentInputs(
                 templates, objs, [float(np.median(scales))], samples=per_object, seed=seed
             )
-            return [stage.run(inputs)]
+            return [stage.align_arrays(inputs)]
         for obj, s in zip(objs, scales, strict=True):
             inputs = AlignmentInputs(templates, [obj], [s], samples=per_object, seed=seed)
-            results.append(stage.run(inputs))
+            results.append(stage.align_arrays(inputs))
         return results
 
     warm = run_all(args.seed)  # compiles / loads the kernels, warms caches
