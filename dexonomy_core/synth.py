@@ -280,8 +280,8 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
             {"friction": config.friction, "jobs": config.jobs, **config.validate_}
         ),
     ]
-    evolving = config.evolve and f"evolve:{config.evolver}" in regs.stages
-    if evolving:
+    evolving = config.evolve
+    if evolving:  # an unknown evolver is an error, not a run that silently never evolves
         stages.append(regs.stages.get_stage("evolve", config.evolver)(dict(config.evolve_config)))
     run = RunInfo(run_id=out.name, run_dir=out, seed=config.seed, config=record)
     context = RunContext(

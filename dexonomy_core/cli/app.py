@@ -29,6 +29,7 @@ CORE_COMMAND_MODULES = (
     "export",
     "render",
     "validate",
+    "stages",
 )
 
 app = typer.Typer(

@@ -150,6 +150,10 @@ def synth_command(
         "--protocol",
         help="A named validation protocol: dexgraspbench judges as DexGraspBench does (docs/protocol.md).",
     ),
+    aligner: str = typer.Option("warp", "--aligner", help="Registered align stage (`dexonomy stages list`)."),
+    refiner: str = typer.Option("mujoco", "--refiner", help="Registered refine stage."),
+    validator: str = typer.Option("mujoco", "--validator", help="Registered validate stage."),
+    evolver: str = typer.Option("contacts", "--evolver", help="Registered evolve stage."),
 ) -> None:
     """Synthesise grasps of the given types: align, refine, validate, evolve; resumable."""
     import json
@@ -191,6 +195,7 @@ def synth_command(
         "seed": seed, "device": device, "samples": samples, "evolve": not no_evolve,
         "objects": [x.strip() for x in only.split(",")] if only else None,
         "sinks": [s for s in log.split(",") if s.strip()],
+        "aligner": aligner, "refiner": refiner, "validator": validator, "evolver": evolver,
     }  # fmt: skip
     if jobs:  # 0: one per core, the default (as `objects prepare --jobs 0`)
         values["jobs"] = jobs

@@ -15,11 +15,15 @@ subclass because its name starts with ``Test``)::
             return AlignmentRequest(...)        # small, fast, built fresh on every call
 
 or call :func:`check_stage` anywhere (a plugin's own CI, a notebook): it raises
-``AssertionError`` naming the first rule that is broken.
+``AssertionError`` naming the first rule that is broken. ``dexonomy stages check KIND:NAME``
+runs every rule on any registered stage, on inputs made by the built-in stages upstream of it
+(:func:`standard_input`). A test class may also define ``make_context()`` (a
+:class:`~dexonomy_core.stages.RunContext`): the stage is then opened with it before each run.
 
 The rules:
 
-1. the stage has a ``kind`` among the registered kinds, a ``name``, and a ``config`` that is a
+1. the stage has a ``kind`` among the registered kinds, a ``name``, ``open(context)``,
+   ``run(batch)`` and ``close()`` (its kind's protocol), and a ``config`` that is a
    pydantic :class:`~dexonomy_core.stages.StageConfig` with ``extra="forbid"`` and a ``seed``;
 2. an unknown config key is a one-line :class:`~dexonomy_core.errors.ConfigError`;
 3. ``run`` returns a :class:`~dexonomy_core.stages.StageResult` of the stage's kind and name;
@@ -29,7 +33,8 @@ The rules:
    reason, and the output holds only kept rows;
 5. the same seed and the same input give the same result (outputs and drops);
 6. the stage's log (the logging rule) is JSON-serialisable;
-7. per-item stages accept an empty batch and return an empty result.
+7. per-item stages accept an empty batch and return an empty result;
+8. ``close()`` after a run returns, and a second ``close()`` too.
 """
 
 from __future__ import annotations
@@ -43,16 +48,30 @@ from pydantic import BaseModel
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.records.alignment import KEPT, AlignmentBatch
 from dexonomy_core.registries import STAGE_KINDS
-from dexonomy_core.stages.base import Stage, StageConfig, StageResult, id_accounting_problems, item_id
+from dexonomy_core.stages.base import (
+    STAGE_PROTOCOLS,
+    Stage,
+    StageConfig,
+    StageResult,
+    id_accounting_problems,
+    item_id,
+)
+from dexonomy_core.stages.context import RunContext
 
 StageFactory = Callable[[Mapping[str, Any]], Stage]
 UNKNOWN_KEY = "no_such_option_for_conformance"
 
 
 def check_attributes(stage: Any) -> None:
-    """Rule 1: kind, name and a strict, seeded pydantic config."""
-    assert isinstance(stage, Stage), f"{type(stage).__name__} lacks kind/name/config/run"
+    """Rule 1: kind, name, the kind's protocol and a strict, seeded pydantic config."""
+    missing = [m for m in ("kind", "name", "config", "open", "run", "close") if not hasattr(stage, m)]
+    assert not missing, f"{type(stage).__name__} lacks {', '.join(missing)}"
+    assert isinstance(stage, Stage), f"{type(stage).__name__} is not a Stage"
     assert stage.kind in STAGE_KINDS, f"stage kind {stage.kind!r} is not one of {STAGE_KINDS}"
+    protocol = STAGE_PROTOCOLS[stage.kind]
+    assert isinstance(stage, protocol), f"{type(stage).__name__} does not implement {protocol.__name__}"
+    for method in ("open", "run", "close"):
+        assert callable(getattr(stage, method)), f"{type(stage).__name__}.{method} is not callable"
     assert isinstance(stage.name, str) and stage.name, "stage name must be a non-empty string"
     assert isinstance(stage.config, BaseModel), "stage.config must be a pydantic model"
     assert stage.config.model_config.get("extra") == "forbid", "stage config must set extra='forbid'"
@@ -128,13 +147,30 @@ def _outputs_equal(a: Any, b: Any) -> bool:
     return bool(a == b)
 
 
+def opened(stage: Stage, context: RunContext | None) -> Stage:
+    """``stage``, opened with ``context`` when there is one."""
+    if context is not None:
+        stage.open(context)
+    return stage
+
+
+def _run_once(stage: Stage, batch: Any, context: RunContext | None) -> StageResult[Any]:
+    try:
+        return opened(stage, context).run(batch)
+    finally:
+        stage.close()
+
+
 def check_deterministic(
-    factory: StageFactory, config: Mapping[str, Any], make_input: Callable[[], Any]
+    factory: StageFactory,
+    config: Mapping[str, Any],
+    make_input: Callable[[], Any],
+    context: RunContext | None = None,
 ) -> None:
     """Rule 5: two stages built with the same seed give equal results on equal inputs."""
     seeded = {**config, "seed": int(config.get("seed", 0)) + 7}
-    first = factory(seeded).run(make_input())
-    second = factory(seeded).run(make_input())
+    first = _run_once(factory(seeded), make_input(), context)
+    second = _run_once(factory(seeded), make_input(), context)
     assert _outputs_equal(first.output, second.output), "same seed and input gave different outputs"
     assert [(d.id, d.reason, d.filter) for d in first.drops] == [
         (d.id, d.reason, d.filter) for d in second.drops
@@ -156,15 +192,83 @@ def check_log_serialisable(result: StageResult[Any]) -> None:
         assert len(log.records) + len(log.drops) <= 32, "the log of an array batch is not bounded"
 
 
-def check_empty_batch(stage: Stage) -> None:
+def check_empty_batch(stage: Stage, context: RunContext | None = None) -> None:
     """Rule 7: a per-item stage accepts an empty batch."""
-    result = stage.run([])
+    result = _run_once(stage, [], context)
     assert isinstance(result, StageResult), f"run([]) returned {type(result).__name__}"
     assert result.n_in == 0 and result.n_out == 0 and not result.drops, "run([]) produced items"
 
 
+def check_close(stage: Stage) -> None:
+    """Rule 8: close() after a run returns, twice."""
+    stage.close()
+    stage.close()
+
+
+RULES = (
+    "attributes and protocol",
+    "unknown config key rejected",
+    "result, reasons and ids",
+    "same seed, same result",
+    "log is JSON",
+    "empty batch",
+    "close",
+)
+
+
+def run_checks(
+    factory: StageFactory,
+    make_input: Callable[[], Any],
+    config: Mapping[str, Any] | None = None,
+    context: RunContext | None = None,
+) -> list[tuple[str, str]]:
+    """Every rule in turn: a list of (rule, ``""`` if it holds else what is wrong).
+
+    A rule whose check raises something other than AssertionError fails with that error's
+    message; later rules still run where they can.
+    """
+    config = dict(config or {})
+    outcome: list[tuple[str, str]] = []
+
+    def rule(name: str, fn: Callable[[], Any]) -> Any:
+        try:
+            value = fn()
+        except AssertionError as exc:
+            outcome.append((name, str(exc) or "assertion failed"))
+            return None
+        except Exception as exc:
+            outcome.append((name, f"{type(exc).__name__}: {exc}"))
+            return None
+        outcome.append((name, ""))
+        return value if value is not None else True
+
+    stage = factory(config)
+    rule(RULES[0], lambda: check_attributes(stage))
+    rule(RULES[1], lambda: check_rejects_unknown_keys(factory, config))
+    batch = make_input()
+
+    def first_run() -> StageResult[Any]:
+        result = opened(stage, context).run(batch)
+        check_result(stage, batch, result)
+        return result
+
+    result = rule(RULES[2], first_run)
+    rule(RULES[3], lambda: check_deterministic(factory, config, make_input, context))
+    if isinstance(result, StageResult):
+        rule(RULES[4], lambda: check_log_serialisable(result))
+    else:
+        outcome.append((RULES[4], "no result to log (the run failed)"))
+    if stage.kind != "align":
+        rule(RULES[5], lambda: check_empty_batch(factory(config), context))
+    rule(RULES[6], lambda: check_close(stage))
+    return outcome
+
+
 def check_stage(
-    factory: StageFactory, make_input: Callable[[], Any], config: Mapping[str, Any] | None = None
+    factory: StageFactory,
+    make_input: Callable[[], Any],
+    config: Mapping[str, Any] | None = None,
+    context: RunContext | None = None,
 ) -> StageResult[Any]:
     """Run every rule once; returns the result of the first run (for further checks).
 
@@ -172,18 +276,23 @@ def check_stage(
         factory: builds the stage from a config mapping (the registered factory).
         make_input: returns a fresh, small input batch (same content on every call).
         config: config values to start from (must be valid).
+        context: the run context the stage is opened with (None: not opened).
     """
     config = dict(config or {})
     stage = factory(config)
     check_attributes(stage)
     check_rejects_unknown_keys(factory, config)
     batch = make_input()
-    result = stage.run(batch)
-    check_result(stage, batch, result)
-    check_deterministic(factory, config, make_input)
+    try:
+        result = opened(stage, context).run(batch)
+        check_result(stage, batch, result)
+    finally:
+        stage.close()
+    check_deterministic(factory, config, make_input, context)
     check_log_serialisable(result)
     if stage.kind != "align":
-        check_empty_batch(factory(config))
+        check_empty_batch(factory(config), context)
+    check_close(stage)
     return result
 
 
@@ -204,6 +313,10 @@ class StageConformance:
         """A fresh, small input batch (same content on every call)."""
         raise NotImplementedError("define make_input(self) in the test class")
 
+    def make_context(self) -> RunContext | None:
+        """The run context the stage is opened with before each run (default: none)."""
+        return None
+
     def _stage(self) -> Stage:
         return self.make_stage(dict(self.config))
 
@@ -216,12 +329,13 @@ class StageConformance:
     def test_conformance_drops_have_reasons_and_ids_are_preserved(self) -> None:
         stage = self._stage()
         batch = self.make_input()
-        result = stage.run(batch)
+        result = _run_once(stage, batch, self.make_context())
         check_result(stage, batch, result)
         check_log_serialisable(result)
+        check_close(stage)
 
     def test_conformance_same_seed_same_result(self) -> None:
-        check_deterministic(self.make_stage, dict(self.config), self.make_input)
+        check_deterministic(self.make_stage, dict(self.config), self.make_input, self.make_context())
 
     def test_conformance_empty_batch(self) -> None:
         stage = self._stage()
@@ -229,4 +343,72 @@ class StageConformance:
             import pytest
 
             pytest.skip("an alignment request is not an item batch")
-        check_empty_batch(stage)
+        check_empty_batch(stage, self.make_context())
+
+
+UPSTREAM_DEFAULTS = {"align": "warp", "refine": "mujoco", "validate": "mujoco"}
+"""The registered stages that make the input of a stage under check (its kind's upstream)."""
+
+_CHAIN = ("align", "refine", "validate", "evolve")
+
+
+def standard_input(
+    kind: str,
+    context: RunContext,
+    *,
+    upstream: Mapping[str, str] | None = None,
+    scale: float = 0.06,
+    samples: int = 512,
+    attempts: int = 8,
+) -> Callable[[], Any]:
+    """A ``make_input`` for a stage of ``kind``: an alignment request over the context's first
+    object and templates, carried through the registered stages upstream of ``kind``
+    (``upstream``: kind -> name, default :data:`UPSTREAM_DEFAULTS`) once; every call returns
+    the same batch.
+
+    Raises:
+        ConfigError: the context lacks objects, templates or registries, or the upstream stages
+            produce nothing to check with (say which).
+    """
+    from dexonomy_core.records import AlignmentRequest
+    from dexonomy_core.stages.pipeline import Pipeline, adapt
+
+    if kind not in _CHAIN:
+        raise ConfigError(f"stage kind {kind!r} is not one of {', '.join(_CHAIN)}", "check a known kind")
+    if not context.objects or context.registries is None:
+        raise ConfigError("the check needs a context with objects and registries", "give both")
+    templates = tuple(context.templates)
+    if not templates:
+        raise ConfigError(f"hand {context.hand.name} has no template to check with", "pick another type")
+    request = AlignmentRequest(
+        batch_id="check",
+        hand=context.hand.name,
+        templates=templates,
+        objects=context.objects[:1],
+        scales=(scale,),
+        samples=samples,
+        seed=context.seed,
+    )
+    names = {**UPSTREAM_DEFAULTS, **(upstream or {})}
+    before = _CHAIN[: _CHAIN.index(kind)]
+    batch: Any = request
+    if before:
+        regs = context.registries
+        stages = [regs.stages.get_stage(k, names[k])({}) for k in before]
+        with Pipeline(stages, registries=regs, context=context) as pipeline:
+            chain = pipeline.run(request, take=attempts)
+        batch = adapt(chain.output, kind, attempts)
+        if kind == "evolve":  # evolve takes the validated grasps
+            batch = list(chain.results[-1].output)
+        if not batch:
+            made = ", ".join(f"{r.kind}:{r.name} {r.n_out}/{r.n_in}" for r in chain.results)
+            raise ConfigError(
+                f"the upstream stages made no input for {kind} ({made})",
+                "check with another --type, --objects or --hand",
+            )
+    frozen = batch
+
+    def make_input() -> Any:
+        return list(frozen) if isinstance(frozen, list) else frozen
+
+    return make_input
