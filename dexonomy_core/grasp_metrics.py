@@ -58,11 +58,11 @@ class GraspMetricsEvaluator:
         Returns:
             ``cln``, ``cdc_mm``, ``pd_mm``, ``spd_mm`` and ``min_distance_mm``.
         """
-        from dexonomy_core.hand.kinematics import pose7_to_matrix
+        from dexonomy_core.so3 import pose_to_matrix
 
         poses = self.kinematics.link_poses(np.asarray(q, float)[None], np.asarray(root_pose, float)[None])[0]
         dist = self.collision.signed_distance_links_object(
-            poses, obj, pose7_to_matrix(np.asarray(T_world_obj, float))
+            poses, obj, pose_to_matrix(np.asarray(T_world_obj, float))
         )
         names = list(dist.names)
         d = np.asarray(dist.distance, float).reshape(-1)

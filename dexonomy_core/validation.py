@@ -182,7 +182,7 @@ def _pick_reader(paths: Sequence[Path], name: str | None, readers: Any) -> tuple
 
 def _input_failure(item: ReadGrasp, hand: str) -> Grasp:
     from dexonomy_core.records.grasp import StageVerdict, ValidationResult
-    from dexonomy_core.records.poses import IDENTITY_POSE
+    from dexonomy_core.so3 import IDENTITY_POSE
 
     return Grasp(
         id=item.id,

@@ -180,7 +180,7 @@ def summarise_run(
     # ---- diversity over successes (grasp pose, hand root in the object frame)
     diversity = None
     if len(ok_rows) >= 2 and bool(cols["grasp.present"][ok_rows].all()):
-        from dexonomy_core.records.poses import pose_inverse, pose_multiply
+        from dexonomy_core.so3 import pose_inverse, pose_multiply
 
         T_obj_root = pose_multiply(
             pose_inverse(cols["T_world_obj"][ok_rows]), cols["grasp.root_pose"][ok_rows]

@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from dexonomy_core.registries import CheckResult
+from dexonomy_core.so3 import quat_to_matrix
 
 if TYPE_CHECKING:
     from dexonomy_core.hand.loader import LoadedHand
@@ -35,17 +36,6 @@ MAX_NORMAL_ANGLE_DEG = 60.0
 
 
 # ------------------------------------------------------------------------------ signed distance
-
-
-def _quat_to_mat(q: Sequence[float]) -> np.ndarray:
-    w, x, y, z = (float(c) for c in q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 def _closest_on_triangles(p: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -215,7 +205,7 @@ def link_geometries(model: Any) -> dict[str, LinkGeometry]:
             name=model.geom(g).name or f"geom{g}",
             kind=kind,
             size=np.array(model.geom_size[g], float),
-            rot=_quat_to_mat(model.geom_quat[g]),
+            rot=quat_to_matrix(model.geom_quat[g]),
             pos=np.array(model.geom_pos[g], float),
         )
         if kind == "mesh":

@@ -210,7 +210,7 @@ def _geom_shape(model: mujoco.MjModel, g: int) -> GeomShape | None:
     import coal
     import mujoco
 
-    from dexonomy_core.hand.kinematics import quat_wxyz_to_matrix
+    from dexonomy_core.so3 import quat_to_matrix
 
     gt = mujoco.mjtGeom
     kind_id = int(model.geom_type[g])
@@ -238,7 +238,7 @@ def _geom_shape(model: mujoco.MjModel, g: int) -> GeomShape | None:
     else:
         return None
     T = np.eye(4)
-    T[:3, :3] = quat_wxyz_to_matrix(model.geom_quat[g])
+    T[:3, :3] = quat_to_matrix(model.geom_quat[g])
     T[:3, 3] = model.geom_pos[g]
     return GeomShape(shape, T, float(radius), kind, g)
 

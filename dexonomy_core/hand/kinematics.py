@@ -37,91 +37,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from dexonomy_core.errors import HandDescriptionError, UnknownNameError
+from dexonomy_core.so3 import pose_to_matrix
 
 if TYPE_CHECKING:  # pragma: no cover
     import mujoco
 
-__all__ = [
-    "HandKinematics",
-    "matrix_to_quat_wxyz",
-    "pose7_to_matrix",
-    "quat_wxyz_to_matrix",
-    "quat_wxyz_to_xyzw",
-    "quat_xyzw_to_wxyz",
-    "skew",
-]
-
-# ---------------------------------------------------------------------------------------------
-# Quaternion / pose helpers (w, x, y, z at the public boundary)
-# ---------------------------------------------------------------------------------------------
-
-
-def quat_wxyz_to_xyzw(quat: np.ndarray) -> np.ndarray:
-    """Reorder quaternions (..., 4) from w, x, y, z (files, public API) to x, y, z, w (Pinocchio, Warp)."""
-    quat = np.asarray(quat, dtype=np.float64)
-    return np.concatenate([quat[..., 1:4], quat[..., :1]], axis=-1)
-
-
-def quat_xyzw_to_wxyz(quat: np.ndarray) -> np.ndarray:
-    """Reorder quaternions (..., 4) from x, y, z, w (Pinocchio, Warp) to w, x, y, z."""
-    quat = np.asarray(quat, dtype=np.float64)
-    return np.concatenate([quat[..., 3:4], quat[..., :3]], axis=-1)
-
-
-def quat_wxyz_to_matrix(quat: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) of quaternions (..., 4) w, x, y, z (normalised here)."""
-    quat = np.asarray(quat, dtype=np.float64)
-    norm = np.linalg.norm(quat, axis=-1, keepdims=True)
-    if np.any(norm < 1e-12):
-        raise ValueError("a quaternion has zero norm; give unit quaternions w, x, y, z")
-    w, x, y, z = np.moveaxis(quat / norm, -1, 0)
-    rot = np.empty((*quat.shape[:-1], 3, 3))
-    rot[..., 0, 0] = 1 - 2 * (y * y + z * z)
-    rot[..., 0, 1] = 2 * (x * y - w * z)
-    rot[..., 0, 2] = 2 * (x * z + w * y)
-    rot[..., 1, 0] = 2 * (x * y + w * z)
-    rot[..., 1, 1] = 1 - 2 * (x * x + z * z)
-    rot[..., 1, 2] = 2 * (y * z - w * x)
-    rot[..., 2, 0] = 2 * (x * z - w * y)
-    rot[..., 2, 1] = 2 * (y * z + w * x)
-    rot[..., 2, 2] = 1 - 2 * (x * x + y * y)
-    return rot
-
-
-def matrix_to_quat_wxyz(rot: np.ndarray) -> np.ndarray:
-    """Unit quaternions (..., 4) w, x, y, z (w >= 0) of rotation matrices (..., 3, 3)."""
-    rot = np.asarray(rot, dtype=np.float64)
-    flat = rot.reshape(-1, 3, 3)
-    out = np.empty((flat.shape[0], 4))
-    for i, m in enumerate(flat):
-        trace = m[0, 0] + m[1, 1] + m[2, 2]
-        if trace > 0:
-            s = 2.0 * np.sqrt(1.0 + trace)
-            out[i] = [0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s]
-        elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-            s = 2.0 * np.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-            out[i] = [(m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s]
-        elif m[1, 1] > m[2, 2]:
-            s = 2.0 * np.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-            out[i] = [(m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s]
-        else:
-            s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-            out[i] = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s]
-    out /= np.linalg.norm(out, axis=-1, keepdims=True)
-    out[out[:, 0] < 0] *= -1.0
-    return out.reshape(*rot.shape[:-2], 4)
-
-
-def pose7_to_matrix(pose: np.ndarray) -> np.ndarray:
-    """Homogeneous transforms (..., 4, 4) of poses (..., 7): position (metres) + quaternion w, x, y, z."""
-    pose = np.asarray(pose, dtype=np.float64)
-    if pose.shape[-1] != 7:
-        raise ValueError(f"a pose has shape {pose.shape}; give (..., 7): position + quaternion w, x, y, z")
-    out = np.zeros((*pose.shape[:-1], 4, 4))
-    out[..., :3, :3] = quat_wxyz_to_matrix(pose[..., 3:7])
-    out[..., :3, 3] = pose[..., :3]
-    out[..., 3, 3] = 1.0
-    return out
+__all__ = ["HandKinematics", "skew"]
 
 
 def skew(v: np.ndarray) -> np.ndarray:
@@ -381,7 +302,7 @@ class HandKinematics:
                 continue
             name = str(model.body(b).name)
             parent = str(model.body(int(model.body_parentid[b])).name)
-            T_pb_b = pose7_to_matrix(np.concatenate([model.body_pos[b], model.body_quat[b]]))
+            T_pb_b = pose_to_matrix(np.concatenate([model.body_pos[b], model.body_quat[b]]))
             parent_frame = pm.frames[fid_of[parent]]
             T_pj_pb = parent_frame.placement.homogeneous  # parent body in its joint's frame
             body_frame = pm.frames[fid_of[name]]
@@ -514,7 +435,7 @@ class HandKinematics:
             raise ValueError(
                 f"root_pose has shape {root.shape}; give ({n}, 7): position + quaternion w, x, y, z"
             )
-        return pose7_to_matrix(root)
+        return pose_to_matrix(root)
 
     def link_poses(self, q: np.ndarray, root_pose: np.ndarray | None = None) -> np.ndarray:
         """Poses of every link.

@@ -19,8 +19,8 @@ import numpy as np
 
 from dexonomy_core.records.base import Record, RecordError, array, records
 from dexonomy_core.records.objects import PreparedObject
-from dexonomy_core.records.poses import IDENTITY_POSE, pose_multiply
 from dexonomy_core.records.template import GraspTemplate
+from dexonomy_core.so3 import IDENTITY_POSE, pose_multiply
 
 KEPT = -1
 """Value of :attr:`AlignmentBatch.rejected_by` for a sample that passed every filter."""

@@ -284,7 +284,7 @@ class Grasp(Record):
                 "contacts": refined.contacts,
             }
         else:
-            from dexonomy_core.records.poses import IDENTITY_POSE
+            from dexonomy_core.so3 import IDENTITY_POSE
 
             extra = {
                 "T_world_obj": candidate.T_world_obj(IDENTITY_POSE if T_world_hand is None else T_world_hand)

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from dexonomy_core.errors import ConfigError
+from dexonomy_core.so3 import matrix_to_quat, quat_to_matrix
 
 if TYPE_CHECKING:
     import mujoco
@@ -105,25 +106,6 @@ class _Built:
 
 
 # ----------------------------------------------------------------------------- frames
-
-
-def _quat_to_mat(q: np.ndarray) -> np.ndarray:
-    w, x, y, z = np.asarray(q, float) / np.linalg.norm(q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-
-
-def _mat_to_quat(R: np.ndarray) -> np.ndarray:
-    import mujoco
-
-    q = np.zeros(4)
-    mujoco.mju_mat2Quat(q, np.ascontiguousarray(R, float).reshape(9))
-    return q
 
 
 def view_rotation(hand: LoadedHand) -> np.ndarray:
@@ -249,14 +231,14 @@ def _build(
 
 def _compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Pose product a * b of (7,) poses (m, quat w,x,y,z)."""
-    Ra = _quat_to_mat(a[3:])
-    Rb = _quat_to_mat(b[3:])
-    return np.concatenate([Ra @ b[:3] + a[:3], _mat_to_quat(Ra @ Rb)])
+    Ra = quat_to_matrix(a[3:])
+    Rb = quat_to_matrix(b[3:])
+    return np.concatenate([Ra @ b[:3] + a[:3], matrix_to_quat(Ra @ Rb)])
 
 
 def _inverse(a: np.ndarray) -> np.ndarray:
-    R = _quat_to_mat(a[3:])
-    return np.concatenate([-R.T @ a[:3], _mat_to_quat(R.T)])
+    R = quat_to_matrix(a[3:])
+    return np.concatenate([-R.T @ a[:3], matrix_to_quat(R.T)])
 
 
 # ----------------------------------------------------------------------------- camera
@@ -412,7 +394,7 @@ def render_hand(
         )
     root = np.array([0, 0, 0, 1, 0, 0, 0], float) if root_pose is None else np.asarray(root_pose, float)
     R_view = view_rotation(hand)
-    T_view_root = np.concatenate([np.zeros(3), _mat_to_quat(R_view)])
+    T_view_root = np.concatenate([np.zeros(3), matrix_to_quat(R_view)])
     T_view_obj = None
     if obj is not None:
         T_view_obj = _compose(T_view_root, _compose(_inverse(root), np.asarray(obj.T_world_obj, float)))

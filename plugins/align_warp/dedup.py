@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import numpy as np
-from dexonomy_plugins.align_warp.rotations import quat_angle
+
+from dexonomy_core.so3 import quat_angle
 
 
 def transform_distance(

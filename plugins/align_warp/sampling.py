@@ -13,7 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs, ObjectArrays
-from dexonomy_plugins.align_warp.rotations import quat_between, quat_from_axis_angle, quat_mul, quat_to_matrix
+
+from dexonomy_core.so3 import quat_between, quat_from_axis_angle, quat_multiply, quat_to_matrix
 
 
 @dataclass
@@ -102,7 +103,7 @@ def sample_initial_poses(inputs: AlignmentInputs) -> InitialSamples:
         x_obj[sel], n_out[sel] = sample_surface(obj, len(sel), rng, cache)
 
     q_align = quat_between(n_out, -n_hand)  # R n_out = −n_h
-    q = quat_mul(quat_from_axis_angle(n_hand, angle), q_align)
+    q = quat_multiply(quat_from_axis_angle(n_hand, angle), q_align)
     rot = quat_to_matrix(q)
     pos = p_hand - scale[:, None] * np.einsum("nij,nj->ni", rot, x_obj)
     return InitialSamples(

@@ -16,10 +16,10 @@ import numpy as np
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs, AlignmentResult, Candidates
 from dexonomy_plugins.align_warp.config import AlignConfig
 from dexonomy_plugins.align_warp.dedup import farthest_point_select
-from dexonomy_plugins.align_warp.rotations import quat_normalize, quat_to_matrix, wxyz_to_xyzw, xyzw_to_wxyz
 from dexonomy_plugins.align_warp.sampling import InitialSamples, sample_initial_poses
 
 from dexonomy_core.errors import StageError
+from dexonomy_core.so3 import quat_normalize, quat_to_matrix, wxyz_to_xyzw, xyzw_to_wxyz
 
 if TYPE_CHECKING:
     import warp as wp

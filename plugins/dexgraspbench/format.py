@@ -30,7 +30,7 @@ from typing import Any
 
 import numpy as np
 
-from dexonomy_core.records.poses import pose_inverse, pose_multiply
+from dexonomy_core.so3 import pose_inverse, pose_multiply
 
 FORMAT = "dexgraspbench"
 """The format's registry name, and its key in a hand description's ``root_frames``."""

@@ -28,7 +28,7 @@ from dexonomy_plugins.dexgraspbench.format import (
 
 from dexonomy_core.dataset import DatasetError, RunDataset, load_run
 from dexonomy_core.export import ExportReport
-from dexonomy_core.records.poses import IDENTITY_POSE, qpos_in_object_frame
+from dexonomy_core.so3 import IDENTITY_POSE, qpos_in_object_frame
 
 
 def _object_folder(

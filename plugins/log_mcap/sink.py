@@ -45,7 +45,7 @@ from dexonomy_core.records import (
     Record,
     RefinedGrasp,
 )
-from dexonomy_core.records.poses import IDENTITY_POSE
+from dexonomy_core.so3 import IDENTITY_POSE
 
 PROFILE = "dexonomy"
 RUN_METADATA = "dexonomy.run"

@@ -160,7 +160,7 @@ def make_case(name: str, hand: Any, *, gap_m: float = 0.003) -> Case:
         gap_m: metres between the nearest contact point and the object surface (negative:
             the object reaches into the hand).
     """
-    from dexonomy_core.hand.kinematics import matrix_to_quat_wxyz
+    from dexonomy_core.so3 import matrix_to_quat
 
     spec = CASES[name]
     q = np.asarray(spec.q, dtype=np.float64)
@@ -195,4 +195,4 @@ def make_case(name: str, hand: Any, *, gap_m: float = 0.003) -> Case:
     scale = float(np.linalg.norm(half))
     pieces = [corners * half / scale]
     centre = 0.5 * (p[0] + p[1])
-    return Case(name, template, object_id, pieces, scale, np.r_[centre, matrix_to_quat_wxyz(rot)])
+    return Case(name, template, object_id, pieces, scale, np.r_[centre, matrix_to_quat(rot)])

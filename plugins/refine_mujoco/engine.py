@@ -74,7 +74,7 @@ from dexonomy_plugins.refine_mujoco.config import MujocoRefineConfig
 
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.records.grasp import HandPose, MeasuredContact
-from dexonomy_core.records.poses import IDENTITY_POSE, normalise_quat, pose_inverse, quat_rotate
+from dexonomy_core.so3 import IDENTITY_POSE, pose_inverse, pose_to_matrix, quat_normalize, quat_rotate
 
 if TYPE_CHECKING:
     import mujoco
@@ -178,12 +178,6 @@ class _SceneBundle:
     root_dofs: np.ndarray
     limited: np.ndarray
     ranges: np.ndarray
-
-
-def _pose_matrix(pose: np.ndarray) -> np.ndarray:
-    from dexonomy_core.hand.kinematics import pose7_to_matrix
-
-    return pose7_to_matrix(np.asarray(pose, dtype=np.float64))
 
 
 class Refiner:
@@ -328,7 +322,7 @@ class Refiner:
     def _root_pose(b: _SceneBundle) -> np.ndarray:
         a = b.scene.root_qpos_adr
         pose = np.array(b.data.qpos[a : a + 7])
-        pose[3:] = normalise_quat(pose[3:])
+        pose[3:] = quat_normalize(pose[3:])
         return pose
 
     def _hand_pose(self, b: _SceneBundle) -> HandPose:
@@ -369,7 +363,7 @@ class Refiner:
         from dexonomy_core.hand.collision import signed_distance_segments_object
 
         seg = np.stack([p_h, p_h], axis=1)
-        res = signed_distance_segments_object(seg, 0.0, b.convex, _pose_matrix(T_world_obj))
+        res = signed_distance_segments_object(seg, 0.0, b.convex, pose_to_matrix(T_world_obj))
         p_o = res.point_object
         dist = res.distance
         delta = p_h - p_o
@@ -892,7 +886,7 @@ class Refiner:
         cfg = self.config
         m, d = b.scene.model, b.data
         a = b.scene.root_qpos_adr
-        quat = normalise_quat(np.array(d.qpos[a + 3 : a + 7]))
+        quat = quat_normalize(np.array(d.qpos[a + 3 : a + 7]))
         flat = np.zeros(9)
         mujoco.mju_quat2Mat(flat, quat)
         R = flat.reshape(3, 3)

@@ -25,7 +25,7 @@ from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from dexonomy_plugins.validate_mujoco.engine import GraspValidator, ValidationOutcome, scene_for
 
 from dexonomy_core.errors import DexonomyError
-from dexonomy_core.records.poses import IDENTITY_POSE, qpos_in_object_frame
+from dexonomy_core.so3 import IDENTITY_POSE, qpos_in_object_frame
 from dexonomy_core.workers import exit_with_parent
 
 

@@ -31,7 +31,7 @@ from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.records.grasp import DIRECTIONS, ValidationResult
-from dexonomy_core.records.poses import normalise_quat
+from dexonomy_core.so3 import quat_normalize
 
 if TYPE_CHECKING:
     from dexonomy_core.sim.scene import Scene
@@ -169,7 +169,7 @@ class GraspValidator:
                 f"pass the root pose (position + quaternion w,x,y,z) then the {n} joints in MuJoCo order",
             )
         root = qpos[:7].copy()
-        root[3:] = normalise_quat(root[3:])
+        root[3:] = quat_normalize(root[3:])
         return root, qpos[7:]
 
     def penetrations(self, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
@@ -340,7 +340,7 @@ class GraspValidator:
                 "pass position + quaternion w,x,y,z",
             )
         obj_pose = obj_pose.copy()
-        obj_pose[3:] = normalise_quat(obj_pose[3:])
+        obj_pose[3:] = quat_normalize(obj_pose[3:])
         poses = [
             self._split(x, label)
             for x, label in zip((pregrasp_qpos, grasp_qpos, squeeze_qpos), POSES, strict=True)
@@ -415,8 +415,8 @@ class GraspValidator:
 
 def scene_for(hand: Any, pieces: list[np.ndarray], config: MujocoValidateConfig) -> Scene:
     """The validation scene of ``hand`` and an object made of ``pieces`` (metres, object frame)."""
-    from dexonomy_core.records.poses import pose_inverse
     from dexonomy_core.sim.scene import ContactOptions, RootWeld, build_scene
+    from dexonomy_core.so3 import pose_inverse
 
     weld = None
     if config.root == "weld":

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs
-from dexonomy_plugins.align_warp.rotations import quat_from_axis_angle
 from dexonomy_plugins.align_warp.stage import WarpScene, energy_and_gradient, pack_params
 from dexonomy_plugins.align_warp.synthetic import CENTRE, box, box_template
+
+from dexonomy_core.so3 import quat_from_axis_angle
 
 K_P, K_N = 1000.0, 1.0
 

@@ -6,7 +6,6 @@ import numpy as np
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs, TemplateArrays
 from dexonomy_plugins.align_warp.config import AlignConfig
 from dexonomy_plugins.align_warp.dedup import farthest_point_select
-from dexonomy_plugins.align_warp.rotations import quat_from_axis_angle, quat_normalize
 from dexonomy_plugins.align_warp.stage import (
     PoseEvaluation,
     WarpScene,
@@ -16,6 +15,8 @@ from dexonomy_plugins.align_warp.stage import (
     skeleton_hits,
 )
 from dexonomy_plugins.align_warp.synthetic import CENTRE, box, box_template
+
+from dexonomy_core.so3 import quat_from_axis_angle, quat_normalize
 
 Z90 = quat_from_axis_angle(np.array([0.0, 0.0, 1.0]), np.pi / 2)
 IDENT = np.array([1.0, 0.0, 0.0, 0.0])

@@ -110,7 +110,7 @@ def test_summary_keys_and_values(tmp_path: Path) -> None:
 
 
 def test_diversity_uses_the_metric_on_object_frame_features(tmp_path: Path) -> None:
-    from dexonomy_core.records.poses import pose_inverse, pose_multiply
+    from dexonomy_core.so3 import pose_inverse, pose_multiply
 
     run = _run(tmp_path)
     ok = [g for g in load_run(run).grasps() if g.success]

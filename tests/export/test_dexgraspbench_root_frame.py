@@ -20,7 +20,7 @@ from dexonomy_plugins.dexgraspbench.writer import export_dexgraspbench
 
 from dexonomy_core.dataset import DatasetWriter, UnitKey
 from dexonomy_core.records import Grasp, HandPose, StageVerdict, ValidationResult
-from dexonomy_core.records.poses import quat_multiply
+from dexonomy_core.so3 import quat_multiply
 
 PREFIX = "child-"
 
@@ -163,7 +163,7 @@ def test_allegro_links_land_where_ours_were_in_a_dexgraspbench_scene(tmp_path: P
 
 def test_shadow_links_land_where_ours_were_in_dexgraspbenchs_trimmed_shadow(tmp_path: Path) -> None:
     from dexonomy_core.hand import load_hand
-    from dexonomy_core.records.poses import quat_rotate
+    from dexonomy_core.so3 import quat_rotate
 
     hand = load_hand("shadow")
     got = _check(tmp_path, hand, _shadow_as_dexgraspbench_ships_it(hand), seed=2)

@@ -13,7 +13,7 @@ from dexonomy_plugins.dexgraspbench.writer import export_dexgraspbench
 from factory import make_grasp
 
 from dexonomy_core.dataset import DatasetError, DatasetWriter, UnitKey, load_run
-from dexonomy_core.records.poses import pose_multiply
+from dexonomy_core.so3 import pose_multiply
 
 
 def _objects(root: Path, *names: str) -> Path:

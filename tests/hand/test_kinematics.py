@@ -16,13 +16,13 @@ from dexonomy_core.errors import HandDescriptionError, UnknownNameError
 mujoco = pytest.importorskip("mujoco")
 pytest.importorskip("pinocchio")
 
-from dexonomy_core.hand.kinematics import (  # noqa: E402
-    HandKinematics,
-    matrix_to_quat_wxyz,
-    pose7_to_matrix,
-    quat_wxyz_to_matrix,
-    quat_wxyz_to_xyzw,
-    quat_xyzw_to_wxyz,
+from dexonomy_core.hand.kinematics import HandKinematics  # noqa: E402
+from dexonomy_core.so3 import (  # noqa: E402
+    matrix_to_quat,
+    pose_to_matrix,
+    quat_to_matrix,
+    wxyz_to_xyzw,
+    xyzw_to_wxyz,
 )
 
 TOL = 1e-9
@@ -132,7 +132,7 @@ def test_matches_mujoco_on_100_random_configurations(case: tuple[HandKinematics,
             np.abs(poses[i, :, :3, 3] - data.xpos[body_ids]).max(),
             np.abs(poses[i, :, :3, :3] - xmat).max(),
         )
-        R_wr = quat_wxyz_to_matrix(root[i, 3:])
+        R_wr = quat_to_matrix(root[i, 3:])
         for k, b in enumerate(body_ids):
             p_world = data.xpos[b] + xmat[k] @ p_link[k]
             worst["point"] = max(worst["point"], np.abs(pts[i, k] - p_world).max())
@@ -152,7 +152,7 @@ def test_matches_mujoco_on_100_random_configurations(case: tuple[HandKinematics,
             worst["jac_rot"] = max(
                 worst["jac_rot"], np.abs(R_wr @ spatial[i, k, 3:] - jacr[:, dofs[6:]]).max()
             )
-        T_world_root = pose7_to_matrix(root[i])
+        T_world_root = pose_to_matrix(root[i])
         worst["root"] = max(worst["root"], np.abs(T_world_root @ poses_root[i] - poses[i]).max())
     assert max(worst.values()) < TOL, worst
 
@@ -180,10 +180,10 @@ def test_quaternion_helpers_round_trip() -> None:
     quat = rng.normal(size=(50, 4))
     quat /= np.linalg.norm(quat, axis=1, keepdims=True)
     quat[quat[:, 0] < 0] *= -1
-    np.testing.assert_allclose(quat_xyzw_to_wxyz(quat_wxyz_to_xyzw(quat)), quat)
-    assert quat_wxyz_to_xyzw(np.array([1.0, 2, 3, 4])).tolist() == [2, 3, 4, 1]
-    rot = quat_wxyz_to_matrix(quat)
-    np.testing.assert_allclose(matrix_to_quat_wxyz(rot), quat, atol=1e-12)
+    np.testing.assert_allclose(xyzw_to_wxyz(wxyz_to_xyzw(quat)), quat)
+    assert wxyz_to_xyzw(np.array([1.0, 2, 3, 4])).tolist() == [2, 3, 4, 1]
+    rot = quat_to_matrix(quat)
+    np.testing.assert_allclose(matrix_to_quat(rot), quat, atol=1e-12)
     for qi, Ri in zip(quat[:5], rot[:5], strict=True):
         ref = np.zeros(9)
         mujoco.mju_quat2Mat(ref, qi)
@@ -194,7 +194,7 @@ def test_quaternion_helpers_round_trip() -> None:
     # Pinocchio takes x, y, z, w: the same rotation after the boundary conversion.
     import pinocchio as pin
 
-    xyzw = quat_wxyz_to_xyzw(quat[0])
+    xyzw = wxyz_to_xyzw(quat[0])
     pin_rot = pin.Quaternion(xyzw[3], xyzw[0], xyzw[1], xyzw[2]).toRotationMatrix()
     np.testing.assert_allclose(pin_rot, rot[0], atol=1e-15)
 

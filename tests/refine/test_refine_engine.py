@@ -23,7 +23,7 @@ def _link_distances(hand: Any, pose: Any, case: Any) -> dict[str, float]:
     import mujoco
 
     from dexonomy_core.hand.collision import ConvexObject, HandCollision
-    from dexonomy_core.hand.kinematics import pose7_to_matrix
+    from dexonomy_core.so3 import pose_to_matrix
 
     m = hand.model
     d = mujoco.MjData(m)
@@ -38,7 +38,7 @@ def _link_distances(hand: Any, pose: Any, case: Any) -> dict[str, float]:
         poses[i, :3, :3] = d.xmat[b].reshape(3, 3)
         poses[i, :3, 3] = d.xpos[b]
     res = hc.signed_distance_links_object(
-        poses, ConvexObject.from_pieces(case.pieces), pose7_to_matrix(case.T_world_obj)
+        poses, ConvexObject.from_pieces(case.pieces), pose_to_matrix(case.T_world_obj)
     )
     return dict(zip(res.names, res.distance.tolist(), strict=True))
 
@@ -249,14 +249,14 @@ def test_palm_grasp_whose_fingers_cannot_open_clear_backs_the_hand_out(shadow: A
     from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
     from dexonomy_plugins.validate_mujoco.engine import GraspValidator, scene_for
 
-    from dexonomy_core.hand.kinematics import matrix_to_quat_wxyz
+    from dexonomy_core.so3 import matrix_to_quat
     from dexonomy_core.templates import TemplateLibrary
 
     template = TemplateLibrary(shadow).get("10_power_disk")
     puck = trimesh.creation.cylinder(radius=0.042, height=0.036, sections=48)
     turn = trimesh.geometry.align_vectors([0.0, 0.0, 1.0], [0.0, 1.0, 0.0])[:3, :3]
     obj = SimpleNamespace(
-        pieces=[np.asarray(puck.vertices)], T_world_obj=np.r_[0.006, -0.03, 0.096, matrix_to_quat_wxyz(turn)]
+        pieces=[np.asarray(puck.vertices)], T_world_obj=np.r_[0.006, -0.03, 0.096, matrix_to_quat(turn)]
     )
 
     def refine(fallback: bool) -> Any:

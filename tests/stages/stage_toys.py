@@ -26,7 +26,7 @@ from dexonomy_core.records import (
     StageVerdict,
     ValidationResult,
 )
-from dexonomy_core.records.poses import normalise_quat, pose_inverse
+from dexonomy_core.so3 import pose_inverse, quat_normalize
 from dexonomy_core.stages import BaseStage, Drop, StageConfig, StageResult
 
 JOINTS = ("j0", "j1", "j2")
@@ -80,7 +80,7 @@ class ToyAligner(BaseStage[AlignmentRequest, AlignmentBatch]):
         )
         tmpl = rng.integers(0, max(len(batch.templates), 1), size=n)
         pos = rng.normal(0.0, 0.1, size=(n, 3))
-        quat = normalise_quat(rng.normal(size=(n, 4)))
+        quat = quat_normalize(rng.normal(size=(n, 4)))
         T = np.concatenate([pos, quat], axis=1)
         dist = np.linalg.norm(pos, axis=1)
         rejected = np.full(n, -1, dtype=np.int16)

@@ -22,7 +22,7 @@ from validate_helpers import allegro_box_grasp
 
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.hand import load_hand
-from dexonomy_core.records.poses import pose_multiply
+from dexonomy_core.so3 import pose_multiply
 
 EDGE = 0.04
 FORCES = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=float)

@@ -335,7 +335,7 @@ def test_stage_pushes_along_the_object_axes_in_any_world_frame(cube_folder, gras
     """The stage validates in the object's frame, as the reference does: turning the whole
     world (object and hand together) changes no displacement, while forces along the world
     axes would push the turned grasp other ways."""
-    from dexonomy_core.records.poses import pose_multiply
+    from dexonomy_core.so3 import pose_multiply
 
     g = grasps["holds"]
     T = np.array([0.1, 0.2, -0.3, math.cos(0.6), 0.6 * math.sin(0.6), 0.0, 0.8 * math.sin(0.6)])

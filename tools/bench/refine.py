@@ -31,7 +31,7 @@ def _attempts(hand: Any, case_name: str, n: int, seed: int) -> list[tuple[Any, n
     """n (case, jittered object pose, gap) triples; one object-scale per distinct gap bucket."""
     from dexonomy_plugins.refine_mujoco.cases import make_case
 
-    from dexonomy_core.records.poses import normalise_quat, quat_multiply
+    from dexonomy_core.so3 import quat_multiply, quat_normalize
 
     rng = np.random.default_rng(seed)
     out = []
@@ -43,7 +43,7 @@ def _attempts(hand: Any, case_name: str, n: int, seed: int) -> list[tuple[Any, n
         axis = rng.normal(size=3)
         angle = np.radians(rng.uniform(-3.0, 3.0))
         dq = np.r_[np.cos(angle / 2), np.sin(angle / 2) * axis / np.linalg.norm(axis)]
-        pose[3:] = normalise_quat(quat_multiply(dq, pose[3:]))
+        pose[3:] = quat_normalize(quat_multiply(dq, pose[3:]))
         out.append((case, pose, gap))
     return out
 

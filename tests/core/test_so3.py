@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from dexonomy_core.records.poses import (
+from dexonomy_core.so3 import (
     IDENTITY_POSE,
-    normalise_quat,
     pose_inverse,
     pose_multiply,
     quat_angle,
+    quat_normalize,
     quat_rotate,
     transform_points,
 )
@@ -18,7 +18,7 @@ from dexonomy_core.records.poses import (
 
 def _random_poses(n: int, seed: int) -> np.ndarray:
     rng = np.random.default_rng(seed)
-    return np.concatenate([rng.normal(size=(n, 3)), normalise_quat(rng.normal(size=(n, 4)))], axis=1)
+    return np.concatenate([rng.normal(size=(n, 3)), quat_normalize(rng.normal(size=(n, 4)))], axis=1)
 
 
 def _matrix(T: np.ndarray) -> np.ndarray:
