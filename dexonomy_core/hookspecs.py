@@ -83,9 +83,13 @@ def dexonomy_register_stages(registry: StageRegistry) -> None:
     Args:
         registry: ``registry.add(kind, name, factory)`` where ``kind`` is one of
             ``registry.kinds`` (``align``, ``refine``, ``validate``, ``evolve``) and
-            ``factory(config: Mapping[str, Any]) -> Stage`` builds a configured stage (see
-            :class:`dexonomy_core.stages.Stage`); a :class:`dexonomy_core.stages.BaseStage`
-            subclass is itself such a factory. Import heavy libraries inside the factory.
+            ``factory(config: Mapping[str, Any]) -> Stage`` builds a configured stage: the
+            protocol of its kind (:class:`dexonomy_core.stages.Aligner`, ``Refiner``,
+            ``Validator``, ``Evolver``): ``open(context)`` once with the run's
+            :class:`~dexonomy_core.stages.RunContext`, ``run(batch)`` per batch, ``close()``
+            once. A :class:`dexonomy_core.stages.BaseStage` subclass is itself such a factory.
+            Import heavy libraries inside the factory; ``dexonomy stages check KIND:NAME``
+            runs the conformance suite on it.
 
     Call semantics: every implementation is called once; ``(kind, name)`` pairs are unique.
     Since 0.1.
