@@ -228,8 +228,13 @@ def _write_run_config(out: Path, record: dict[str, Any], claim: str) -> None:
     os.replace(tmp, config_path)
 
 
-def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[str, Any]:
+def synthesize(
+    config: SynthConfig, progress: ProgressFn | None = None, registries: Any = None
+) -> dict[str, Any]:
     """Run (or resume) a synthesis and return its summary (also written to ``summary.json``).
+
+    ``registries`` are the plugin registries the stages and sinks are looked up in (default:
+    those of the installed plugins, :func:`dexonomy_core.plugins.registries`).
 
     Raises:
         ConfigError: a bad parameter, or ``out`` holds a run with a different configuration.
@@ -240,7 +245,6 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     from dexonomy_core.hand import load_hand
     from dexonomy_core.logging import RunInfo
     from dexonomy_core.objects.folder import prepared_object_records
-    from dexonomy_core.plugins import registries
     from dexonomy_core.stages import Pipeline, RunContext
     from dexonomy_core.taxonomy import resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
@@ -267,7 +271,11 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
     objects = prepared_object_records(
         Path(config.objects_dir), ",".join(config.objects) if config.objects else None
     )
-    regs = registries()
+    if registries is None:
+        from dexonomy_core.plugins import registries as installed
+
+        registries = installed()
+    regs = registries
     objects_dir = Path(config.objects_dir).resolve()
 
     per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))

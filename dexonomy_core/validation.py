@@ -210,6 +210,7 @@ def validate(
     config: dict[str, Any] | None = None,
     protocol: str | None = None,
     progress: Callable[[int, int], None] | None = None,
+    registries: Any = None,
 ) -> ValidationReport:
     """Judge grasps with a registered validate stage (the protocol of docs/protocol.md).
 
@@ -230,15 +231,20 @@ def validate(
         protocol: a named protocol of the validate stage (its config's ``preset``), e.g.
             ``"dexgraspbench"``: DexGraspBench's verdicts; it fixes the settings it names.
         progress: called with (grasps done, grasps in all) after each chunk.
+        registries: the plugin registries to find the stage and readers in (default: those of
+            the installed plugins).
 
     Raises:
         ConfigError: a missing path, an unknown stage or format, files without ``hand``.
     """
-    from dexonomy_core.plugins import registries
     from dexonomy_core.stages import Pipeline, RunContext, StageResult
 
     paths = _as_paths(grasps)
-    regs = registries()
+    if registries is None:
+        from dexonomy_core.plugins import registries as installed
+
+        registries = installed()
+    regs = registries
     stage_config: dict[str, Any] = {}
     groups: list[tuple[Path, list[RefinedGrasp]]] = []
     order: list[str] = []
