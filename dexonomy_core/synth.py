@@ -14,7 +14,6 @@ The stages are looked up by name in the plugin registries: the core knows none o
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
 import os
@@ -124,16 +123,6 @@ def _unit_seed(seed: int, *parts: Any) -> int:
 
     digest = hashlib.sha256(json.dumps([seed, *parts]).encode()).digest()
     return int.from_bytes(digest[:4], "little")
-
-
-def _versions() -> dict[str, str]:
-    from importlib import metadata
-
-    out = {}
-    for dist in ("dexonomy", "mujoco", "warp-lang", "pin", "coal", "numpy", "trimesh", "coacd"):
-        with contextlib.suppress(metadata.PackageNotFoundError):
-            out[dist] = metadata.version(dist)
-    return out
 
 
 ProgressFn = Callable[[str, int, int], None]
@@ -248,10 +237,11 @@ def synthesize(
     from dexonomy_core.stages import Pipeline, RunContext
     from dexonomy_core.taxonomy import resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
+    from dexonomy_core.versions import versions
 
     started = time.perf_counter()
     out = Path(config.out)
-    record = {"synth": config.repeatable(), "versions": _versions()}
+    record = {"synth": config.repeatable(), "versions": versions()}
     claim = _check_run_folder(out, config)  # before loading anything: a mismatch is the cheapest error
 
     hand = load_hand(config.hand)

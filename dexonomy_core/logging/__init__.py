@@ -4,7 +4,7 @@ Sinks are plugins (``dexonomy_register_sinks``; the MCAP sink is ``dexonomy_plug
 the pipeline sends each stage's :class:`StageLog` to every sink of the run.
 """
 
-from dexonomy_core.logging.run import DEFAULT_SAMPLE_SIZE, RunInfo, gather_versions, new_run_id
+from dexonomy_core.logging.run import DEFAULT_SAMPLE_SIZE, RunInfo, new_run_id
 from dexonomy_core.logging.sink import MemorySink, RunSinks, Sink, StageLog, make_stage_log, sample_rows
 
 __all__ = [
@@ -14,7 +14,6 @@ __all__ = [
     "RunSinks",
     "Sink",
     "StageLog",
-    "gather_versions",
     "make_stage_log",
     "new_run_id",
     "sample_rows",

@@ -4,39 +4,16 @@ from __future__ import annotations
 
 import datetime as _dt
 import functools
-import importlib.metadata
-import platform
 import secrets
-import subprocess
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from dexonomy_core.versions import versions as software_versions
+
 DEFAULT_SAMPLE_SIZE = 256
 """Rows of an array batch a sink receives per stage run (the rest are only counted)."""
-
-VERSION_PACKAGES = (
-    "dexonomy",
-    "numpy",
-    "scipy",
-    "pydantic",
-    "pluggy",
-    "mujoco",
-    "mujoco-menagerie",
-    "mujoco-warp",
-    "warp-lang",
-    "pin",
-    "coal",
-    "mink",
-    "trimesh",
-    "coacd",
-    "manifold3d",
-    "daqp",
-    "mcap",
-)
-"""Distributions whose versions a run records (read from metadata: nothing is imported)."""
 
 
 def _now_iso() -> str:
@@ -46,36 +23,6 @@ def _now_iso() -> str:
 def new_run_id() -> str:
     """A sortable, unique run id: UTC time plus 6 random hex digits (``20261212T165000-a1b2c3``)."""
     return _dt.datetime.now(_dt.timezone.utc).strftime("%Y%m%dT%H%M%S") + "-" + secrets.token_hex(3)
-
-
-def _git_commit() -> str:
-    here = Path(__file__).resolve().parent
-    try:
-        out = subprocess.run(
-            ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=2, check=False
-        )
-    except (OSError, subprocess.SubprocessError):
-        return ""
-    return out.stdout.strip() if out.returncode == 0 else ""
-
-
-@functools.lru_cache(maxsize=1)
-def gather_versions() -> dict[str, str]:
-    """Versions of Python, the platform, the dexonomy source commit and :data:`VERSION_PACKAGES`.
-
-    Read from distribution metadata (no heavy import); a package that is not installed is
-    recorded as ``"not installed"``. Cached per process.
-    """
-    versions = {"python": sys.version.split()[0], "platform": platform.platform()}
-    for dist in VERSION_PACKAGES:
-        try:
-            versions[dist] = importlib.metadata.version(dist)
-        except importlib.metadata.PackageNotFoundError:
-            versions[dist] = "not installed"
-    commit = _git_commit()
-    if commit:
-        versions["dexonomy_git_commit"] = commit
-    return versions
 
 
 @dataclass(frozen=True)
@@ -123,7 +70,7 @@ class RunInfo:
     @functools.cached_property
     def versions(self) -> dict[str, str]:
         """Versions of the software the run used (gathered on first access)."""
-        return dict(gather_versions())
+        return dict(software_versions())
 
     def to_dict(self) -> dict[str, Any]:
         return {

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from dexonomy_core.logging import RunInfo, gather_versions, make_stage_log, sample_rows
+from dexonomy_core.logging import RunInfo, make_stage_log, sample_rows
 from dexonomy_core.records import AlignmentBatch, AlignmentCandidate
 from dexonomy_core.stages import Drop, StageResult
 
@@ -100,6 +100,6 @@ def test_run_info_versions_and_config(tmp_path) -> None:
     assert versions["numpy"] == numpy.__version__
     data = json.loads(json.dumps(run.to_dict()))
     assert data["seed"] == 5 and data["config"]["scales"] == [0.05, 0.1]
-    assert gather_versions() is gather_versions()  # cached per process
+    assert software_versions() is software_versions()  # cached per process
     with pytest.raises(Exception, match="log_sample_size"):
         RunInfo("x", tmp_path, log_sample_size=-1)
