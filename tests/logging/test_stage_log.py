@@ -10,6 +10,7 @@ import pytest
 from dexonomy_core.logging import RunInfo, make_stage_log, sample_rows
 from dexonomy_core.records import AlignmentBatch, AlignmentCandidate
 from dexonomy_core.stages import Drop, StageResult
+from dexonomy_core.versions import versions as software_versions
 
 
 def big_batch(n: int, seed: int = 0) -> AlignmentBatch:
