@@ -234,7 +234,8 @@ def synthesize(
     from dexonomy_core.hand import load_hand
     from dexonomy_core.logging import RunInfo
     from dexonomy_core.objects.folder import prepared_object_records
-    from dexonomy_core.stages import Pipeline, RunContext
+    from dexonomy_core.pipeline import Pipeline
+    from dexonomy_core.stages import RunContext
     from dexonomy_core.taxonomy import resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
     from dexonomy_core.versions import versions

@@ -237,7 +237,8 @@ def validate(
     Raises:
         ConfigError: a missing path, an unknown stage or format, files without ``hand``.
     """
-    from dexonomy_core.stages import Pipeline, RunContext, StageResult
+    from dexonomy_core.pipeline import Pipeline
+    from dexonomy_core.stages import RunContext, StageResult
 
     paths = _as_paths(grasps)
     if registries is None:

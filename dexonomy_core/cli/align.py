@@ -63,9 +63,10 @@ def align_command(
     from dexonomy_core.hand import load_hand
     from dexonomy_core.logging import RunInfo, new_run_id
     from dexonomy_core.objects.folder import prepared_object_records
+    from dexonomy_core.pipeline import Pipeline
     from dexonomy_core.plugins import registries
     from dexonomy_core.records import AlignmentRequest
-    from dexonomy_core.stages import Pipeline, RunContext
+    from dexonomy_core.stages import RunContext
     from dexonomy_core.templates import TemplateLibrary
 
     loaded = load_hand(hand)

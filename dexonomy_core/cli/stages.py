@@ -49,12 +49,12 @@ def check_command(
 
     from rich.console import Console
 
+    from dexonomy_core.conformance import run_checks, standard_input
     from dexonomy_core.errors import ConfigError
     from dexonomy_core.hand import load_hand
     from dexonomy_core.objects.folder import prepared_object_records
     from dexonomy_core.plugins import registries
     from dexonomy_core.stages import RunContext
-    from dexonomy_core.stages.conformance import run_checks, standard_input
     from dexonomy_core.taxonomy import resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
 

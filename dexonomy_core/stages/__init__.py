@@ -1,12 +1,13 @@
-"""Stage interfaces and the pipeline that runs them.
+"""Stage interfaces: the protocol of each stage kind, its records and the run context.
 
 A stage is any object with ``kind``, ``name``, a validated ``config``, ``open(context)``,
 ``run(batch) -> StageResult`` and ``close()`` (:class:`Stage`; one protocol per kind:
 :class:`Aligner`, :class:`Refiner`, :class:`Validator`, :class:`Evolver`); :class:`BaseStage`
 is a convenient base. Plugins register stage factories with ``dexonomy_register_stages``;
-:class:`Pipeline` is the orchestrator: it opens the stages with the run's :class:`RunContext`,
-chains them and sends every result to every sink. :mod:`dexonomy_core.stages.conformance` is
-the suite every implementation must pass (``dexonomy stages check KIND:NAME``).
+:class:`dexonomy_core.pipeline.Pipeline` is the orchestrator: it opens the stages with the
+run's :class:`RunContext`, chains them and sends every result to every sink.
+:mod:`dexonomy_core.conformance` is the suite every implementation must pass
+(``dexonomy stages check KIND:NAME``).
 """
 
 from dexonomy_core.stages.base import (
@@ -26,7 +27,6 @@ from dexonomy_core.stages.base import (
     validate_config,
 )
 from dexonomy_core.stages.context import RunContext
-from dexonomy_core.stages.pipeline import Pipeline, PipelineResult, StageSpec, adapt, build_stage
 
 __all__ = [
     "STAGE_PROTOCOLS",
@@ -35,17 +35,12 @@ __all__ = [
     "Drop",
     "Evolver",
     "FilterReport",
-    "Pipeline",
-    "PipelineResult",
     "Refiner",
     "RunContext",
     "Stage",
     "StageConfig",
     "StageResult",
-    "StageSpec",
     "Validator",
-    "adapt",
-    "build_stage",
     "id_accounting_problems",
     "item_id",
     "validate_config",

@@ -11,7 +11,6 @@ from dexonomy_core.errors import ConfigError
 
 if TYPE_CHECKING:
     from dexonomy_core.hand import LoadedHand
-    from dexonomy_core.logging.sink import RunSinks
     from dexonomy_core.plugins import Registries
     from dexonomy_core.records import GraspTemplate, PreparedObject
 
@@ -31,8 +30,8 @@ class RunContext:
         device: the run's compute device (``cpu``, ``cuda``, ``cuda:N``).
         registries: the plugin registries of the run, for a stage that builds another
             registered stage (a wrapper, a fallback).
-        sinks: the run's sinks, for a stage that logs more than its StageResult (the
-            orchestrator logs every StageResult itself).
+        sinks: the run's sinks (a ``dexonomy_core.logging.RunSinks``), for a stage that logs
+            more than its StageResult (the orchestrator logs every StageResult itself).
     """
 
     hand: LoadedHand
@@ -42,7 +41,7 @@ class RunContext:
     seed: int = 0
     device: str = "cpu"
     registries: Registries | None = None
-    sinks: RunSinks | None = None
+    sinks: Any = None
 
     def template(self, name: str) -> GraspTemplate:
         """The run's template ``name`` (evolved ones included); ConfigError if it has none."""

@@ -48,3 +48,60 @@ def test_the_contract_sees_a_lazy_import(tmp_path: Path) -> None:
     src = tmp_path / "m.py"
     src.write_text("def f():\n    from dexonomy_plugins.dexgraspbench import writer\n")
     assert "dexonomy_plugins.dexgraspbench" in _imports(src)
+
+
+def _package_graph() -> dict[str, set[str]]:
+    """Core package (``stages``, ``logging``, ...; a top-level module is its own) -> the core
+    packages it imports, lazy and type-checking imports included."""
+    graph: dict[str, set[str]] = {}
+    core = REPO / "dexonomy_core"
+    for path in sorted(core.rglob("*.py")):
+        rel = path.relative_to(core)
+        me = rel.parts[0].removesuffix(".py")
+        for module in _imports(path):
+            parts = module.split(".")
+            if parts[0] == "dexonomy_core" and len(parts) > 1 and parts[1] != me:
+                graph.setdefault(me, set()).add(parts[1])
+    return graph
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Strongly connected components of more than one node (Tarjan)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    out: list[list[str]] = []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        for w in graph.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                out.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_core_packages_import_each_other_without_cycles() -> None:
+    graph = _package_graph()
+    assert "stages" in graph and "logging" in graph.get("pipeline", set())
+    assert _cycles(graph) == []
+
+
+def test_the_cycle_check_sees_a_cycle() -> None:
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]

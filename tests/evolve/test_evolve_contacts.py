@@ -10,10 +10,10 @@ import pytest
 from dexonomy_plugins.evolve_contacts import dexonomy_register_stages, make_stage
 from dexonomy_plugins.evolve_contacts.stage import ContactEvolver, match_contacts
 
+from dexonomy_core.conformance import StageConformance
 from dexonomy_core.errors import StageError
 from dexonomy_core.records import Grasp, HandPose, MeasuredContact, StageVerdict, ValidationResult
 from dexonomy_core.registries import StageRegistry
-from dexonomy_core.stages.conformance import StageConformance
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,8 @@ import pytest
 from dexonomy_plugins.refine_mujoco.cases import Case, make_case
 from dexonomy_plugins.refine_mujoco.stage import MujocoRefineStage
 
+from dexonomy_core.conformance import StageConformance
 from dexonomy_core.records.grasp import RefinedGrasp
-from dexonomy_core.stages.conformance import StageConformance
 
 
 def _cases() -> list[Case]:

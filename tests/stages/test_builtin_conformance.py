@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from dexonomy_core.conformance import run_checks, standard_input
 from dexonomy_core.plugins import registries
-from dexonomy_core.stages.conformance import run_checks, standard_input
 
 BUILTIN = [e.name for e in registries().stages.entries() if e.source in {
     "align_warp", "refine_mujoco", "validate_mujoco", "evolve_contacts"}]  # fmt: skip

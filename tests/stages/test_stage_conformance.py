@@ -16,10 +16,10 @@ from stage_toys import (
     make_request,
 )
 
+from dexonomy_core.conformance import StageConformance, check_stage
 from dexonomy_core.errors import StageError
 from dexonomy_core.records import AlignmentCandidate, RefinedGrasp
 from dexonomy_core.stages import Drop, StageConfig, StageResult
-from dexonomy_core.stages.conformance import StageConformance, check_stage
 
 
 class TestToyAligner(StageConformance):
@@ -130,7 +130,7 @@ def test_conformance_catches_broken_stages(cls, make_input, message) -> None:
 
 
 def test_unknown_key_check_catches_lax_configs() -> None:
-    from dexonomy_core.stages.conformance import check_rejects_unknown_keys
+    from dexonomy_core.conformance import check_rejects_unknown_keys
 
     with pytest.raises(AssertionError, match="was accepted"):
         check_rejects_unknown_keys(_LaxConfig, {})

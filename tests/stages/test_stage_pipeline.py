@@ -8,9 +8,10 @@ from stage_toys import TOY_STAGES, ToyAligner, ToyRefiner, make_request
 
 from dexonomy_core.errors import ConfigError, StageError, UnknownNameError
 from dexonomy_core.logging import MemorySink, RunInfo
+from dexonomy_core.pipeline import Pipeline, build_stage
 from dexonomy_core.plugins import Registries
 from dexonomy_core.records import AlignmentBatch, Grasp, GraspTemplate
-from dexonomy_core.stages import BaseStage, Pipeline, build_stage
+from dexonomy_core.stages import BaseStage
 
 SPECS = [
     {"kind": "align", "name": "toy", "config": {"seed": 1, "max_distance": 0.12}},

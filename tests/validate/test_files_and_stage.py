@@ -15,8 +15,8 @@ from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
 from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
 
+from dexonomy_core.conformance import StageConformance
 from dexonomy_core.records.grasp import HandPose, RefinedGrasp
-from dexonomy_core.stages.conformance import StageConformance
 from dexonomy_core.validation import validate
 
 EDGE = 0.04

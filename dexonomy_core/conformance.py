@@ -3,7 +3,7 @@
 Two ways to use it. In a test module, subclass :class:`StageConformance` (pytest collects the
 subclass because its name starts with ``Test``)::
 
-    from dexonomy_core.stages.conformance import StageConformance
+    from dexonomy_core.conformance import StageConformance
 
     class TestWarpAligner(StageConformance):
         config = {"iterations": 10}
@@ -370,8 +370,8 @@ def standard_input(
         ConfigError: the context lacks objects, templates or registries, or the upstream stages
             produce nothing to check with (say which).
     """
+    from dexonomy_core.pipeline import Pipeline, adapt
     from dexonomy_core.records import AlignmentRequest
-    from dexonomy_core.stages.pipeline import Pipeline, adapt
 
     if kind not in _CHAIN:
         raise ConfigError(f"stage kind {kind!r} is not one of {', '.join(_CHAIN)}", "check a known kind")

@@ -1,4 +1,6 @@
-"""The pipeline runner: chains registered stages, times each, sends every output to every sink."""
+"""The orchestrator: opens registered stages with the run's context, chains them, times each,
+sends every result to every sink, closes them (above :mod:`dexonomy_core.stages` and
+:mod:`dexonomy_core.logging`)."""
 
 from __future__ import annotations
 
@@ -15,7 +17,7 @@ from dexonomy_core.records.alignment import AlignmentBatch
 from dexonomy_core.registries import STAGE_KINDS
 from dexonomy_core.stages.base import Stage, StageResult
 
-if TYPE_CHECKING:  # dexonomy_core.logging imports dexonomy_core.stages.base: no import cycle at run time
+if TYPE_CHECKING:
     from dexonomy_core.logging.run import RunInfo
     from dexonomy_core.logging.sink import Sink
     from dexonomy_core.stages.context import RunContext
