@@ -58,10 +58,8 @@ keypoints:
   - {name: th_base_pad, link: th_base, point: [-0.0129, 0.026, 0.0146], normal: [0, 1, 0]}
 # Link frames, metres: each collision geom's long axis, inset by half its inradius;
 # the fingertip links keep only the proximal half. The proximal and medial boxes (19.6 x 27.6 mm
-# across) also carry three lines 4.9 mm (half the inradius) inside the pad face and both sides:
-# with the axis alone a box side could sink 14 mm into the object unseen, and refinement rejects
-# a link starting more than 10 mm inside (Allegro fingertip, YCB x 0.05/0.11/0.17 x 8 attempts x
-# 2 epochs: refinement rejects 87 -> 45, validated 211 -> 214 grasps from 346 -> 310 candidates).
+# across) also carry three lines 4.9 mm (half the inradius) inside the pad face and both sides
+# (docs/decisions/0005-hand-description-choices.md).
 skeleton:
   palm:
     - [[-0.0093, -0.0463, -0.0475], [-0.0093, 0.0463, -0.0475]]

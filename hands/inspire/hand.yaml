@@ -31,9 +31,8 @@ fingers:
   - {name: ring, links: [ring_intermediate, ring_proximal], tip_link: ring_intermediate}
   - {name: little, links: [pinky_intermediate, pinky_proximal], tip_link: pinky_intermediate}
 palm_links: [hand_base_link]
-# The URDF has no rotor inertia or damping and its links weigh 2-7 g (inertia ~1e-7 kg m2): with
-# kp = 5 a joint oscillates faster than the 4 ms validation step and MuJoCo diverges (measured:
-# 3 of 33 grasps "unstable", the rest flung 8-37 cm). Shadow's Menagerie values are used.
+# The URDF has no rotor inertia or damping: Shadow's Menagerie values are used
+# (docs/decisions/0005-hand-description-choices.md).
 joint_dynamics: {armature: 0.0002, damping: 0.05}
 # The thumb's proximal link overlaps the palm box in 94 % of uniform random joint samples
 # (and at q = 0): a modelling overlap, not a collision.
