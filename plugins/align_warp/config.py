@@ -17,7 +17,8 @@ DEDUP_GROUPS = ("object", "object_template")
 
 
 class AlignConfig(StageConfig):
-    """Knobs of the alignment stage ``align:warp``.
+    """Knobs of the alignment stage ``align:warp`` (why each default has its value:
+    docs/decisions/0004-alignment-defaults.md).
 
     Energy (summed over the template's contacts, as in the paper)::
 
@@ -42,15 +43,11 @@ class AlignConfig(StageConfig):
         device: Warp device (``cpu``, ``cuda``, ``cuda:N``); None: the run's device, else cpu.
         k_p: weight of the squared contact distance, 1/m².
         k_n: weight of the squared normal difference (dimensionless).
-        palm_contact_weight: factor on both terms for contacts on the hand's palm links: put
-            the object against the palm, the fingers then close on it in the refinement (the
-            root moves far less easily). Shadow 2_small_diameter on YCB banana / marker: the
-            palm started 7-13 mm off at 1 and within 4 mm at 20.
+        palm_contact_weight: factor on both terms for contacts on the hand's palm links (the
+            object goes against the palm; the fingers then close on it in the refinement).
         steps: Adam iterations.
         keep_best: hand on each sample's lowest-energy iterate (the start included) rather than
-            the last. Adam's steps (``lr_trans`` 5 mm) are large against a thin object: started
-            at the very pose of a validated marker grasp (half-diagonal 0.08 m, 2.4 cm thick),
-            where every contact matched, the last iterate of 3 of 4 such templates no longer did.
+            the last.
         lr_rot: Adam step on the quaternion components (dimensionless).
         lr_trans: Adam step on the translation, metres.
         lr_scale: Adam step on log-scale.
@@ -62,11 +59,7 @@ class AlignConfig(StageConfig):
         palm_side_min_cos: pose sanity: the object centre must lie in the palm half-space,
             ``dot(palm_normal, unit(c − palm_origin)) > palm_side_min_cos`` ...
         palm_side_near: ... or be within this distance of ``palm_origin`` (metres).
-        max_contact_dist: contact-match filter: a tight contact is within this distance, metres
-            (1.5 cm: on 18 YCB x 3 scales x 6 attempts, Allegro fingertip, 124 of 230 attempts
-            validated against 127 of 255 at 2 cm and 110 of 190 at 1 cm — the removed attempts
-            were those whose thumb or neighbouring fingertips the refinement could not bring
-            onto the object; Shadow types 1, 3, 11, 13, 27 kept their successes) ...
+        max_contact_dist: contact-match filter: a tight contact is within this distance, metres ...
         max_contact_angle_deg: ... and its normal within this angle of the object's inward normal.
         contact_match_fraction: at least this fraction of a template's contacts (rounded up) must
             be tight; 1.0 requires every contact to be.
@@ -77,11 +70,6 @@ class AlignConfig(StageConfig):
             fingertip template every contact must be tight, a wrap may have a few deeper ones
             (the refinement pushes them out). The distances above are unsigned: a fingertip 14
             mm deep in the object matches as well as one 14 mm in front of it.
-            Off by default: Allegro fingertip, 2-core CPU, MuJoCo 4.1 — on 18 YCB x 0.05/0.11/
-            0.17 x 10 attempts x 2 epochs 5 mm gave 233/366 validated (GSR 63.7 %, OSR 68.5 %)
-            against 214/361 (59.3 %, 63.0 %) without, but on the full protocol (6 scales x 20
-            attempts) 836/1504 (55.6 %, OSR 74.1 %) against 896/1550 (57.8 %, 74.1 %): at scales
-            0.14-0.17 the deep-contact candidates it removes validate (145 vs 187 and 46 vs 68).
         max_energy: optional threshold on the summed energy L (None: not used).
         skeleton_filter: run the skeleton-penetration filter (off only for ablations).
         skeleton_inside_test: also reject skeleton segments fully inside the object (winding number).

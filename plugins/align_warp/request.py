@@ -66,7 +66,7 @@ def inputs_from_request(
 def batch_from_result(request: AlignmentRequest, result: AlignmentResult) -> AlignmentBatch:
     """Every initial sample as one row of an AlignmentBatch; kept rows carry their pose."""
     from dexonomy_plugins.align_warp.config import AlignConfig
-    from dexonomy_plugins.align_warp.stage import FILTERS, filter_reasons
+    from dexonomy_plugins.align_warp.filters import FILTERS, filter_reasons
 
     from dexonomy_core.records import AlignmentBatch
 

@@ -15,17 +15,14 @@ from typing import TYPE_CHECKING, Any, Protocol
 import numpy as np
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs, AlignmentResult, Candidates
 from dexonomy_plugins.align_warp.config import AlignConfig
-from dexonomy_plugins.align_warp.dedup import farthest_point_select
-from dexonomy_plugins.align_warp.sampling import InitialSamples, sample_initial_poses
+from dexonomy_plugins.align_warp.filters import ALIGN_FILTERS, FILTERS, FilterInput, filter_reasons
+from dexonomy_plugins.align_warp.sampling import sample_initial_poses
 
 from dexonomy_core.errors import StageError
 from dexonomy_core.so3 import quat_normalize, quat_to_matrix, wxyz_to_xyzw, xyzw_to_wxyz
 
 if TYPE_CHECKING:
     import warp as wp
-
-FILTERS = ("pose_sanity", "contact_match", "skeleton", "quality", "dedup")
-"""Post-filters in the order they run (``AlignmentResult.removed_by`` keeps this order)."""
 
 
 class QualityFn(Protocol):
@@ -329,61 +326,6 @@ class PoseEvaluation:
         return np.degrees(np.arccos(np.clip(self.cos.min(axis=1), -1.0, 1.0)))
 
 
-def contact_match(
-    dist: np.ndarray,
-    cos: np.ndarray,
-    valid: np.ndarray,
-    cfg: AlignConfig,
-    depth: np.ndarray | None = None,
-) -> np.ndarray:
-    """(N,) bool: the contact-match rule of :class:`AlignConfig` over (N, M) contact errors.
-
-    ``dist`` in metres, ``cos`` of the normal mismatch, ``valid`` marks each sample's real
-    contacts (templates of fewer contacts are padded), ``depth`` (metres, optional) how far each
-    contact lies inside the object: one deeper than ``cfg.max_contact_depth`` is not tight."""
-    tight = (dist <= cfg.max_contact_dist) & (cos >= np.cos(np.radians(cfg.max_contact_angle_deg)))
-    if depth is not None and cfg.max_contact_depth is not None:
-        tight &= depth <= cfg.max_contact_depth
-    loose = (dist <= cfg.max_contact_dist_loose) & (
-        cos >= np.cos(np.radians(cfg.max_contact_angle_loose_deg))
-    )
-    m = valid.sum(axis=1)
-    need = np.ceil(cfg.contact_match_fraction * m - 1e-9)
-    return np.all(loose | ~valid, axis=1) & ((tight & valid).sum(axis=1) >= need)
-
-
-def skeleton_hits(scene: WarpScene, params: np.ndarray, sample: np.ndarray, cfg: AlignConfig) -> np.ndarray:
-    """(K,) int: skeleton segments of each listed sample that cross or lie inside the object."""
-    from dexonomy_core.warp_support import import_warp
-
-    wp = import_warp()
-    from dexonomy_plugins.align_warp import kernels
-
-    k = len(sample)
-    hit = wp.zeros(max(k, 1), dtype=int, device=scene.device)
-    if k:
-        p: Any = wp.array(params.astype(np.float32), dtype=float, device=scene.device)
-        wp.launch(
-            kernels.skeleton_kernel,
-            dim=(k, scene.s_max),
-            inputs=[
-                p,
-                wp.array(sample.astype(np.int32), dtype=int, device=scene.device),
-                scene.tpl_idx,
-                scene.obj_idx,
-                scene.mesh_ids,
-                scene.seg_a,
-                scene.seg_b,
-                scene.n_segments,
-                int(cfg.skeleton_inside_test),
-                float(cfg.winding_accuracy),
-            ],
-            outputs=[hit],
-            device=scene.device,
-        )
-    return hit.numpy()[:k]
-
-
 def _check_device(device: str) -> None:
     """Refuse a CUDA device this machine lacks before any work (Warp itself would print native
     errors first)."""
@@ -537,76 +479,25 @@ class WarpAligner:
 
         alive = np.arange(len(samples))
         removed: dict[str, int] = {}
-        skipped: list[str] = []
-        quality = np.full(len(samples), np.nan)
-
         removed_at = np.full(len(samples), -1, dtype=np.int8)
-
-        def step(name: str, keep_mask: np.ndarray, t_begin: float) -> None:
-            nonlocal alive
-            removed[name] = int(len(alive) - int(keep_mask.sum()))
-            removed_at[alive[~keep_mask]] = FILTERS.index(name)
-            alive = alive[keep_mask]
-            timings[name] = time.perf_counter() - t_begin
-
-        # 1. pose sanity: the object centre is on the palm side
-        t0 = time.perf_counter()
-        palm_n = np.array([t.palm_normal for t in inputs.templates])[samples.template_index[alive]]
-        palm_o = np.array([t.palm_origin for t in inputs.templates])[samples.template_index[alive]]
-        rel = ev.pos[alive] - palm_o
-        r = np.linalg.norm(rel, axis=1)
-        cos_palm = np.sum(rel * palm_n, axis=1) / np.maximum(r, 1e-12)
-        step("pose_sanity", (r < cfg.palm_side_near) | (cos_palm > cfg.palm_side_min_cos), t0)
-
-        # 2. contact match, per contact, real units
-        t0 = time.perf_counter()
-        ok = contact_match(ev.dist[alive], ev.cos[alive], ev.valid[alive], cfg, ev.depth[alive])
-        if cfg.max_energy is not None:
-            ok &= ev.energy[alive] <= cfg.max_energy
-        step("contact_match", ok, t0)
-
-        # 3. skeleton penetration (segment crossing + fully inside)
-        t0 = time.perf_counter()
-        if cfg.skeleton_filter:
-            hits = skeleton_hits(scene, params, alive, cfg)
-            _sync(dev)
-        else:
-            skipped.append("skeleton")
-            hits = np.zeros(len(alive), dtype=np.int64)
-        step("skeleton", hits == 0, t0)
-
-        # 4. grasp quality (batched QP)
-        t0 = time.perf_counter()
-        if self.quality_fn is None or len(alive) == 0:
-            if self.quality_fn is None:
-                skipped.append("quality")
-            step("quality", np.ones(len(alive), dtype=bool), t0)
-        else:
-            e = np.asarray(
-                self.quality_fn(
-                    ev.points_obj[alive],
-                    ev.normals_obj[alive],
-                    scene.n_contacts_np[samples.template_index[alive]],
-                    cfg.quality_mu,
-                    ev.scale[alive],
-                ),
-                dtype=np.float64,
-            ).reshape(-1)
-            if len(e) != len(alive):
-                raise StageError(
-                    f"quality_fn returned {len(e)} values for {len(alive)} grasps",
-                    "return one residual per grasp",
-                )
-            quality[alive] = e
-            step("quality", np.isfinite(e) & (e < cfg.quality_threshold), t0)
-
-        # 5. farthest-point de-duplication per group
-        t0 = time.perf_counter()
-        keep = self._dedup(samples, ev, alive)
-        removed["dedup"] = int(len(alive) - len(keep))
-        removed_at[np.setdiff1d(alive, keep)] = FILTERS.index("dedup")
-        alive = keep
-        timings["dedup"] = time.perf_counter() - t0
+        x = FilterInput(
+            cfg,
+            inputs,
+            samples,
+            scene,
+            params,
+            ev,
+            quality_fn=self.quality_fn,
+            quality=np.full(len(samples), np.nan),
+        )
+        for k, f in enumerate(ALIGN_FILTERS):
+            t0 = time.perf_counter()
+            kept = f.select(x, alive)
+            removed[f.name] = int(len(alive) - len(kept))
+            removed_at[np.setdiff1d(alive, kept)] = k
+            alive = kept
+            timings[f.name] = time.perf_counter() - t0
+        skipped, quality = x.skipped, x.quality
         timings["total"] = time.perf_counter() - t_start
 
         cands = Candidates(
@@ -639,58 +530,6 @@ class WarpAligner:
             sample_object_index=samples.object_index.astype(np.int64),
             sample_template_index=samples.template_index.astype(np.int64),
         )
-
-    def _dedup(self, samples: InitialSamples, ev: PoseEvaluation, alive: np.ndarray) -> np.ndarray:
-        cfg = self.config
-        if len(alive) == 0:
-            return alive
-        group = samples.object_index[alive].astype(np.int64)
-        if cfg.dedup_group == "object_template":
-            group = group * (int(samples.template_index.max()) + 1) + samples.template_index[alive]
-        out = []
-        for g in np.unique(group):
-            members = alive[group == g]
-            order = np.argsort(ev.energy[members], kind="stable")
-            picked = farthest_point_select(
-                ev.quat[members],
-                ev.pos[members],
-                ev.scale[members],
-                order,
-                max_count=cfg.dedup_max_per_group,
-                min_distance=cfg.dedup_min_distance,
-                w_rot=cfg.dedup_w_rot,
-                w_trans=cfg.dedup_w_trans,
-                w_scale=cfg.dedup_w_scale,
-            )
-            out.append(members[picked])
-        return np.concatenate(out)
-
-
-def filter_reasons(cfg: AlignConfig) -> dict[str, str]:
-    """Each filter's criterion, said as what failed (for reports and logs)."""
-    energy = f", or L > {cfg.max_energy}" if cfg.max_energy is not None else ""
-    depth = (
-        f" and at most {cfg.max_contact_depth * 1000:g} mm inside the object"
-        if cfg.max_contact_depth is not None
-        else ""
-    )
-    return {
-        "pose_sanity": (
-            f"object centre not on the palm side (cos ≤ {cfg.palm_side_min_cos} and "
-            f"≥ {cfg.palm_side_near * 100:g} cm from the palm)"
-        ),
-        "contact_match": (
-            f"fewer than {cfg.contact_match_fraction:.0%} of the contacts within {cfg.max_contact_dist * 1000:g} mm "
-            f"and {cfg.max_contact_angle_deg:g}°{depth}, or a contact beyond {cfg.max_contact_dist_loose * 1000:g} mm "
-            f"or {cfg.max_contact_angle_loose_deg:g}°{energy}"
-        ),
-        "skeleton": "a skeleton segment crosses the object"
-        + (" or lies inside it" if cfg.skeleton_inside_test else ""),
-        "quality": f"grasp-quality residual e ≥ {cfg.quality_threshold:g} (μ = {cfg.quality_mu[0]:g}/{cfg.quality_mu[1]:g})",
-        "dedup": (
-            f"within {cfg.dedup_min_distance:g} of a kept pose, or over {cfg.dedup_max_per_group} per {cfg.dedup_group}"
-        ),
-    }
 
 
 def filter_reports(result: AlignmentResult) -> list[Any]:

@@ -6,14 +6,8 @@ import numpy as np
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs, TemplateArrays
 from dexonomy_plugins.align_warp.config import AlignConfig
 from dexonomy_plugins.align_warp.dedup import farthest_point_select
-from dexonomy_plugins.align_warp.stage import (
-    PoseEvaluation,
-    WarpScene,
-    contact_match,
-    filter_reasons,
-    pack_params,
-    skeleton_hits,
-)
+from dexonomy_plugins.align_warp.filters import contact_match, filter_reasons, skeleton_hits
+from dexonomy_plugins.align_warp.stage import PoseEvaluation, WarpScene, pack_params
 from dexonomy_plugins.align_warp.synthetic import CENTRE, box, box_template
 
 from dexonomy_core.so3 import quat_from_axis_angle, quat_normalize
