@@ -180,6 +180,18 @@ class _SceneBundle:
     ranges: np.ndarray
 
 
+@dataclass(frozen=True)
+class _TemplateContacts:
+    """A template's contacts on the hand: body ids, points and normals in the link frames,
+    spring gains, and whether one is on the palm."""
+
+    bodies: np.ndarray
+    p_link: np.ndarray
+    n_link: np.ndarray
+    gain: np.ndarray
+    has_palm: bool
+
+
 class Refiner:
     """Refines hand poses of one hand against objects given as convex pieces.
 
@@ -202,6 +214,9 @@ class Refiner:
         desc = hand.description
         self.fingers = {f.name: tuple(f.links) for f in desc.fingers}
         self.palm_links = tuple(desc.palm_links)
+        # the contacts found at the grasp pose of the attempt being refined, and their QP forces
+        self._found: list[tuple[Any, ...]] = []
+        self._forces: np.ndarray | None = None
 
     # ------------------------------------------------------------------ scenes
 
@@ -475,7 +490,8 @@ class Refiner:
         q_start: np.ndarray | None = None,
         torque_length: float = 1.0,
     ) -> RefineOutcome:
-        """Refine one attempt.
+        """Refine one attempt: pull the template's contacts onto the object, check the grasp
+        (joint limits, penetration, contacts, quality), then make its squeeze and pre-grasp.
 
         Args:
             template: the template (joints, contacts in link frames, required groups).
@@ -489,20 +505,46 @@ class Refiner:
         Returns:
             A :class:`RefineOutcome` (its ``reason`` says why a failed attempt failed).
         """
+        t0 = time.perf_counter()
+        b = self.scene_for(id(pieces) if key is None else key, pieces)
+        T_world_obj = np.asarray(T_world_obj, dtype=np.float64)
+        out = RefineOutcome(passed=False, joint_names=tuple(b.scene.joint_names))
+        q0 = template.qpos(b.scene.joint_names) if q_start is None else np.asarray(q_start, dtype=np.float64)
+        failed = self._start(b, out, T_world_obj, np.asarray(root_pose, dtype=np.float64), q0)
+        if failed is None:
+            contacts = self._template_contacts(b, template)
+            self._pull_onto_object(b, out, contacts, T_world_obj)
+            failed = (
+                self._check_joint_limits(b, out)
+                or self._check_penetration(b, out)
+                or self._check_contacts(template, out)
+                or self._check_quality(b, out, T_world_obj, torque_length)
+            )
+        if failed is None:
+            failed = self._squeeze_and_pregrasp(b, out, T_world_obj, contacts.has_palm)
+        if failed is not None:
+            return self._fail(out, *failed, t0)
+        out.passed = True
+        out.seconds = time.perf_counter() - t0
+        return out
+
+    # ------------------------------------------------------------------ the phases of refine()
+
+    def _start(
+        self,
+        b: _SceneBundle,
+        out: RefineOutcome,
+        T_world_obj: np.ndarray,
+        root_pose: np.ndarray,
+        q0: np.ndarray,
+    ) -> tuple[str, str] | None:
+        """Put hand and object at the start; refuse a hand that starts deep inside the object."""
         import mujoco
 
-        t0 = time.perf_counter()
-        cfg = self.config
-        b = self.scene_for(id(pieces) if key is None else key, pieces)
-        scene, m, d = b.scene, b.scene.model, b.data
-        names = scene.joint_names
-        q0 = template.qpos(names) if q_start is None else np.asarray(q_start, dtype=np.float64)
-        T_world_obj = np.asarray(T_world_obj, dtype=np.float64)
-        out = RefineOutcome(passed=False, joint_names=tuple(names))
-
+        cfg, scene, m, d = self.config, b.scene, b.scene.model, b.data
         mujoco.mj_resetData(m, d)
         scene.set_object_pose(d, T_world_obj)
-        scene.set_hand(d, np.asarray(root_pose, dtype=np.float64), q0)
+        scene.set_hand(d, root_pose, q0)
         mujoco.mj_forward(m, d)
         self._hold_root_here(b)
         out.start = self._hand_pose(b)
@@ -512,14 +554,19 @@ class Refiner:
             out.start_penetration = max(0.0, -dist)
             if out.start_penetration > cfg.max_start_penetration_m:
                 out.grasp = out.start
-                return self._fail(
-                    out,
+                return (
                     "penetration",
                     f"{link} starts {out.start_penetration * 1e3:.1f} mm inside the object (limit "
                     f"{cfg.max_start_penetration_m * 1e3:g} mm: refinement fixes shallow penetration only)",
-                    t0,
                 )
+        return None
 
+    def _template_contacts(self, b: _SceneBundle, template: GraspTemplate) -> _TemplateContacts:
+        """The template's contacts on the hand's bodies, their spring gains, and the root weld
+        set for a template with or without a palm contact."""
+        import mujoco
+
+        cfg, m = self.config, b.scene.model
         links, p_link, n_link = template.contact_points()
         if not links:
             raise ConfigError(f"template {template.name!r} has no contacts", "annotate at least one contact")
@@ -529,52 +576,64 @@ class Refiner:
                 f"template {template.name!r} has contacts on {missing}, not links of the hand",
                 f"use links of {self.hand.name}",
             )
-        bodies = np.array([b.body_ids[ln] for ln in links])
         palm = set(self.palm_links)
-        gain = np.array([cfg.palm_contact_gain if ln in palm else 1.0 for ln in links])
-        has_palm_contact = bool(palm.intersection(links))
+        has_palm = bool(palm.intersection(links))
         weld = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, ROOT_WELD)
-        m.eq_solref[weld] = cfg.palm_root_weld_solref if has_palm_contact else cfg.root_weld_solref
+        m.eq_solref[weld] = cfg.palm_root_weld_solref if has_palm else cfg.root_weld_solref
+        return _TemplateContacts(
+            bodies=np.array([b.body_ids[ln] for ln in links]),
+            p_link=p_link,
+            n_link=n_link,
+            gain=np.array([cfg.palm_contact_gain if ln in palm else 1.0 for ln in links]),
+            has_palm=has_palm,
+        )
+
+    def _pull_onto_object(
+        self, b: _SceneBundle, out: RefineOutcome, c: _TemplateContacts, T_world_obj: np.ndarray
+    ) -> None:
+        """The quasi-static loop: virtual springs pull each contact onto its object point, then
+        (springs off) the contacts push out any link pressed into the object or a neighbour."""
+        import mujoco
+
+        cfg, m, d = self.config, b.scene.model, b.data
         jacp = np.zeros((3, m.nv))
 
         def n_h_world() -> np.ndarray:
-            rot = d.xmat[bodies].reshape(-1, 3, 3)
-            return np.einsum("kij,kj->ki", rot, n_link)
+            rot = d.xmat[c.bodies].reshape(-1, 3, 3)
+            return np.einsum("kij,kj->ki", rot, c.n_link)
 
-        p_h = self._contact_world(b, bodies, p_link)
+        p_h = self._contact_world(b, c.bodies, c.p_link)
         p_o, n_o, _ = self._targets(b, p_h, n_h_world(), T_world_obj)
         prev = np.linalg.norm(p_o - p_h, axis=1)
         steps = 0
         for _outer in range(cfg.outer_steps):
             if cfg.recompute_targets and _outer:
                 mujoco.mj_kinematics(m, d)
-                p_h = self._contact_world(b, bodies, p_link)
+                p_h = self._contact_world(b, c.bodies, c.p_link)
                 p_o, n_o, _ = self._targets(b, p_h, n_h_world(), T_world_obj)
             self._reset_outer(b)
             for _ in range(cfg.substeps):
                 mujoco.mj_step1(m, d)
-                p_h = self._contact_world(b, bodies, p_link)
+                p_h = self._contact_world(b, c.bodies, c.p_link)
                 e = p_o - p_h
                 en = np.sum(e * n_o, axis=1, keepdims=True) * n_o
                 f = cfg.k_normal * en + cfg.k_tangent * (e - en)
-                f *= gain[:, None]
+                f *= c.gain[:, None]
                 qfrc = np.zeros(m.nv)
-                for k in range(len(bodies)):
-                    mujoco.mj_jac(m, d, jacp, None, p_h[k], int(bodies[k]))
+                for k in range(len(c.bodies)):
+                    mujoco.mj_jac(m, d, jacp, None, p_h[k], int(c.bodies[k]))
                     qfrc += jacp.T @ f[k]
                 d.qfrc_applied[:] = qfrc
                 mujoco.mj_step2(m, d)
                 steps += 1
             mujoco.mj_forward(m, d)
-            p_h = self._contact_world(b, bodies, p_link)
+            p_h = self._contact_world(b, c.bodies, c.p_link)
             now = np.linalg.norm(p_o - p_h, axis=1)
             improved = float(np.max(prev - now))
             prev = now
             if improved <= cfg.early_stop_m and self._min_contact_dist(b) >= -cfg.max_penetration_m:
                 break
         d.qfrc_applied[:] = 0.0
-        # Stiff springs can press a link through the margin or into a neighbouring finger: let
-        # the contacts push it back out.
         for _relax in range(cfg.relax_outer_steps):
             if self._min_contact_dist(b, hand_hand=True) >= 0.0:
                 break
@@ -587,53 +646,55 @@ class Refiner:
         out.steps = steps
         out.target_distances = prev
 
-        # ---- filter: joint limits (clip within tolerance)
+    def _check_joint_limits(self, b: _SceneBundle, out: RefineOutcome) -> tuple[str, str] | None:
+        """Clip joints within the tolerance into their range; beyond it the attempt fails."""
+        import mujoco
+
+        cfg, scene, d = self.config, b.scene, b.data
         q = np.array(d.qpos[scene.hand_qpos_adr])
         lo, hi = b.ranges[:, 0], b.ranges[:, 1]
         excess = np.where(b.limited, np.maximum(lo - q, q - hi), -np.inf)
         worst = int(np.argmax(excess)) if len(q) else 0
         if len(q) and excess[worst] > cfg.joint_limit_tol:
             out.grasp = self._hand_pose(b)
-            return self._fail(
-                out,
+            return (
                 "joint_limits",
-                f"joint {names[worst]} is {excess[worst]:.4f} beyond its range (tolerance {cfg.joint_limit_tol:g})",
-                t0,
+                f"joint {scene.joint_names[worst]} is {excess[worst]:.4f} beyond its range (tolerance {cfg.joint_limit_tol:g})",
             )
-        q = np.where(b.limited, np.clip(q, lo, hi), q)
-        d.qpos[scene.hand_qpos_adr] = q
-        mujoco.mj_forward(m, d)
+        d.qpos[scene.hand_qpos_adr] = np.where(b.limited, np.clip(q, lo, hi), q)
+        mujoco.mj_forward(scene.model, d)
         out.checks["joint_limits"] = True
         out.grasp = self._hand_pose(b)
+        return None
 
-        # ---- filter: hand-object penetration, then hand-hand
+    def _check_penetration(self, b: _SceneBundle, out: RefineOutcome) -> tuple[str, str] | None:
+        """Hand–object penetration, then hand–hand, at the grasp pose."""
+        cfg = self.config
         dists = self.link_distances(b)
         out.link_distances = {ln: v[0] for ln, v in sorted(dists.items())}
         min_link = min(dists.items(), key=lambda kv: kv[1][0]) if dists else None
         out.penetration = max(0.0, -min_link[1][0]) if min_link else 0.0
         if out.penetration > cfg.max_penetration_m:
             assert min_link is not None
-            return self._fail(
-                out,
+            return (
                 "penetration",
                 f"{min_link[0]} penetrates the object by {out.penetration * 1e3:.2f} mm (limit {cfg.max_penetration_m * 1e3:g} mm)",
-                t0,
             )
         out.checks["penetration"] = True
         depth, pair = self.self_penetration(b)
         out.self_penetration = depth
         if depth > cfg.max_self_penetration_m:
-            return self._fail(
-                out,
+            return (
                 "self_penetration",
                 f"hand links {pair} penetrate each other by {depth * 1e3:.2f} mm (limit {cfg.max_self_penetration_m * 1e3:g} mm)",
-                t0,
             )
         out.checks["self_penetration"] = True
+        return None
 
-        # ---- filter: required-contact groups
-        groups = template.required_groups or self._default_groups(template)
-        for g in groups:
+    def _check_contacts(self, template: GraspTemplate, out: RefineOutcome) -> tuple[str, str] | None:
+        """Every required-contact group has a link touching the object."""
+        cfg = self.config
+        for g in template.required_groups or self._default_groups(template):
             best = min((out.link_distances.get(ln, math.inf), ln) for ln in g.links)
             if not best[0] < cfg.contact_distance_m:
                 far = (
@@ -641,37 +702,47 @@ class Refiner:
                     if math.isinf(best[0])
                     else f"nearest link {best[1]} at {best[0] * 1e3:.2f} mm"
                 )
-                return self._fail(
-                    out,
+                return (
                     "contact",
                     f"{g.name} does not touch the object: {far} (limit {cfg.contact_distance_m * 1e3:g} mm)",
-                    t0,
                 )
         out.checks["contact"] = True
+        return None
 
-        # ---- filter: grasp quality over the contacts found
+    def _check_quality(
+        self, b: _SceneBundle, out: RefineOutcome, T_world_obj: np.ndarray, torque_length: float
+    ) -> tuple[str, str] | None:
+        """Grasp quality over the contacts found; records the contacts and their QP forces."""
+        cfg = self.config
         found = self.found_contacts(b, T_world_obj)
         T_obj_world = pose_inverse(T_world_obj)
         quality, forces = self._quality(found, T_obj_world, torque_length)
         out.quality = quality
         out.contacts = tuple(self._measured(b, found, T_obj_world, forces))
+        self._found, self._forces = found, forces
         if not quality < cfg.quality_threshold:
-            return self._fail(
-                out,
+            return (
                 "quality",
                 f"grasp-quality residual {quality:.3g} over {len(found)} contacts is not below {cfg.quality_threshold:g}",
-                t0,
             )
         out.checks["quality"] = True
+        return None
 
-        # ---- outputs: squeeze (from the grasp state), then pre-grasp
+    def _squeeze_and_pregrasp(
+        self, b: _SceneBundle, out: RefineOutcome, T_world_obj: np.ndarray, has_palm: bool
+    ) -> tuple[str, str] | None:
+        """The squeeze pose (from the grasp state and the QP forces), then the pre-grasp."""
+        import mujoco
+
+        cfg, m, d = self.config, b.scene.model, b.data
         grasp_qpos = np.array(d.qpos)
+        found, forces = self._found, self._forces
         assert forces is not None
         out.squeeze, out.squeeze_ctrl = self._squeeze(b, found, forces, T_world_obj)
         d.qpos[:] = grasp_qpos
         d.qvel[:] = 0.0
         mujoco.mj_forward(m, d)
-        palm_stays = cfg.pregrasp_palm_stays and has_palm_contact
+        palm_stays = cfg.pregrasp_palm_stays and has_palm
         out.pregrasp, out.pregrasp_clearance = self._pregrasp(b, palm_stays)
         stayed = out.pregrasp_clearance if palm_stays else None  # clearance with the palm staying
         if stayed is not None and not stayed >= cfg.pregrasp_palm_clearance_m and cfg.pregrasp_palm_fallback:
@@ -693,16 +764,9 @@ class Refiner:
             if stayed is not None:
                 what += f"; with the palm staying it was {stayed * 1e3:.1f} mm"
         if not out.pregrasp_clearance >= need:
-            return self._fail(
-                out,
-                "pregrasp",
-                f"pre-grasp clearance {out.pregrasp_clearance * 1e3:.1f} mm is below {what}",
-                t0,
-            )
+            return ("pregrasp", f"pre-grasp clearance {out.pregrasp_clearance * 1e3:.1f} mm is below {what}")
         out.checks["pregrasp"] = True
-        out.passed = True
-        out.seconds = time.perf_counter() - t0
-        return out
+        return None
 
     # ------------------------------------------------------------------ pieces of refine()
 
