@@ -180,7 +180,7 @@ def quality_sphere_template(
     """
     from scipy.optimize import differential_evolution, minimize
 
-    from dexonomy_core.hand.checks import link_geometries
+    from dexonomy_core.hand.geometry import link_geometries
     from dexonomy_core.quality import grasp_quality
 
     hand = load_hand(hand_name)

@@ -31,6 +31,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from dexonomy_core.errors import HandDescriptionError, ObjectError, UnknownNameError
+from dexonomy_core.hand.geometry import link_geometries
 
 if TYPE_CHECKING:  # pragma: no cover
     import mujoco
@@ -38,10 +39,8 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "ConvexObject",
     "DistanceResult",
-    "GeomShape",
     "HandCollision",
     "SelfCollisionResult",
-    "link_geometries",
     "signed_distance_segments_object",
 ]
 
@@ -76,25 +75,6 @@ def _convex_hull(vertices: np.ndarray) -> Any:
 # ---------------------------------------------------------------------------------------------
 # Geometry records
 # ---------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class GeomShape:
-    """One collision geom of a hand link.
-
-    Attributes:
-        geometry: the coal shape, in its own geom frame.
-        T_link_geom: (4, 4) float64 pose of the geom frame in its link (body) frame.
-        radius: bounding-sphere radius about the geom frame origin, metres.
-        kind: ``"mesh"``, ``"box"``, ``"capsule"``, ``"sphere"``, ``"cylinder"`` or ``"ellipsoid"``.
-        geom_id: MuJoCo geom id (-1 when not from a MuJoCo model).
-    """
-
-    geometry: Any
-    T_link_geom: np.ndarray
-    radius: float
-    kind: str
-    geom_id: int = -1
 
 
 @dataclass
@@ -198,81 +178,6 @@ class SelfCollisionResult:
         if self.distance.ndim != 1:
             raise ValueError("penetrating() needs the result of one configuration (distance of shape (P,))")
         return [(a, b, float(d)) for (a, b), d in zip(self.pairs, self.depth, strict=True) if d > tolerance]
-
-
-# ---------------------------------------------------------------------------------------------
-# Hand geometry from a MuJoCo model
-# ---------------------------------------------------------------------------------------------
-
-
-def _geom_shape(model: mujoco.MjModel, g: int) -> GeomShape | None:
-    """coal shape of MuJoCo geom ``g`` in its body frame; None for planes / height fields / SDFs."""
-    import coal
-    import mujoco
-
-    from dexonomy_core.so3 import quat_to_matrix
-
-    gt = mujoco.mjtGeom
-    kind_id = int(model.geom_type[g])
-    size = np.asarray(model.geom_size[g], dtype=np.float64)
-    shape: Any
-    if kind_id == int(gt.mjGEOM_SPHERE):
-        shape, kind, radius = coal.Sphere(size[0]), "sphere", size[0]
-    elif kind_id == int(gt.mjGEOM_CAPSULE):
-        shape, kind, radius = coal.Capsule(size[0], 2 * size[1]), "capsule", size[0] + size[1]
-    elif kind_id == int(gt.mjGEOM_CYLINDER):
-        shape, kind, radius = (
-            coal.Cylinder(size[0], 2 * size[1]),
-            "cylinder",
-            float(np.hypot(size[0], size[1])),
-        )
-    elif kind_id == int(gt.mjGEOM_BOX):
-        shape, kind, radius = coal.Box(*(2 * size)), "box", float(np.linalg.norm(size))
-    elif kind_id == int(gt.mjGEOM_ELLIPSOID):
-        shape, kind, radius = coal.Ellipsoid(*size), "ellipsoid", float(size.max())
-    elif kind_id == int(gt.mjGEOM_MESH):
-        mesh = int(model.geom_dataid[g])
-        adr, num = int(model.mesh_vertadr[mesh]), int(model.mesh_vertnum[mesh])
-        verts = np.asarray(model.mesh_vert[adr : adr + num], dtype=np.float64)
-        shape, kind, radius = _convex_hull(verts), "mesh", float(np.linalg.norm(verts, axis=1).max())
-    else:
-        return None
-    T = np.eye(4)
-    T[:3, :3] = quat_to_matrix(model.geom_quat[g])
-    T[:3, 3] = model.geom_pos[g]
-    return GeomShape(shape, T, float(radius), kind, g)
-
-
-def link_geometries(model: mujoco.MjModel, link_names: Sequence[str]) -> dict[str, list[GeomShape]]:
-    """Collision geoms of each link (body) as coal shapes in the link frame.
-
-    A collision geom is one with ``contype`` or ``conaffinity`` non-zero (visual geoms have
-    both zero). Planes, height fields and SDF geoms are skipped.
-
-    Args:
-        model: compiled MuJoCo model.
-        link_names: bodies to collect.
-
-    Returns:
-        link name -> list of GeomShape (empty for a link without collision geoms).
-    """
-    import mujoco
-
-    out: dict[str, list[GeomShape]] = {}
-    valid = [model.body(b).name for b in range(model.nbody)]
-    for name in link_names:
-        b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
-        if b < 0:
-            raise UnknownNameError("body", name, valid)
-        shapes = []
-        for g in range(int(model.body_geomadr[b]), int(model.body_geomadr[b]) + int(model.body_geomnum[b])):
-            if model.geom_contype[g] == 0 and model.geom_conaffinity[g] == 0:
-                continue
-            shape = _geom_shape(model, g)
-            if shape is not None:
-                shapes.append(shape)
-        out[name] = shapes
-    return out
 
 
 # ---------------------------------------------------------------------------------------------
@@ -449,7 +354,8 @@ class HandCollision:
 
     Attributes:
         link_names: (L,) link order of every pose argument.
-        geoms: link name -> its collision GeomShapes (link frame).
+        geoms: link name -> its collision geometry (:class:`~dexonomy_core.hand.geometry.LinkGeometry`,
+            link frame).
         self_pairs: link pairs checked by :meth:`self_collision`: every pair of links with
             collision geoms except bodies welded together (no joint between them), a link and
             its parent link (as MuJoCo filters them), the MJCF's exclusions and ``exclude_pairs``.

@@ -20,7 +20,7 @@ from dexonomy_core.registries import CheckResult
 
 if TYPE_CHECKING:
     from dexonomy_core.hand import LoadedHand
-    from dexonomy_core.hand.checks import LinkGeometry
+    from dexonomy_core.hand.geometry import LinkGeometry
     from dexonomy_core.records import GraspTemplate
 
 CONTACT_TOLERANCE_M = 0.002
@@ -58,7 +58,7 @@ def link_frames_root(
 
 
 def _geometries(hand: LoadedHand):
-    from dexonomy_core.hand.checks import link_geometries
+    from dexonomy_core.hand.geometry import link_geometries
 
     geoms = hand._cache.get("link_geometries")
     if geoms is None:

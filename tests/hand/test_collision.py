@@ -228,7 +228,7 @@ def test_link_moved_into_an_object_matches_mujoco(hand: Hand) -> None:
     target = [n for n in hand.kin.link_names if hand.coll.geoms[n]][-1]
     T_obj = np.eye(4)
     T_link = poses[0, hand.kin.link_index([target])[0]]
-    T_obj[:3, 3] = (T_link @ hand.coll.geoms[target][0].T_link_geom)[:3, 3]
+    T_obj[:3, 3] = (T_link @ hand.coll.geoms[target].shapes[0].T_link_geom)[:3, 3]
     obj = ConvexObject.from_pieces([cube(0.01)])
     res = hand.coll.signed_distance_links_object(poses, obj, T_obj)
     assert res.distance.shape == (1, len(res.names))

@@ -9,15 +9,13 @@ import pytest
 
 from dexonomy_core.hand import LoadedHand, load_hand
 from dexonomy_core.hand.checks import (
-    ConvexShape,
-    LinkGeometry,
     check_keypoints,
     check_simulation,
     check_skeleton_coverage,
     check_skeleton_inside,
     geometric_checks,
-    link_geometries,
 )
+from dexonomy_core.hand.geometry import ConvexShape, LinkGeometry, link_geometries
 
 HANDS = ("allegro", "inspire", "shadow")
 

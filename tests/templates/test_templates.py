@@ -110,7 +110,7 @@ def test_place_contact_on_pad_faces_the_centre(allegro) -> None:
     p_root, n_root = R @ np.array(point) + p, R @ np.array(normal)
     direction = (centre - p_root) / np.linalg.norm(centre - p_root)
     assert n_root @ direction > 0.999
-    from dexonomy_core.hand.checks import link_geometries
+    from dexonomy_core.hand.geometry import link_geometries
 
     assert abs(link_geometries(allegro.model)["ff_tip"].sdf(np.array([point]))[0]) < 1e-4
 
