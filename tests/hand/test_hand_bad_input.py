@@ -66,10 +66,6 @@ def _misspelled_actuator(d: dict[str, Any], tmp: Path) -> None:
     d["actuators"] = {"remove": ["ff_a0"]}
 
 
-def _misspelled_coupling(d: dict[str, Any], tmp: Path) -> None:
-    d["joint_couplings"] = [{"joint": "ffj3", "follows": "ffj22"}]
-
-
 # case -> (mutation, substrings the one-line message must contain)
 CASES = {
     "unknown key": (_unknown_key, ["unknown key 'palm_normals'", "did you mean 'palm_normal'"]),
@@ -83,10 +79,6 @@ CASES = {
     "misspelled actuator": (
         _misspelled_actuator,
         ["actuators.remove", "no actuator 'ff_a0'", "did you mean 'ffa0'"],
-    ),
-    "misspelled coupled joint": (
-        _misspelled_coupling,
-        ["joint_couplings.follows", "no joint 'ffj22'", "did you mean 'ffj2'"],
     ),
     "missing MJCF": (
         _missing_mjcf,

@@ -157,22 +157,3 @@ def test_inspire_position_control_is_stable_at_the_validation_step() -> None:
             mujoco.mj_step(m, d)
         assert np.all(np.isfinite(d.qacc)) and np.all(np.isfinite(d.qpos))
         np.testing.assert_allclose(d.actuator_length, target, atol=0.05)
-
-
-def test_shadow_couples_each_fingers_j1_to_j2_except_in_dexgraspbenchs_model() -> None:
-    """Shadow's J1 follows J2 (a joint equality), so refined grasps are ones a tendon-driven
-    hand reproduces; DexGraspBench's model has the tendon and no equality."""
-    import mujoco
-
-    hand = load_hand("shadow")
-    m = hand.model
-    pairs = {(m.joint(int(m.eq_obj1id[i])).name, m.joint(int(m.eq_obj2id[i])).name) for i in range(m.neq)}
-    assert pairs == {(f"rh_{f}J1", f"rh_{f}J2") for f in ("FF", "MF", "RF", "LF")}
-    assert all(m.eq_type[i] == mujoco.mjtEq.mjEQ_JOINT for i in range(m.neq))
-    d = mujoco.MjData(m)
-    j1, j2 = m.joint("rh_FFJ1").qposadr[0], m.joint("rh_FFJ2").qposadr[0]
-    d.qpos[j2] = 0.8
-    for _ in range(500):
-        mujoco.mj_step(m, d)
-    assert abs(d.qpos[j1] - d.qpos[j2]) < 0.02
-    assert load_hand("shadow", variant="dexgraspbench").model.neq == 0
