@@ -537,21 +537,6 @@ def _modify(spec: mujoco.MjSpec, desc: HandDescription, path: Path) -> None:
             damping[0] = dyn.damping
             j.damping = damping if damping.size > 1 else float(damping[0])
 
-    # Joint couplings: q[joint] = ratio * q[follows].
-    joint_names = [j.name for j in spec.joints]
-    for c in desc.joint_couplings:
-        for jname, where in ((c.joint, "joint"), (c.follows, "follows")):
-            if jname not in joint_names:
-                raise _unknown(path, f"joint_couplings.{where}", "joint", jname, joint_names)
-        eq = spec.add_equality()
-        eq.name = f"{c.joint}_follows_{c.follows}"
-        eq.type = mujoco.mjtEq.mjEQ_JOINT
-        eq.name1 = c.joint
-        eq.name2 = c.follows
-        data = [0.0] * len(eq.data)
-        data[1] = c.ratio  # polycoef: q1 = 0 + ratio * q2
-        eq.data = data
-
     # Actuators.
     gains = desc.actuators
     model_acts = {a.name: a for a in spec.actuators}

@@ -180,21 +180,6 @@ class JointDynamics(_Strict):
     damping: float | None = Field(default=None, ge=0)
 
 
-class JointCoupling(_Strict):
-    """One joint that follows another: ``q[joint] = ratio * q[follows]`` (a MuJoCo joint
-    equality added on load), as in a tendon-coupled finger.
-
-    Attributes:
-        joint: the following joint.
-        follows: the joint it follows.
-        ratio: its angle per radian (metre) of ``follows``.
-    """
-
-    joint: str
-    follows: str
-    ratio: float = 1.0
-
-
 class RootFrame(_Strict):
     """The pose of ``root_body`` in a frame another tool puts the hand's free joint on.
 
@@ -228,12 +213,10 @@ class HandVariant(_Strict):
     Attributes:
         actuators: replaces ``actuators`` (e.g. the model file's own tendon actuators kept).
         joint_dynamics: replaces ``joint_dynamics``.
-        joint_couplings: replaces ``joint_couplings`` (``[]``: none).
     """
 
     actuators: Actuators | None = None
     joint_dynamics: JointDynamics | None = None
-    joint_couplings: list[JointCoupling] | None = None
 
 
 class Collision(_Strict):
@@ -314,7 +297,6 @@ class HandDescription(_Strict):
         locked_joints: joints removed on load (their bodies become rigid at the joint's zero).
         actuators: position actuator gains and additions.
         joint_dynamics: armature and damping set on every hand joint (models that lack them).
-        joint_couplings: joints that follow others (equality constraints added on load).
         fingers: ordered fingers.
         palm_links: the links that form the palm.
         keypoints: contact keypoints.
@@ -341,7 +323,6 @@ class HandDescription(_Strict):
     locked_joints: list[str] = Field(default_factory=list)
     actuators: Actuators = Field(default_factory=Actuators)
     joint_dynamics: JointDynamics = Field(default_factory=JointDynamics)
-    joint_couplings: list[JointCoupling] = Field(default_factory=list)
     fingers: list[Finger] = Field(min_length=1)
     palm_links: list[str] = Field(min_length=1)
     keypoints: list[Keypoint] = Field(default_factory=list)

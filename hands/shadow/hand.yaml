@@ -17,19 +17,12 @@ root_frames:
   dexgraspbench: {pos: [0, 0, 0.034], quat: [1, 0, 0, 0]}
 # DexGraspBench's file keeps Menagerie's tendon actuators (J1 + J2 of each finger on one).
 variants:
-  dexgraspbench: {actuators: {kp: 5.0, forcerange: [-3, 3]}, joint_couplings: []}
+  dexgraspbench: {actuators: {kp: 5.0, forcerange: [-3, 3]}}
 # Menagerie drives J1+J2 of each finger through one tendon actuator and leaves their split to
 # the dynamics: in simulation the split drifts during the approach and the squeeze (the middle
 # phalanx opens while the distal curls), so grasps refined with both phalanges in contact lose
 # them. Each of J1 and J2 gets its own position actuator instead (22 actuators, as the hand is
 # modelled in DexGraspNet and BODex). See README.md.
-# J1 follows J2 (the distal joint the middle one), as the real hand's tendon couples them and as
-# DexGraspNet and BODex model it, so a grasp is one the tendon-driven hand can reproduce.
-joint_couplings:
-  - {joint: rh_FFJ1, follows: rh_FFJ2}
-  - {joint: rh_MFJ1, follows: rh_MFJ2}
-  - {joint: rh_RFJ1, follows: rh_RFJ2}
-  - {joint: rh_LFJ1, follows: rh_LFJ2}
 actuators:
   remove: [rh_A_FFJ0, rh_A_MFJ0, rh_A_RFJ0, rh_A_LFJ0]
   add: [rh_FFJ2, rh_FFJ1, rh_MFJ2, rh_MFJ1, rh_RFJ2, rh_RFJ1, rh_LFJ2, rh_LFJ1]
