@@ -28,10 +28,9 @@ class GraspMetricsEvaluator:
 
     def __init__(self, hand: LoadedHand) -> None:
         from dexonomy_core.hand.collision import HandCollision
-        from dexonomy_core.hand.kinematics import HandKinematics
 
         self.hand = hand
-        self.kinematics = HandKinematics.from_loaded_hand(hand)
+        self.kinematics = hand.kinematics
         self.collision = HandCollision.from_loaded_hand(hand, self.kinematics.link_names)
         self.fingers = {f.name: list(f.links) for f in hand.description.fingers}
         self._objects: dict[tuple[str, float], Any] = {}

@@ -111,6 +111,16 @@ class LoadedHand:
         return mujoco.MjData(self.model)
 
     @property
+    def kinematics(self) -> Any:
+        """The hand's forward kinematics and Jacobians outside the simulator (Pinocchio,
+        :class:`~dexonomy_core.hand.kinematics.HandKinematics`), built on first use."""
+        if "kinematics" not in self._cache:
+            from dexonomy_core.hand.kinematics import HandKinematics
+
+            self._cache["kinematics"] = HandKinematics.from_loaded_hand(self)
+        return self._cache["kinematics"]
+
+    @property
     def span_m(self) -> float:
         """Metres across the hand at its reference pose: the diagonal of the box around its
         collision geoms (their bounding spheres)."""

@@ -30,31 +30,29 @@ CONTACT_TOLERANCE_M = 0.002
 def link_frames_root(
     hand: LoadedHand, joints: Mapping[str, float]
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """Every body's pose in the root frame at a joint configuration.
+    """Every link's pose in the root frame at a joint configuration (Pinocchio forward
+    kinematics, :class:`~dexonomy_core.hand.kinematics.HandKinematics`).
 
     Args:
         hand: the loaded hand.
-        joints: joint name -> angle (radians); every hand joint.
+        joints: joint name -> angle (radians); joints not given keep the model's reference
+            value (``qpos0``).
 
     Returns:
-        body name -> (R (3, 3), p (3,) metres): link frame -> root frame.
+        link name -> (R (3, 3), p (3,) metres): link frame -> root frame.
     """
-    import mujoco
-
-    model = hand.model
-    data = hand._cache.get("template_fk_data")
-    if data is None:
-        data = mujoco.MjData(model)
-        hand._cache["template_fk_data"] = data
-    data.qpos[:] = model.qpos0
-    data.qpos[:7] = [0, 0, 0, 1, 0, 0, 0]
+    kin = hand.kinematics
+    q = hand._cache.get("template_q0")
+    if q is None:
+        model = hand.model
+        q = np.array([model.qpos0[model.jnt_qposadr[model.joint(n).id]] for n in kin.joint_names])
+        hand._cache["template_q0"] = q
+    q = q.copy()
+    index = {n: i for i, n in enumerate(kin.joint_names)}
     for name, value in joints.items():
-        data.qpos[model.jnt_qposadr[model.joint(name).id]] = value
-    mujoco.mj_kinematics(model, data)
-    return {
-        model.body(b).name: (data.xmat[b].reshape(3, 3).copy(), data.xpos[b].copy())
-        for b in range(model.nbody)
-    }
+        q[index[name]] = value
+    poses = kin.link_poses(q[None])[0]
+    return {n: (T[:3, :3].copy(), T[:3, 3].copy()) for n, T in zip(kin.link_names, poses, strict=True)}
 
 
 def _geometries(hand: LoadedHand):
