@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -79,6 +80,75 @@ class UnitKey:
 
 # ---------------------------------------------------------------------- the column table
 
+
+def _from_records() -> dict[str, tuple[str, str, str]]:
+    """The columns that hold a record field, their meaning read from the record's own docs."""
+    from dexonomy_core.records.base import field_docs
+    from dexonomy_core.records.grasp import Grasp, HandPose, MeasuredContact, StageVerdict, ValidationResult
+
+    def docs(cls: type) -> dict[str, str]:  # the table has dtype and shape columns of its own
+        return {k: re.sub(r"^\([^)]*\) \w+, ", "", v).rstrip(".") for k, v in field_docs(cls).items()}
+
+    grasp, pose, contact = docs(Grasp), docs(HandPose), docs(MeasuredContact)
+    verdict, validation = docs(StageVerdict), docs(ValidationResult)
+    out: dict[str, tuple[str, str, str]] = {
+        "id": ("str", "(N,)", grasp["id"]),
+        "hand": ("str", "(N,)", grasp["hand"]),
+        "object_id": ("str", "(N,)", grasp["object_id"]),
+        "object_scale": ("float64", "(N,)", grasp["object_scale"]),
+        "T_world_obj": ("float64", "(N, 7)", grasp["T_world_obj"]),
+        "template": ("str", "(N,)", grasp["template"]),
+        "grasp_type": ("str", "(N,)", grasp["grasp_type"]),
+        "n_evo": ("int64", "(N,)", grasp["n_evo"]),
+        "has_joint_names": ("bool", "(N,)", "the record names the joints (False before refinement)"),
+    }
+    for label in POSE_LABELS:
+        out[f"{label}.present"] = ("bool", "(N,)", f"the record has a {label} pose")
+        out[f"{label}.root_pose"] = ("float64", "(N, 7)", f"{label}: {pose['root_pose']}; NaN if absent")
+        out[f"{label}.qpos"] = ("float64", "(N, n)", f"{label}: {pose['qpos']}; NaN if absent")
+    out["contact.offset"] = ("int64", "(N + 1,)", "record i's contacts are rows offset[i]:offset[i+1]")
+    for name, dtype, shape in (
+        ("link", "str", "(M,)"),
+        ("point_link", "float64", "(M, 3)"),
+        ("normal_link", "float64", "(M, 3)"),
+        ("point_obj", "float64", "(M, 3)"),
+        ("distance", "float64", "(M,)"),
+        ("normal_force", "float64", "(M,)"),
+    ):
+        out[f"contact.{name}"] = (dtype, shape, contact[name])
+    out["verdict.offset"] = (
+        "int64",
+        "(N + 1,)",
+        "record i's verdicts are rows offset[i]:offset[i+1], pipeline order",
+    )
+    for name, dtype in (
+        ("stage", "str"),
+        ("name", "str"),
+        ("passed", "bool"),
+        ("reason", "str"),
+        ("filter", "str"),
+    ):
+        out[f"verdict.{name}"] = (dtype, "(V,)", verdict[name])
+    out["metrics"] = ("float64", "(N, K)", f"{grasp['metrics']}; NaN if absent")
+    out["metrics_present"] = ("bool", "(N, K)", "the record has this metric")
+    out["validation.present"] = ("bool", "(N,)", "the attempt reached validation")
+    for name, dtype, shape in (
+        ("id", "str", "(N,)"),
+        ("success", "bool", "(N,)"),
+        ("displacement", "float64", "(N, 6)"),
+        ("rotation", "float64", "(N, 6)"),
+        ("reason", "str", "(N,)"),
+        ("friction", "str", "(N,)"),
+        ("penetration", "float64", "(N,)"),
+        ("sim_steps", "int64", "(N,)"),
+        ("seconds", "float64", "(N,)"),
+    ):
+        out[f"validation.{name}"] = (dtype, shape, validation[name])
+    out["success"] = ("bool", "(N,)", "Grasp.success: validated and no stage dropped it")
+    out["failed_stage"] = ("str", "(N,)", "kind of the first verdict that did not pass ('' if none)")
+    return out
+
+
 COLUMNS: dict[str, tuple[str, str, str]] = {
     # name: (dtype, shape, meaning)
     "joint_names": ("str", "(n,)", "the hand's joint names, MuJoCo order: the order of every qpos column"),
@@ -90,72 +160,17 @@ COLUMNS: dict[str, tuple[str, str, str]] = {
     "unit.stats": ("str", "(U,)", "JSON object: stage_counts, seconds_by_stage, peak_rss_mb... of the unit"),
     "unit.templates": ("str", "(U,)", "JSON list of GraspTemplate dicts evolved in the unit"),
     "unit": ("int64", "(N,)", "row of the unit table the record belongs to"),
-    "id": ("str", "(N,)", "attempt id (the alignment candidate's), unique in a run"),
-    "hand": ("str", "(N,)", "hand name"),
-    "object_id": ("str", "(N,)", "prepared object id"),
-    "object_scale": ("float64", "(N,)", "metres per normalised unit"),
-    "T_world_obj": ("float64", "(N, 7)", "object pose in the world, m + quat wxyz"),
-    "template": ("str", "(N,)", "template name"),
-    "grasp_type": ("str", "(N,)", "grasp-type slug"),
-    "n_evo": ("int64", "(N,)", "the template's evolution depth"),
-    "has_joint_names": ("bool", "(N,)", "the record names the joints (False before refinement)"),
-    **{
-        f"{label}.{part}": spec
-        for label in POSE_LABELS
-        for part, spec in (
-            ("present", ("bool", "(N,)", f"the record has a {label} pose")),
-            (
-                "root_pose",
-                (
-                    "float64",
-                    "(N, 7)",
-                    f"{label}: world pose of the hand root body, m + quat wxyz; NaN if absent",
-                ),
-            ),
-            ("qpos", ("float64", "(N, n)", f"{label}: joint angles, rad, joint_names order; NaN if absent")),
-        )
-    },
-    "contact.offset": ("int64", "(N + 1,)", "record i's contacts are rows offset[i]:offset[i+1]"),
-    "contact.link": ("str", "(M,)", "hand link (MuJoCo body) of the contact"),
-    "contact.point_link": ("float64", "(M, 3)", "hand point, metres, link frame"),
-    "contact.normal_link": ("float64", "(M, 3)", "unit normal out of the hand, link frame"),
-    "contact.point_obj": ("float64", "(M, 3)", "nearest object point, metres, object frame"),
-    "contact.distance": ("float64", "(M,)", "signed distance hand point -> object, metres (< 0 penetrates)"),
-    "contact.normal_force": ("float64", "(M,)", "QP normal force (lambda = 1 units), NaN if not solved"),
-    "verdict.offset": (
-        "int64",
-        "(N + 1,)",
-        "record i's verdicts are rows offset[i]:offset[i+1], pipeline order",
-    ),
-    "verdict.stage": ("str", "(V,)", "stage kind: align / refine / validate / evolve"),
-    "verdict.name": ("str", "(V,)", "the stage implementation's name"),
-    "verdict.passed": ("bool", "(V,)", "the attempt went on past this stage"),
-    "verdict.reason": ("str", "(V,)", "why it was dropped ('' if it passed)"),
-    "verdict.filter": ("str", "(V,)", "the filter that dropped it ('' if it passed)"),
-    "metrics": (
-        "float64",
-        "(N, K)",
-        "metric values (docs/protocol.md: cln, cdc_mm, pd_mm, spd_mm...); NaN if absent",
-    ),
-    "metrics_present": ("bool", "(N, K)", "the record has this metric"),
-    "validation.present": ("bool", "(N,)", "the attempt reached validation"),
-    "validation.id": ("str", "(N,)", "the ValidationResult's id ('' if absent)"),
-    "validation.success": ("bool", "(N,)", "the object stayed within 5 cm / 15 deg in every direction"),
-    "validation.displacement": ("float64", "(N, 6)", "metres per force direction +x -x +y -y +z -z"),
-    "validation.rotation": ("float64", "(N, 6)", "radians per force direction"),
-    "validation.reason": ("str", "(N,)", "why validation failed ('' on success)"),
-    "validation.friction": ("str", "(N,)", "friction setting name (normal / hard)"),
-    "validation.penetration": (
-        "float64",
-        "(N,)",
-        "largest hand-object penetration over the trajectory, metres",
-    ),
-    "validation.sim_steps": ("int64", "(N,)", "simulation steps run"),
-    "validation.seconds": ("float64", "(N,)", "wall time of the validation, s"),
-    "success": ("bool", "(N,)", "Grasp.success: validated and no stage dropped it"),
-    "failed_stage": ("str", "(N,)", "kind of the first verdict that did not pass ('' if none)"),
+    **_from_records(),
 }
 """Every column of a shard: name -> (dtype, shape, meaning). Unit columns describe the unit table."""
+
+
+def columns_markdown() -> str:
+    """:data:`COLUMNS` as the Markdown table of docs/dataset.md."""
+    rows = ["| column | dtype | shape | meaning |", "| --- | --- | --- | --- |"]
+    rows += [f"| `{n}` | {d} | `{s}` | {m.replace('|', '/')} |" for n, (d, s, m) in COLUMNS.items()]
+    return "\n".join(rows)
+
 
 _RECORD_AXIS_COLUMNS = tuple(
     n for n, (_d, shape, _m) in COLUMNS.items() if shape.startswith("(N,") or shape == "(N, K)"

@@ -333,3 +333,37 @@ def _object_schema(cls: type[Record]) -> dict[str, Any]:
         if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
             required.append(f.name)
     return {"type": "object", "properties": props, "required": required, "additionalProperties": False}
+
+
+def field_docs(cls: type) -> dict[str, str]:
+    """Field name -> its documentation, read from the ``Attributes:`` section of the class
+    docstring (one paragraph each, RST markup reduced to plain backticks), so that tables of
+    record fields (the dataset's columns, docs/dataset.md) are derived, not restated."""
+    import inspect
+    import re
+
+    lines = inspect.cleandoc(cls.__doc__ or "").splitlines()
+    out: dict[str, str] = {}
+    try:
+        start = next(i for i, line in enumerate(lines) if line.strip() == "Attributes:")
+    except StopIteration:
+        return out
+    indent: int | None = None
+    current: str | None = None
+    for line in lines[start + 1 :]:
+        if not line.strip():
+            current = None
+            continue
+        depth = len(line) - len(line.lstrip())
+        if indent is None:
+            indent = depth
+        if depth < indent:
+            break
+        entry = re.match(r"(\w+): (.*)", line.strip()) if depth == indent else None
+        if entry:
+            current = entry.group(1)
+            out[current] = entry.group(2)
+        elif current is not None:
+            out[current] += " " + line.strip()
+    role = re.compile(r":\w+:`~?([^`]+)`")
+    return {k: role.sub(r"`\1`", v).replace("``", "`") for k, v in out.items()}

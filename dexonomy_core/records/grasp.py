@@ -159,7 +159,8 @@ class ValidationResult(Record):
         id: the grasp's id.
         success: the object stayed within the limits in every direction.
         displacement: (6,) float64, metres: object displacement under each force in
-            :data:`DIRECTIONS` order (NaN for directions not simulated after an early stop).
+            :data:`DIRECTIONS` order, along the object's axes (NaN for directions not simulated
+            after an early stop).
         rotation: (6,) float64, radians: object rotation angle under each force (NaN as above).
         reason: why it failed (``""`` on success), e.g. ``"moved 7.2 cm under +z (limit 5 cm)"``.
         friction: friction setting name (``"normal"`` 0.6/0.02, ``"hard"`` 0.3/0.002).
