@@ -346,9 +346,6 @@ class StageConformance:
         check_empty_batch(stage, self.make_context())
 
 
-UPSTREAM_DEFAULTS = {"align": "warp", "refine": "mujoco", "validate": "mujoco"}
-"""The registered stages that make the input of a stage under check (its kind's upstream)."""
-
 _CHAIN = ("align", "refine", "validate", "evolve")
 
 
@@ -363,8 +360,8 @@ def standard_input(
 ) -> Callable[[], Any]:
     """A ``make_input`` for a stage of ``kind``: an alignment request over the context's first
     object and templates, carried through the registered stages upstream of ``kind``
-    (``upstream``: kind -> name, default :data:`UPSTREAM_DEFAULTS`) once; every call returns
-    the same batch.
+    (``upstream``: kind -> name, default: each kind's stage registered as the default on the
+    context's device) once; every call returns the same batch.
 
     Raises:
         ConfigError: the context lacks objects, templates or registries, or the upstream stages
@@ -389,8 +386,9 @@ def standard_input(
         samples=samples,
         seed=context.seed,
     )
-    names = {**UPSTREAM_DEFAULTS, **(upstream or {})}
     before = _CHAIN[: _CHAIN.index(kind)]
+    names = {k: context.registries.stages.default_name(k, context.device) for k in before}
+    names.update(upstream or {})
     batch: Any = request
     if before:
         regs = context.registries

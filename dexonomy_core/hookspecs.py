@@ -89,7 +89,9 @@ def dexonomy_register_stages(registry: StageRegistry) -> None:
             :class:`~dexonomy_core.stages.RunContext`, ``run(batch)`` per batch, ``close()``
             once. A :class:`dexonomy_core.stages.BaseStage` subclass is itself such a factory.
             Import heavy libraries inside the factory; ``dexonomy stages check KIND:NAME``
-            runs the conformance suite on it.
+            runs the conformance suite on it. ``default_for=("cpu", "cuda")`` makes it the
+            stage of its kind a run on those devices uses when it names none (one per kind
+            and device family; on ``cuda`` the ``cpu`` default serves where none is registered).
 
     Call semantics: every implementation is called once; ``(kind, name)`` pairs are unique.
     Since 0.1.

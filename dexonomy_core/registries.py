@@ -6,7 +6,7 @@ that names both plugins, so two plugins can never silently shadow each other.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Generic, TypeVar
@@ -125,23 +125,52 @@ class TaxonomyRegistry:
 
 STAGE_KINDS = ("align", "refine", "validate", "evolve")
 
+DEVICE_FAMILIES = ("cpu", "cuda")
+"""Device families a stage can be the default on (``cuda:1`` is of family ``cuda``)."""
+
+STAGE_OPTIONS = {
+    "align": "--aligner",
+    "refine": "--refiner",
+    "validate": "--validator",
+    "evolve": "--evolver",
+}
+"""The ``dexonomy synth`` option that names the stage of each kind."""
+
 
 class StageRegistry(Registry[Callable[[Mapping[str, Any]], Any]]):
-    """``kind:name`` -> stage factory ``factory(config) -> Stage``."""
+    """``kind:name`` -> stage factory ``factory(config) -> Stage``, and for each device family
+    (``cpu``, ``cuda``) the stage of each kind a run uses when it names none."""
 
     kinds = STAGE_KINDS
 
     def __init__(self) -> None:
         super().__init__("stage")
+        self._defaults: dict[tuple[str, str], list[str]] = {}
 
     def add(  # type: ignore[override]
-        self, kind: str, name: str, factory: Callable[[Mapping[str, Any]], Any], *, source: str | None = None
+        self,
+        kind: str,
+        name: str,
+        factory: Callable[[Mapping[str, Any]], Any],
+        *,
+        default_for: Sequence[str] = (),
+        source: str | None = None,
     ) -> None:
+        """Register a stage; ``default_for`` names the device families (``cpu``, ``cuda``) on
+        which it is the stage of its kind a run uses when it names none."""
         if kind not in self.kinds:
             raise PluginError(
                 f"stage kind {kind!r} is not one of {', '.join(self.kinds)}", "register under a known kind"
             )
-        super().add(f"{kind}:{normalise_name(name)}", factory, source=source)
+        key = f"{kind}:{normalise_name(name)}"
+        super().add(key, factory, source=source)
+        for family in default_for:
+            if family not in DEVICE_FAMILIES:
+                raise PluginError(
+                    f"stage {key} is registered as default for {family!r}",
+                    f"use device families: {', '.join(DEVICE_FAMILIES)}",
+                )
+            self._defaults.setdefault((kind, family), []).append(normalise_name(name))
 
     def get_stage(self, kind: str, name: str) -> Callable[[Mapping[str, Any]], Any]:
         key = f"{kind}:{normalise_name(name)}"
@@ -149,6 +178,30 @@ class StageRegistry(Registry[Callable[[Mapping[str, Any]], Any]]):
             valid = [n.split(":", 1)[1] for n in self.names() if n.startswith(kind + ":")]
             raise UnknownNameError(f"{kind} stage", name, valid)
         return self.get(key)
+
+    def default_name(self, kind: str, device: str) -> str:
+        """The stage of ``kind`` a run on ``device`` (``cpu``, ``cuda``, ``cuda:1``) uses when it
+        names none: the one registered ``default_for`` the device's family (on ``cuda``,
+        else the ``cpu`` one).
+
+        Raises:
+            PluginError: no stage, or two stages from different plugins, claim that default.
+        """
+        family = device.split(":", 1)[0]
+        for fam in dict.fromkeys((family, "cpu")):
+            names = self._defaults.get((kind, fam), [])
+            if len(names) > 1:
+                raise PluginError(
+                    f"{kind} stages {', '.join(names)} are each registered as the default on {fam}",
+                    f"name one with {STAGE_OPTIONS[kind]}, or disable one plugin with DEXONOMY_DISABLE_PLUGINS",
+                )
+            if names:
+                return names[0]
+        valid = [n.split(":", 1)[1] for n in self.names() if n.startswith(kind + ":")]
+        raise PluginError(
+            f"no {kind} stage is registered as the default on {family}",
+            f"name one with {STAGE_OPTIONS[kind]} ({', '.join(valid) or 'none is registered'})",
+        )
 
 
 class SinkRegistry(Registry[Callable[..., Any]]):

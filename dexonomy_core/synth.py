@@ -51,7 +51,9 @@ class SynthConfig(BaseModel):
         device: Warp device of the alignment (``cpu`` or ``cuda``).
         evolve: grow the template library from validated grasps between units.
         max_n_evo: only templates with n_evo <= this are sampled and evolved further.
-        aligner, refiner, validator, evolver: registered stage names.
+        aligner, refiner, validator, evolver: registered stage names (None: the stage of that
+            kind registered as the default on ``device``; the run's config.json records the
+            names used).
         align, refine, validate, evolve_config: extra config of each stage.
         sinks: registered sinks the stage outputs go to.
     """
@@ -73,10 +75,10 @@ class SynthConfig(BaseModel):
     device: str = "cpu"
     evolve: bool = True
     max_n_evo: int = Field(2, ge=0)
-    aligner: str = "warp"
-    refiner: str = "mujoco"
-    validator: str = "mujoco"
-    evolver: str = "contacts"
+    aligner: str | None = None
+    refiner: str | None = None
+    validator: str | None = None
+    evolver: str | None = None
     align: dict[str, Any] = Field(default_factory=dict)
     refine: dict[str, Any] = Field(default_factory=dict)
     validate_: dict[str, Any] = Field(default_factory=dict, alias="validate")
@@ -96,6 +98,20 @@ class SynthConfig(BaseModel):
         if not re.fullmatch(r"cpu|cuda(:\d+)?", v):
             raise ValueError(f"device {v!r} is not cpu, cuda or cuda:N (a GPU is 'cuda')")
         return v
+
+    def with_stages(self, registries: Any) -> SynthConfig:
+        """This config with every stage named: those left None get the registered default of
+        their kind on ``device``."""
+        from dexonomy_core.registries import STAGE_OPTIONS
+
+        fields = {"align": "aligner", "refine": "refiner", "validate": "validator", "evolve": "evolver"}
+        assert set(fields) == set(STAGE_OPTIONS)
+        update = {
+            f: registries.stages.default_name(kind, self.device)
+            for kind, f in fields.items()
+            if getattr(self, f) is None
+        }
+        return self.model_copy(update=update) if update else self
 
     def repeatable(self) -> dict[str, Any]:
         """The fields that define the run's results (a resumed run must match them)."""
@@ -241,6 +257,12 @@ def synthesize(
     from dexonomy_core.versions import versions
 
     started = time.perf_counter()
+    if registries is None:
+        from dexonomy_core.plugins import registries as installed
+
+        registries = installed()
+    regs = registries
+    config = config.with_stages(regs)
     out = Path(config.out)
     record = {"synth": config.repeatable(), "versions": versions()}
     claim = _check_run_folder(out, config)  # before loading anything: a mismatch is the cheapest error
@@ -262,11 +284,6 @@ def synthesize(
     objects = prepared_object_records(
         Path(config.objects_dir), ",".join(config.objects) if config.objects else None
     )
-    if registries is None:
-        from dexonomy_core.plugins import registries as installed
-
-        registries = installed()
-    regs = registries
     objects_dir = Path(config.objects_dir).resolve()
 
     per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))

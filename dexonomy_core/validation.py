@@ -225,7 +225,8 @@ def validate(
         out: if given, write ``validation.jsonl`` (one line per grasp: id, file, outcome) and
             ``summary.json`` there.
         include_rejected: a run: also judge attempts a refinement filter rejected after posing.
-        validator: the registered validate stage (default: the run's, else ``mujoco``).
+        validator: the registered validate stage (default: the run's, else the one registered
+            as the default on the config's ``device``, ``cpu`` if it names none).
         reader: the registered grasp reader for files (default: the first that claims them).
         config: further settings of the validate stage (a run's own are applied first).
         protocol: a named protocol of the validate stage (its config's ``preset``), e.g.
@@ -255,7 +256,7 @@ def validate(
     if len(paths) == 1 and is_run_folder(paths[0]):
         source = "run"
         records, synth, rejected = _run_records(paths[0], include_rejected)
-        validator = validator or synth.get("validator") or "mujoco"
+        validator = validator or synth.get("validator")
         stage_config.update({k: v for k, v in (synth.get("validate") or {}).items() if k != "friction"})
         groups.append((Path(synth["objects_dir"]), records))
         order = [r.id for r in records]
@@ -281,7 +282,8 @@ def validate(
     judged: dict[str, Grasp] = {}
     total = sum(len(records) for _, records in groups)
     done = 0
-    factory = regs.stages.get_stage("validate", validator or "mujoco")
+    validator = validator or regs.stages.default_name("validate", str(stage_config.get("device", "cpu")))
+    factory = regs.stages.get_stage("validate", validator)
     friction_name = friction
     loaded = _hand_of(hand, groups) if total else None
     for objects_dir, records in groups:
@@ -310,7 +312,7 @@ def validate(
     )
     if out is not None:
         report.out = Path(out)
-        _write(report, report.out, paths, hand, validator or "mujoco")
+        _write(report, report.out, paths, hand, validator)
     return report
 
 

@@ -51,7 +51,9 @@ def align_command(
     seed: int = typer.Option(0, "--seed", help="Seed of every random draw."),
     device: str = typer.Option("cpu", "--device", help="cpu, cuda or cuda:N."),
     only: Optional[str] = typer.Option(None, "--only", help="Comma-separated object ids."),  # noqa: UP045
-    aligner: str = typer.Option("warp", "--aligner", help="Registered align stage."),
+    aligner: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--aligner", help="Registered align stage (default: the device's)."
+    ),
     log: str = typer.Option("mcap", "--log", help="Comma-separated sinks ('' for none)."),
 ) -> None:
     """Align objects to a template's contacts: sample, optimise, filter; write the candidates."""
@@ -99,6 +101,8 @@ def align_command(
         hand=loaded, templates=library, objects=tuple(objs), objects_dir=objects.resolve(),
         seed=seed, device=device, registries=regs,
     )  # fmt: skip
+    aligner = aligner or regs.stages.default_name("align", device)
+    config["aligner"] = aligner
     stage = regs.stages.get_stage("align", aligner)({})
     sink_names = [s.strip() for s in log.split(",") if s.strip()]
     out.mkdir(parents=True, exist_ok=True)

@@ -150,10 +150,12 @@ def synth_command(
         "--protocol",
         help="A named validation protocol: dexgraspbench judges as DexGraspBench does (docs/protocol.md).",
     ),
-    aligner: str = typer.Option("warp", "--aligner", help="Registered align stage (`dexonomy stages list`)."),
-    refiner: str = typer.Option("mujoco", "--refiner", help="Registered refine stage."),
-    validator: str = typer.Option("mujoco", "--validator", help="Registered validate stage."),
-    evolver: str = typer.Option("contacts", "--evolver", help="Registered evolve stage."),
+    aligner: Optional[str] = typer.Option(  # noqa: UP045
+        None, "--aligner", help="Registered align stage (`dexonomy stages list`; default: the device's)."
+    ),
+    refiner: Optional[str] = typer.Option(None, "--refiner", help="Registered refine stage."),  # noqa: UP045
+    validator: Optional[str] = typer.Option(None, "--validator", help="Registered validate stage."),  # noqa: UP045
+    evolver: Optional[str] = typer.Option(None, "--evolver", help="Registered evolve stage."),  # noqa: UP045
 ) -> None:
     """Synthesise grasps of the given types: align, refine, validate, evolve; resumable."""
     import json

@@ -33,7 +33,9 @@ def validate_command(
         help="A run: also validate attempts a refinement filter rejected (they have poses, the run never validated them).",
     ),
     validator: str | None = typer.Option(
-        None, "--validator", help="Registered validate stage (default: the run's, else mujoco)."
+        None,
+        "--validator",
+        help="Registered validate stage (default: the run's, else the registered default).",
     ),
     reader: str | None = typer.Option(
         None, "--format", help="Registered grasp-file format (default: the first that claims the files)."

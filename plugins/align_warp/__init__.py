@@ -22,4 +22,4 @@ def _factory(config: Any) -> Any:
 
 @hookimpl
 def dexonomy_register_stages(registry: StageRegistry) -> None:
-    registry.add("align", "warp", _factory)
+    registry.add("align", "warp", _factory, default_for=("cpu", "cuda"))

@@ -26,4 +26,4 @@ def make_stage(config: Mapping[str, Any] | None = None) -> Any:
 
 @hookimpl
 def dexonomy_register_stages(registry: StageRegistry) -> None:
-    registry.add("evolve", "contacts", make_stage)
+    registry.add("evolve", "contacts", make_stage, default_for=("cpu", "cuda"))

@@ -32,7 +32,7 @@ def _stage_factory(config: Any) -> Any:
 @hookimpl
 def dexonomy_register_stages(registry: StageRegistry) -> None:
     """Register ``refine:mujoco``."""
-    registry.add("refine", "mujoco", _stage_factory)
+    registry.add("refine", "mujoco", _stage_factory, default_for=("cpu", "cuda"))
 
 
 __all__ = ["dexonomy_register_stages"]

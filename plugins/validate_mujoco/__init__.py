@@ -27,7 +27,7 @@ def _stage_factory(config: Any) -> Any:
 @hookimpl
 def dexonomy_register_stages(registry: StageRegistry) -> None:
     """Register ``validate:mujoco``."""
-    registry.add("validate", "mujoco", _stage_factory)
+    registry.add("validate", "mujoco", _stage_factory, default_for=("cpu",))
 
 
 __all__ = ["dexonomy_register_stages"]
