@@ -236,7 +236,13 @@ def test_a_mistyped_first_command_does_not_block_the_corrected_one(
         os.close(held)
     summary = synthesize(config)
     assert summary["attempts_requested"] == 2 * 4
-    assert json.loads((out / "config.json").read_text())["synth"] == config.repeatable()
+    from dexonomy_core.plugins import registries
+
+    # config.json records the stages the run used (each kind's registered default here)
+    assert (
+        json.loads((out / "config.json").read_text())["synth"]
+        == config.with_stages(registries()).repeatable()
+    )
     # once a unit is finished, another configuration is refused again
     with pytest.raises(ConfigError, match=r"another configuration.*attempts"):
         synthesize(
