@@ -132,6 +132,32 @@ def _slerp(q0: np.ndarray, q1: np.ndarray, t: float) -> np.ndarray:
     return (math.sin((1 - t) * theta) * q0 + math.sin(t * theta) * q1) / s
 
 
+def trajectory_waypoints(
+    poses: list[tuple[np.ndarray, np.ndarray]], targets: np.ndarray, config: MujocoValidateConfig
+) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, int]]:
+    """The pre-grasp → grasp → squeeze trajectory as waypoints, in order: (root target position
+    (3,), root target quaternion (4,), actuator targets (nu,), steps it is held).
+
+    Args:
+        poses: the three (root pose (7,), joints (n,)) hand poses.
+        targets: (3, nu) actuator targets of the three poses (``Scene.actuator_targets``).
+        config: ``segment_steps`` and ``waypoints`` (0: a new target every step).
+    """
+    n = config.segment_steps
+    waypoints = config.waypoints or n
+    hold = n // waypoints
+    out = []
+    for seg in range(len(poses) - 1):
+        (r0, _), (r1, _) = poses[seg], poses[seg + 1]
+        t0, t1 = targets[seg], targets[seg + 1]
+        for j in range(1, waypoints + 1):
+            a = j / waypoints
+            out.append(
+                ((1 - a) * r0[:3] + a * r1[:3], _slerp(r0[3:], r1[3:], a), (1 - a) * t0 + a * t1, hold)
+            )
+    return out
+
+
 class GraspValidator:
     """Validate grasps in one compiled scene (one hand, one object at one scale).
 
@@ -204,23 +230,16 @@ class GraspValidator:
         d.ctrl[:] = targets[0]
         mujoco.mj_forward(m, d)
         mocap = scene.root_mocap_id
-        n = self.config.segment_steps
-        waypoints = self.config.waypoints or n  # 0: a new target every step
-        hold = n // waypoints
         steps = 0
-        for seg in range(len(poses) - 1):
-            (r0, _), (r1, _) = poses[seg], poses[seg + 1]
-            t0, t1 = targets[seg], targets[seg + 1]
-            for j in range(1, waypoints + 1):
-                a = j / waypoints
-                d.mocap_pos[mocap] = (1 - a) * r0[:3] + a * r1[:3]
-                d.mocap_quat[mocap] = _slerp(r0[3:], r1[3:], a)
-                d.ctrl[:] = (1 - a) * t0 + a * t1
-                if self.config.waypoints:
-                    mujoco.mj_forward(m, d)  # as DexGraspBench does at each waypoint
-                for _ in range(hold):
-                    mujoco.mj_step(m, d)
-            steps += n
+        for pos, quat, ctrl, hold in trajectory_waypoints(poses, targets, self.config):
+            d.mocap_pos[mocap] = pos
+            d.mocap_quat[mocap] = quat
+            d.ctrl[:] = ctrl
+            if self.config.waypoints:
+                mujoco.mj_forward(m, d)  # as DexGraspBench does at each waypoint
+            for _ in range(hold):
+                mujoco.mj_step(m, d)
+            steps += hold
         for _ in range(self.config.settle_steps):
             mujoco.mj_step(m, d)
         return steps + self.config.settle_steps
@@ -306,6 +325,56 @@ class GraspValidator:
 
     # ------------------------------------------------------------------ the protocol
 
+    def inputs(
+        self,
+        obj_pose: np.ndarray,
+        pregrasp_qpos: np.ndarray,
+        grasp_qpos: np.ndarray,
+        squeeze_qpos: np.ndarray,
+    ) -> tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]]]:
+        """The checked, normalised object pose and the three (root, joints) hand poses
+        (arguments as :meth:`validate`); raises ConfigError on a wrong shape or a non-finite value."""
+        obj_pose = np.asarray(obj_pose, dtype=np.float64)
+        if obj_pose.shape != (7,) or not np.isfinite(obj_pose).all():
+            raise ConfigError(
+                f"obj_pose has shape {obj_pose.shape} (or non-finite values), expected (7,)",
+                "pass position + quaternion w,x,y,z",
+            )
+        obj_pose = obj_pose.copy()
+        obj_pose[3:] = normalise_quat(obj_pose[3:])
+        poses = [
+            self._split(x, label)
+            for x, label in zip((pregrasp_qpos, grasp_qpos, squeeze_qpos), POSES, strict=True)
+        ]
+        return obj_pose, poses
+
+    def precheck(self, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]) -> ValidationOutcome:
+        """The checks before any simulation (penetration of the object and of the hand itself):
+        a successful outcome (penetrations recorded) or the failed one (``filter == "penetration"``)."""
+        cfg = self.config
+        out = ValidationOutcome(success=True)
+        out.penetration, self_penetration = self._penetrations(obj_pose, poses)
+        checked = np.array([label in cfg.penetration_poses for label in POSES])
+        worst = int(np.argmax(np.where(checked, out.penetration, -np.inf)))
+        worst_self = int(np.argmax(np.where(checked, self_penetration, -np.inf)))
+        if out.penetration[worst] > cfg.max_penetration_m:
+            out.reason = (
+                f"hand penetrates the object {out.penetration[worst] * 100:.1f} cm at the {POSES[worst]} pose "
+                f"(limit {cfg.max_penetration_m * 100:g} cm)"
+            )
+        elif (
+            cfg.max_self_penetration_m is not None
+            and self_penetration[worst_self] > cfg.max_self_penetration_m
+        ):
+            out.reason = (
+                f"hand penetrates itself {self_penetration[worst_self] * 100:.1f} cm at the"
+                f" {POSES[worst_self]} pose (limit {cfg.max_self_penetration_m * 100:g} cm)"
+            )
+        if out.reason:
+            out.success = False
+            out.filter = "penetration"
+        return out
+
     def validate(
         self,
         obj_pose: np.ndarray,
@@ -333,39 +402,9 @@ class GraspValidator:
         start = time.perf_counter()
         cpu_start = time.process_time()
         cfg = self.config
-        obj_pose = np.asarray(obj_pose, dtype=np.float64)
-        if obj_pose.shape != (7,) or not np.isfinite(obj_pose).all():
-            raise ConfigError(
-                f"obj_pose has shape {obj_pose.shape} (or non-finite values), expected (7,)",
-                "pass position + quaternion w,x,y,z",
-            )
-        obj_pose = obj_pose.copy()
-        obj_pose[3:] = normalise_quat(obj_pose[3:])
-        poses = [
-            self._split(x, label)
-            for x, label in zip((pregrasp_qpos, grasp_qpos, squeeze_qpos), POSES, strict=True)
-        ]
-        out = ValidationOutcome(success=True)
-        out.penetration, self_penetration = self._penetrations(obj_pose, poses)
-        checked = np.array([label in cfg.penetration_poses for label in POSES])
-        worst = int(np.argmax(np.where(checked, out.penetration, -np.inf)))
-        worst_self = int(np.argmax(np.where(checked, self_penetration, -np.inf)))
-        if out.penetration[worst] > cfg.max_penetration_m:
-            out.reason = (
-                f"hand penetrates the object {out.penetration[worst] * 100:.1f} cm at the {POSES[worst]} pose "
-                f"(limit {cfg.max_penetration_m * 100:g} cm)"
-            )
-        elif (
-            cfg.max_self_penetration_m is not None
-            and self_penetration[worst_self] > cfg.max_self_penetration_m
-        ):
-            out.reason = (
-                f"hand penetrates itself {self_penetration[worst_self] * 100:.1f} cm at the"
-                f" {POSES[worst_self]} pose (limit {cfg.max_self_penetration_m * 100:g} cm)"
-            )
-        if out.reason:
-            out.success = False
-            out.filter = "penetration"
+        obj_pose, poses = self.inputs(obj_pose, pregrasp_qpos, grasp_qpos, squeeze_qpos)
+        out = self.precheck(obj_pose, poses)
+        if not out.success:
             out.seconds = time.perf_counter() - start
             out.cpu_seconds = time.process_time() - cpu_start
             return out
@@ -394,15 +433,7 @@ class GraspValidator:
                 final,
                 early,
             )
-            failure = ""
-            if not stable:
-                failure, text = "unstable", f"simulation became unstable under {name}"
-            elif disp > cfg.max_displacement_m:
-                failure = "displacement"
-                text = f"moved {disp * 100:.1f} cm under {name} (limit {cfg.max_displacement_m * 100:g} cm)"
-            elif rot > cfg.max_rotation_rad:
-                failure = "rotation"
-                text = f"rotated {math.degrees(rot):.1f}° under {name} (limit {cfg.max_rotation_deg:g}°)"
+            failure, text = direction_failure(cfg, name, disp, rot, stable)
             if failure and out.success:
                 out.success, out.filter, out.failed_direction, out.reason = False, failure, name, text
             if failure and cfg.stop_on_failure and not naive:
@@ -411,6 +442,26 @@ class GraspValidator:
         out.seconds = time.perf_counter() - start
         out.cpu_seconds = time.process_time() - cpu_start
         return out
+
+
+def direction_failure(
+    config: MujocoValidateConfig, name: str, disp: float, rot: float, stable: bool
+) -> tuple[str, str]:
+    """(filter, reason) of one direction's result (``("", "")`` when it held): unstable, moved past
+    ``max_displacement_m`` or rotated past ``max_rotation_deg``, checked in that order."""
+    if not stable:
+        return "unstable", f"simulation became unstable under {name}"
+    if disp > config.max_displacement_m:
+        return (
+            "displacement",
+            f"moved {disp * 100:.1f} cm under {name} (limit {config.max_displacement_m * 100:g} cm)",
+        )
+    if rot > config.max_rotation_rad:
+        return (
+            "rotation",
+            f"rotated {math.degrees(rot):.1f}° under {name} (limit {config.max_rotation_deg:g}°)",
+        )
+    return "", ""
 
 
 def scene_for(hand: Any, pieces: list[np.ndarray], config: MujocoValidateConfig) -> Scene:

@@ -53,6 +53,11 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
             self._pool = ValidationPool(self.config, self.config.jobs)
         return self._pool
 
+    def _outcomes(self, jobs: list[ValidationJob]) -> list[ValidationOutcome]:
+        """One outcome per job, in order (a subclass may simulate them another way)."""
+        # validate_jobs runs a batch of one here; the pool's processes start only when needed
+        return validate_jobs(jobs, self.config, cache=self._cache, pool=self._workers())
+
     def _job(self, r: RefinedGrasp) -> ValidationJob:
         if r.pregrasp is None or r.grasp is None or r.squeeze is None:
             raise ConfigError(
@@ -60,7 +65,7 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
             )
         if not self.config.objects_dir:
             raise ConfigError(
-                "validate:mujoco needs objects_dir", "set objects_dir to the prepared objects folder"
+                f"validate:{self.name} needs objects_dir", "set objects_dir to the prepared objects folder"
             )
         hand_joints = list(self._cache.hand(r.hand).joint_names)
         order = np.arange(len(hand_joints))
@@ -97,8 +102,7 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 jobs.append(self._job(r))
             except ConfigError as exc:
                 outcomes[r.id] = ValidationOutcome(success=False, reason=str(exc), filter="input")
-        # validate_jobs runs a batch of one here; the pool's processes start only when needed
-        verdicts = validate_jobs(jobs, self.config, cache=self._cache, pool=self._workers())
+        verdicts = self._outcomes(jobs)
         for job, outcome in zip(jobs, verdicts, strict=True):
             outcomes[job.id] = outcome
         kept: list[Grasp] = []
