@@ -1,0 +1,177 @@
+"""The ``validate:mjwarp`` stage on Warp's CPU device: the conformance suite, the CPU validator's
+verdicts and records on real Allegro grasps, and its one-line errors.
+
+MuJoCo Warp compiles its kernels on the first step (about a minute on 2 cores, then cached in
+``WARP_CACHE_PATH``); the grasps are simulated once per module and shared by the tests.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
+
+from dexonomy_core.errors import ConfigError
+from dexonomy_core.records.grasp import DIRECTIONS, HandPose, RefinedGrasp
+from dexonomy_core.stages.conformance import StageConformance
+
+pytest.importorskip("mujoco_warp", reason="validate:mjwarp needs mujoco-warp (pip install 'dexonomy[gpu]')")
+
+EDGE = 0.04
+SCALE = EDGE / 2 * math.sqrt(3)  # the normalised cube has an AABB diagonal of 2
+CPU = {"device": "cpu"}
+
+
+def refined(gid: str, g: dict, object_id: str = "cube") -> RefinedGrasp:
+    return RefinedGrasp(
+        id=gid,
+        hand="allegro",
+        object_id=object_id,
+        scale=SCALE,
+        template="fingertip_test",
+        grasp_type="fingertip",
+        T_world_obj=g["obj_pose"],
+        joint_names=tuple(f"{f}j{i}" for f in ("ff", "mf", "rf", "th") for i in range(4)),
+        pregrasp=HandPose.from_qpos(g["pregrasp"]),
+        grasp=HandPose.from_qpos(g["grasp"]),
+        squeeze=HandPose.from_qpos(g["squeeze"]),
+    )
+
+
+_WORLD: dict = {}
+
+
+def _world() -> dict:
+    """A cube object folder and real Allegro grasps of it (closed on it in simulation), once."""
+    if not _WORLD:
+        import atexit
+        import shutil
+        import tempfile
+        from pathlib import Path
+
+        from dexonomy_core.hand import load_hand
+
+        root = Path(tempfile.mkdtemp(prefix="dexonomy-mjwarp-"))
+        atexit.register(shutil.rmtree, root, True)
+        write_object_folder(root, "cube", [box_vertices(EDGE) / SCALE])
+        hand = load_hand("allegro")
+        g = allegro_box_grasp(hand, edge=EDGE)
+        loose = allegro_box_grasp(hand, edge=EDGE, squeeze=0.0, gap=0.06)
+        away = g["obj_pose"].copy()
+        away[0] += 0.15
+        deep = g["obj_pose"].copy()
+        deep[0] -= 0.025  # the cube pushed 2.5 cm into the palm
+        grasps = {
+            "holds": g,
+            "no_squeeze": {**g, "squeeze": g["grasp"]},
+            "loose": loose,
+            "away": {**g, "obj_pose": away},
+            "deep": {**g, "obj_pose": deep},
+        }
+        _WORLD.update(root=root, grasps=grasps)
+    return _WORLD
+
+
+def _batch(names=None) -> list[RefinedGrasp]:
+    grasps = _world()["grasps"]
+    return [refined(n, grasps[n]) for n in (names or grasps)] + [refined("ghost", grasps["holds"], "nope")]
+
+
+def _stage(name: str, **config):
+    from dexonomy_core.plugins import registries
+
+    factory = registries().stages.get_stage("validate", name)
+    return factory({"objects_dir": str(_world()["root"]), **config})
+
+
+@pytest.fixture(scope="module")
+def judged() -> dict:
+    """friction -> validator -> id -> (kept?, the Grasp record), for the CPU and MuJoCo Warp stages."""
+    out: dict = {}
+    for friction in ("normal", "hard"):
+        for name, extra in (("mujoco", {}), ("mjwarp", CPU)):
+            result = _stage(name, friction=friction, **extra).run(_batch())
+            records = {g.id: (True, g) for g in result.output}
+            records.update({d.id: (False, d.record) for d in result.drops})
+            out.setdefault(friction, {})[name] = (result, records)
+    return out
+
+
+@pytest.mark.parametrize("friction", ["normal", "hard"])
+def test_verdicts_and_records_match_the_cpu_validator(judged, friction):
+    """Same kept/dropped grasps, filters, failed directions and record layout as validate:mujoco
+    on real grasps that hold, slip out without a squeeze, start out of the hand or too deep."""
+    (cpu_result, cpu), (warp_result, warp) = judged[friction]["mujoco"], judged[friction]["mjwarp"]
+    assert set(cpu) == set(warp) and len(cpu) == 6
+    assert warp["holds"][0] and cpu["holds"][0]
+    assert not warp["away"][0] and not warp["deep"][0] and not warp["ghost"][0]
+    for gid in cpu:
+        (ok_c, c), (ok_w, w) = cpu[gid], warp[gid]
+        assert ok_c == ok_w, f"{gid}: CPU {c.validation.reason!r}, MuJoCo Warp {w.validation.reason!r}"
+        fc, fw = c.failed_stage, w.failed_stage
+        assert (fc.filter if fc else "") == (fw.filter if fw else ""), gid
+        assert w.validation is not None and w.validation.friction == friction
+        assert w.verdicts[0].stage == "validate" and w.verdicts[0].name == "mjwarp"
+        # the record as on the CPU: directions after the failed one not simulated (NaN)
+        simulated = ~np.isnan(w.validation.displacement)
+        if fw is None or fw.filter == "displacement" or fw.filter == "rotation":
+            failed = DIRECTIONS.index(w.validation.reason.split(" under ")[1].split()[0]) if fw else 5
+            assert simulated[: failed + 1].all() and not simulated[failed + 1 :].any(), gid
+        else:
+            assert not simulated.any(), gid
+    assert warp["deep"][1].failed_stage.reason == cpu["deep"][1].failed_stage.reason  # same precheck
+    assert "no convex pieces" in warp["ghost"][1].failed_stage.reason
+    held = warp["holds"][1].validation
+    assert np.all(held.displacement < 0.05) and held.sim_steps > 200
+    assert warp_result.removed_by() == cpu_result.removed_by()
+
+
+class TestMjwarpValidateConformance(StageConformance):
+    config = CPU
+
+    def make_stage(self, config):
+        return _stage("mjwarp", **config)
+
+    def make_input(self):
+        return _batch(["holds", "no_squeeze"])
+
+
+def test_an_overflow_of_the_contact_buffer_is_an_error_not_a_warning():
+    with pytest.raises(ConfigError, match="ran out of contacts") as err:
+        _stage("mjwarp", nconmax=1, **CPU).run(_batch(["holds"]))
+    assert "\n" not in str(err.value) and "nconmax" in str(err.value)
+
+
+def test_bad_settings_are_one_line_errors(monkeypatch):
+    import sys
+
+    with pytest.raises(ConfigError, match="device") as err:
+        _stage("mjwarp", device="gpu")
+    assert "\n" not in str(err.value)
+    with pytest.raises(ConfigError, match="timestep"):
+        _stage("mjwarp", timestep=0.003, **CPU)
+    from dexonomy_core.warp_support import import_warp
+
+    wp = import_warp()
+    if not wp.is_cuda_available():
+        with pytest.raises(ConfigError, match="no CUDA device") as err:
+            _stage("mjwarp", device="cuda")
+        assert "\n" not in str(err.value)
+    monkeypatch.setitem(sys.modules, "mujoco_warp", None)  # as if not installed
+    with pytest.raises(ConfigError, match=r"pip install 'dexonomy\[gpu\]'") as err:
+        _stage("mjwarp", **CPU)
+    assert "\n" not in str(err.value)
+
+
+@pytest.mark.gpu
+def test_cuda_gives_the_cpu_validators_verdicts():
+    from dexonomy_core.warp_support import import_warp
+
+    if not import_warp().is_cuda_available():
+        pytest.skip("no CUDA device")
+    for friction in ("normal", "hard"):
+        cpu = _stage("mujoco", friction=friction).run(_batch())
+        gpu = _stage("mjwarp", friction=friction, device="cuda").run(_batch())
+        assert [g.id for g in gpu.output] == [g.id for g in cpu.output]
