@@ -81,48 +81,124 @@ def check_device(device: str) -> None:
         )
 
 
-class WarpScene:
-    """One scene on the Warp device; :meth:`run` validates a batch of its grasps.
+FAR = 100.0
+"""Metres along x the pieces of the other object-scales of a batch are moved in each world:
+beyond any contact, so they take no part in it."""
+
+Item = tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]], ValidationOutcome]
+"""One grasp to simulate: object pose, the three hand poses, its precheck outcome (completed)."""
+
+_PER_WORLD = (
+    "body_mass",
+    "body_subtreemass",
+    "body_inertia",
+    "body_ipos",
+    "body_iquat",
+    "body_invweight0",
+    "dof_invweight0",
+)
+"""Model fields that depend on the object's pieces (its inertia), set per world in a batch of
+several object-scales from each one's own compiled scene."""
+
+
+def _set_options(m: Any, config: MjwarpValidateConfig) -> None:
+    m.opt.timestep = config.timestep
+    m.opt.integrator = {"euler": 0, "implicit": 2, "implicitfast": 3}[config.integrator]
+    m.opt.cone = {"pyramidal": 0, "elliptic": 1}[config.cone]
+    m.opt.impratio = config.impratio
+    m.opt.solver = {"cg": 1, "newton": 2}[config.solver]
+    m.opt.iterations = config.iterations
+    m.opt.ls_iterations = config.ls_iterations
+    m.opt.tolerance = config.tolerance
+    m.opt.noslip_iterations = 0  # MuJoCo Warp has no no-slip solver
+
+
+class WarpBatch:
+    """Grasps of one hand and one or more object-scales, as the worlds of one MuJoCo Warp batch.
+
+    With one object-scale the model is the CPU validator's scene. With several, it is the
+    validation scene (:func:`scene_for`) of the hand with the convex pieces of all of them on
+    the one object body; in each world the pieces of the other object-scales are moved
+    :data:`FAR` away, and the object's inertia and the inverse weights derived from it are
+    those of the world's own object-scale compiled alone (:data:`_PER_WORLD`).
 
     Args:
-        cpu: the CPU validator of the scene (its scene, prechecks and actuator targets).
+        hand: the loaded hand (``load_hand(name, variant=config.hand_variant)``).
+        units: per object-scale: its CPU validator (scene, prechecks, actuator targets), the
+            folder and scale of its object, and the grasps to simulate.
         config: protocol, solver and batch settings.
     """
 
-    def __init__(self, cpu: GraspValidator, config: MjwarpValidateConfig) -> None:
+    def __init__(
+        self,
+        hand: Any,
+        units: list[tuple[GraspValidator, tuple[str, float], list[Item]]],
+        config: MjwarpValidateConfig,
+    ) -> None:
         import mujoco
+        from dexonomy_plugins.validate_mujoco.engine import scene_for
+
+        from dexonomy_core.sim.scene import load_convex_pieces
 
         self.wp, self.mjw = import_mjwarp()
-        self.cpu = cpu
         self.config = config
         self.device = config.device
-        m = copy.copy(cpu.model)  # the CPU validator keeps its own options
-        m.opt.timestep = config.timestep
-        m.opt.integrator = {"euler": 0, "implicit": 2, "implicitfast": 3}[config.integrator]
-        m.opt.cone = {"pyramidal": 0, "elliptic": 1}[config.cone]
-        m.opt.impratio = config.impratio
-        m.opt.solver = {"cg": 1, "newton": 2}[config.solver]
-        m.opt.iterations = config.iterations
-        m.opt.ls_iterations = config.ls_iterations
-        m.opt.tolerance = config.tolerance
-        m.opt.noslip_iterations = 0
-        self.mjm = m
+        self.items: list[Item] = [it for _, _, items in units for it in items]
+        self.cpu = [v for v, _, items in units for _ in items]  # the CPU validator of each grasp
+        G = len(self.items)
+        fields: dict[str, np.ndarray] = {}
+        if len(units) == 1:
+            pack = units[0][0].scene
+        else:
+            pieces: list[np.ndarray] = []
+            spans = []
+            for _, (folder, scale), _ in units:
+                own = load_convex_pieces(folder, scale)
+                spans.append((len(pieces), len(pieces) + len(own)))
+                pieces += own
+            pack = scene_for(hand, pieces, config)
+            obj = pack.object_geom_ids
+            geom_pos = np.repeat(pack.model.geom_pos[None], G, axis=0)
+            g = 0
+            for (v, _, items), (lo, hi) in zip(units, spans, strict=True):
+                own_model = v.model
+                if not np.allclose(
+                    own_model.geom_pos[v.scene.object_geom_ids], pack.model.geom_pos[obj[lo:hi]]
+                ):
+                    raise ConfigError(
+                        "validate:mjwarp: an object's pieces compiled differently in a batch of several",
+                        "set worlds to 6 x the largest number of grasps of one object-scale",
+                    )
+                geom_pos[g : g + len(items), np.concatenate([obj[:lo], obj[hi:]]), 0] += FAR
+                for name in _PER_WORLD:
+                    value = getattr(own_model, name)
+                    fields.setdefault(name, np.empty((G, *value.shape)))[g : g + len(items)] = value
+                g += len(items)
+            fields["geom_pos"] = geom_pos
+        m = copy.copy(pack.model)  # the CPU validators keep their own options
+        _set_options(m, config)
+        self.mjm, self.scene = m, pack
         with self.wp.ScopedDevice(self.device):
             self.model = self.mjw.put_model(m)
             self.model.opt.warn_overflow = int(self.mjw.OverflowType.BADQACC)  # detect it, print nothing else
+            for name, value in fields.items():  # world w reads row w % G of a batched field
+                dtype = getattr(self.model, name).dtype
+                setattr(self.model, name, self.wp.array(value.astype(np.float32), dtype=dtype))
         self._state_sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)
         self._state_size = mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_INTEGRATION)
-        self._scratch = mujoco.MjData(cpu.model)
+        self._scratch = mujoco.MjData(units[0][0].model)
 
     # ------------------------------------------------------------------ host-side preparation
 
-    def _start(self, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]) -> tuple[Any, ...]:
+    def _start(
+        self, cpu: GraspValidator, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]
+    ) -> tuple[Any, ...]:
         """The CPU validator's starting state of one grasp (qpos, mocap pos, mocap quat, ctrl)
         and its waypoints."""
         import mujoco
 
-        scene, d = self.cpu.scene, self._scratch
-        mujoco.mj_resetData(self.cpu.model, d)
+        scene, d = cpu.scene, self._scratch
+        mujoco.mj_resetData(cpu.model, d)
         targets = scene.actuator_targets(np.stack([q for _, q in poses]))
         scene.set_hand(d, poses[0][0], poses[0][1])
         scene.set_object_pose(d, obj_pose)
@@ -173,23 +249,15 @@ class WarpScene:
                     f"raise nconmax (now {self.config.nconmax}) / njmax (now {self.config.njmax})",
                 )
 
-    def run(
-        self, items: list[tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]], ValidationOutcome]]
-    ) -> None:
-        """Simulate every grasp of ``items`` (object pose, hand poses, its precheck outcome,
-        completed in place), ``config.worlds // 6`` grasps at a time."""
-        per_batch = max(1, self.config.worlds // 6)
-        for k in range(0, len(items), per_batch):
-            self._run_batch(items[k : k + per_batch])
-
-    def _run_batch(
-        self, items: list[tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]], ValidationOutcome]]
-    ) -> None:
-        wp, mjw, cfg, scene = self.wp, self.mjw, self.config, self.cpu.scene
+    def run(self) -> None:
+        """Simulate every grasp of the batch (worlds: its grasps, then six per grasp, direction
+        by direction), completing each outcome in place."""
+        wp, mjw, cfg, scene = self.wp, self.mjw, self.config, self.scene
+        items = self.items
         from dexonomy_plugins.validate_mjwarp import kernels as kern
 
         G = len(items)
-        starts = [self._start(obj, poses) for obj, poses, _ in items]
+        starts = [self._start(c, obj, poses) for c, (obj, poses, _) in zip(self.cpu, items, strict=True)]
         pos, quat, ctrl = self._schedule([s[4] for s in starts])
         T = pos.shape[0]
         a, v = scene.object_qpos_adr, scene.object_dof_adr
@@ -218,9 +286,11 @@ class WarpScene:
 
             W = 6 * G
             d6 = self._data(W)
-            mjw.set_state(m, d6, wp.array(np.repeat(state.numpy(), 6, axis=0), dtype=float), self._state_sig)
+            mjw.set_state(m, d6, wp.array(np.tile(state.numpy(), (6, 1)), dtype=float), self._state_sig)
             xfrc = np.zeros((W, self.mjm.nbody, 6), dtype=np.float32)
-            xfrc[:, scene.object_body_id, :3] = np.tile(_UNIT * scene.object_mass * cfg.force_per_kg, (G, 1))
+            xfrc[:, scene.object_body_id, :3] = np.repeat(
+                _UNIT * scene.object_mass * cfg.force_per_kg, G, axis=0
+            )
             d6.xfrc_applied.assign(xfrc)
             total = round(cfg.duration_s / cfg.timestep)
             dt = cfg.timestep
@@ -249,7 +319,7 @@ class WarpScene:
                 ],
                 dtype=int,
             )
-            start = wp.array(np.repeat(start_pose, 6, axis=0).astype(np.float32), dtype=float)
+            start = wp.array(np.tile(start_pose, (6, 1)).astype(np.float32), dtype=float)
             status = wp.zeros(W, dtype=int)
             worst_d2 = wp.zeros(W, dtype=float)
             worst_dot = wp.ones(W, dtype=float)
@@ -263,18 +333,18 @@ class WarpScene:
                 wp.launch(
                     kern.check,
                     dim=W,
-                    inputs=[i, d6.qpos, d6.qvel, d6.overflow, badqacc, a, v, start, lim, ints],
+                    inputs=[i, G, d6.qpos, d6.qvel, d6.overflow, badqacc, a, v, start, lim, ints],
                     outputs=[status, worst_d2, worst_dot, last_d2, rest_since, steps, early],
                 )
                 if i % _CHECK_ACTIVE_EVERY == 0 and not (status.numpy() == kern.RUNNING).any():
                     break
             self._check_overflow(d6, "forces")
-            st = status.numpy().reshape(G, 6)
-            wd2 = worst_d2.numpy().astype(np.float64).reshape(G, 6)
-            wdot = worst_dot.numpy().astype(np.float64).reshape(G, 6)
-            ld2 = last_d2.numpy().astype(np.float64).reshape(G, 6)
-            n_steps = steps.numpy().reshape(G, 6)
-            ex = early.numpy().reshape(G, 6).astype(bool)
+            st = status.numpy().reshape(6, G).T
+            wd2 = worst_d2.numpy().astype(np.float64).reshape(6, G).T
+            wdot = worst_dot.numpy().astype(np.float64).reshape(6, G).T
+            ld2 = last_d2.numpy().astype(np.float64).reshape(6, G).T
+            n_steps = steps.numpy().reshape(6, G).T
+            ex = early.numpy().reshape(6, G).T.astype(bool)
         for g, (_, _, out) in enumerate(items):
             out.approach_displacement = float(np.linalg.norm(after[g, :3] - start_pose[g, :3]))
             out.steps = T

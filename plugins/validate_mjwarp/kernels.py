@@ -46,6 +46,7 @@ def set_targets(
 @wp.kernel
 def check(
     i: int,
+    G: int,
     qpos: wp.array2d(dtype=float),
     qvel: wp.array2d(dtype=float),
     overflow: wp.array(dtype=int),
@@ -97,9 +98,9 @@ def check(
         else:
             status[w] = EXCEEDED
         if ints[6] != 0:  # stop_on_failure: the later directions of this grasp never run
-            k = w % 6
+            k = w // G  # worlds are direction-major: w = k * G + grasp
             for j in range(k + 1, 6):
-                wp.atomic_max(status, w - k + j, STOPPED)
+                wp.atomic_max(status, w + (j - k) * G, STOPPED)
         return
     if i >= total:
         if bad:

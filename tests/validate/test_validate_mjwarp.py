@@ -55,7 +55,8 @@ def _world() -> dict:
 
         root = Path(tempfile.mkdtemp(prefix="dexonomy-mjwarp-"))
         atexit.register(shutil.rmtree, root, True)
-        write_object_folder(root, "cube", [box_vertices(EDGE) / SCALE])
+        for name in ("cube", "cube2"):  # the same cube under two ids: two object-scales
+            write_object_folder(root, name, [box_vertices(EDGE) / SCALE])
         hand = load_hand("allegro")
         g = allegro_box_grasp(hand, edge=EDGE)
         loose = allegro_box_grasp(hand, edge=EDGE, squeeze=0.0, gap=0.06)
@@ -76,7 +77,10 @@ def _world() -> dict:
 
 def _batch(names=None) -> list[RefinedGrasp]:
     grasps = _world()["grasps"]
-    return [refined(n, grasps[n]) for n in (names or grasps)] + [refined("ghost", grasps["holds"], "nope")]
+    if names:
+        return [refined(n, grasps[n]) for n in names]
+    twins = [refined(f"{n}@cube2", grasps[n], "cube2") for n in ("holds", "no_squeeze")]
+    return [refined(n, grasps[n]) for n in grasps] + twins + [refined("ghost", grasps["holds"], "nope")]
 
 
 def _stage(name: str, **config):
@@ -104,7 +108,7 @@ def test_verdicts_and_records_match_the_cpu_validator(judged, friction):
     """Same kept/dropped grasps, filters, failed directions and record layout as validate:mujoco
     on real grasps that hold, slip out without a squeeze, start out of the hand or too deep."""
     (cpu_result, cpu), (warp_result, warp) = judged[friction]["mujoco"], judged[friction]["mjwarp"]
-    assert set(cpu) == set(warp) and len(cpu) == 6
+    assert set(cpu) == set(warp) and len(cpu) == 8
     assert warp["holds"][0] and cpu["holds"][0]
     assert not warp["away"][0] and not warp["deep"][0] and not warp["ghost"][0]
     for gid in cpu:
@@ -126,6 +130,17 @@ def test_verdicts_and_records_match_the_cpu_validator(judged, friction):
     held = warp["holds"][1].validation
     assert np.all(held.displacement < 0.05) and held.sim_steps > 200
     assert warp_result.removed_by() == cpu_result.removed_by()
+
+
+def test_object_scales_batched_together_do_not_touch_each_other(judged):
+    """Two object-scales in one batch (the same cube under two ids, so any piece of the other
+    one left in reach would double the contacts): each grasp moves as its twin does."""
+    for friction in ("normal", "hard"):
+        _, warp = judged[friction]["mjwarp"]
+        for name in ("holds", "no_squeeze"):
+            a, b = warp[name][1].validation, warp[f"{name}@cube2"][1].validation
+            assert a.success == b.success and a.reason == b.reason
+            np.testing.assert_allclose(a.displacement, b.displacement, atol=1e-6)
 
 
 class TestMjwarpValidateConformance(StageConformance):
