@@ -30,6 +30,8 @@ class MjwarpValidateStage(MujocoValidateStage):
         super().__init__(config)
         import_mjwarp()
         check_device(self.config.device)
+        self.batch_worlds: list[int] = []
+        """Worlds of each batch of the last call (six per simulated grasp)."""
 
     def _workers(self) -> None:
         return None  # one device runs every batch
@@ -48,8 +50,10 @@ class MjwarpValidateStage(MujocoValidateStage):
             out = outcomes[i] = validator.precheck(obj, poses)
             if out.success:
                 units.setdefault(job.scene_key, (validator, []))[1].append((obj, poses, out))
+        self.batch_worlds = []
         for hand, batch in self._batches(units):
             WarpBatch(self._cache.hand(hand), batch, self.config).run()
+            self.batch_worlds.append(6 * sum(len(items) for _, _, items in batch))
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         done = [o for o in outcomes if o is not None]
         for o in done:  # the call's time, shared out over its grasps

@@ -12,9 +12,14 @@ run's ``config.json``). Every attempt that reached the run's validation is a gra
 (``validate:mujoco``, ``--jobs`` processes, its default settings) once, then the MuJoCo Warp
 validator (``validate:mjwarp``) once per variant (a JSON object of its settings over the
 defaults; calibration compares several). The first MuJoCo Warp batch compiles Warp's kernels
-(tens of seconds on a CPU, minutes on a fresh GPU machine): a one-grasp warm-up runs first
-and is timed apart. Rates are grasps over wall time, penetration failures (no simulation)
+(tens of seconds on a CPU, minutes on a fresh GPU machine): a warm-up batch per hand runs
+first and is timed apart. Rates are grasps over wall time, penetration failures (no simulation)
 included, as a run sees them.
+
+For a machine without the runs (the GPU machine), ``--export-records FILE`` writes the chosen
+grasps (poses only) to one file that replaces the RUN arguments there, with ``--objects-dir``
+naming the prepared objects; ``--save-cpu FILE`` / ``--load-cpu FILE`` keep the CPU
+validator's verdicts and times between calls, and ``--warmup-only`` just compiles the kernels.
 """
 
 from __future__ import annotations
@@ -26,18 +31,29 @@ import sys
 import time
 from collections import defaultdict
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import print_table, write_json
 
 
-def load_grasps(runs: list[str], per_run: int, seed: int) -> list[tuple[str, str, list[Any]]]:
-    """(run name, objects folder, refined-grasp records) per run."""
+def load_grasps(
+    runs: list[str], per_run: int, seed: int, objects_dir: str | None = None
+) -> list[tuple[str, str, list[Any]]]:
+    """(run name, objects folder, refined-grasp records) per run (a ``.pkl`` of
+    ``--export-records`` stands for the runs it was made from)."""
+    import dataclasses
+    import pickle
+
     from dexonomy_core.validation import _run_records
 
     out = []
     for run in runs:
+        if run.endswith(".pkl"):
+            for name, folder, records in pickle.loads(Path(run).read_bytes()):
+                out.append((name, objects_dir or folder, records))
+            continue
         records, synth, _ = _run_records(Path(run), False)
         if per_run and per_run < len(records):  # whole object-scales: a batch is one's grasps
             units: dict[tuple[str, float], list[Any]] = defaultdict(list)
@@ -50,14 +66,17 @@ def load_grasps(runs: list[str], per_run: int, seed: int) -> list[tuple[str, str
                 if len(records) >= per_run:
                     break
                 records += units[k]
-        out.append((Path(run).name, str(synth["objects_dir"]), records))
+        name = f"{Path(run).parent.name}/{Path(run).name}"  # ids are unique within a run only
+        records = [dataclasses.replace(r, id=f"{name}/{r.id}") for r in records]
+        out.append((name, objects_dir or str(synth["objects_dir"]), records))
     return out
 
 
 def judge(
     name: str, config: dict[str, Any], objects_dir: str, records: list[Any]
-) -> tuple[dict[str, Any], float]:
-    """Id -> validation record of every grasp, and the wall time, of one stage over ``records``."""
+) -> tuple[dict[str, Any], float, list[int]]:
+    """Id -> validation record of every grasp, the wall time and the worlds of each batch
+    (MuJoCo Warp), of one stage over ``records``."""
     from dexonomy_core.plugins import registries
 
     stage = registries().stages.get_stage("validate", name)({**config, "objects_dir": objects_dir})
@@ -69,7 +88,7 @@ def judge(
         stage.close()
     out = {g.id: g.validation for g in result.output}
     out.update({d.id: d.record.validation for d in result.drops})
-    return out, wall
+    return out, wall, list(getattr(stage, "batch_worlds", []))
 
 
 def gpu_memory(device: str) -> dict[str, float] | None:
@@ -78,7 +97,7 @@ def gpu_memory(device: str) -> dict[str, float] | None:
     import warp as wp
 
     dev = wp.get_device(device)
-    out = {"total_gib": dev.total_memory / 2**30, "free_gib_now": dev.free_memory / 2**30}
+    out = {"name": dev.name, "total_gib": dev.total_memory / 2**30, "free_gib_now": dev.free_memory / 2**30}
     if wp.is_mempool_enabled(dev):
         out["mempool_high_gib"] = wp.get_mempool_used_mem_high(dev) / 2**30
     return out
@@ -93,6 +112,30 @@ def table(cpu: dict[str, Any], warp: dict[str, Any]) -> dict[str, int]:
     return t
 
 
+def write(args: Any, results: dict[str, Any], warmup: dict[str, float]) -> Path:
+    import mujoco
+    import mujoco_warp
+    import warp
+
+    return write_json(
+        args.json,
+        {
+            "bench": "validate_mjwarp",
+            "runs": [str(Path(r).resolve()) for r in args.runs],
+            "per_run": args.per_run,
+            "seed": args.seed,
+            "device": args.device,
+            "warmup_s": warmup,
+            "results": results,
+            "versions": {
+                "mujoco": mujoco.__version__,
+                "mujoco_warp": mujoco_warp.__version__,
+                "warp": warp.__version__,
+            },
+        },
+    )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("runs", nargs="+")
@@ -104,6 +147,13 @@ def main() -> None:
     ap.add_argument("--worlds", type=int, default=6144, help="most worlds in one MuJoCo Warp batch")
     ap.add_argument("--variants", default="[{}]", help="JSON list of validate:mjwarp settings to compare")
     ap.add_argument("--no-cpu", action="store_true", help="skip the CPU validator (rates only)")
+    ap.add_argument("--objects-dir", default=None, help="prepared objects (default: each run's own)")
+    ap.add_argument("--export-records", default=None, help="write the chosen grasps to this .pkl and stop")
+    ap.add_argument("--save-cpu", default=None, help="write the CPU validator's verdicts and times here")
+    ap.add_argument("--load-cpu", default=None, help="read them from here instead of running it")
+    ap.add_argument("--warmup-only", action="store_true", help="compile MuJoCo Warp's kernels and stop")
+    ap.add_argument("--cpu-only", action="store_true", help="run the CPU validator alone (with --save-cpu)")
+    ap.add_argument("--warmup-grasps", type=int, default=200, help="grasps of each hand's warm-up batch")
     ap.add_argument("--json", default="out/bench/validate_mjwarp.json")
     args = ap.parse_args()
     variants: list[dict[str, Any]] = json.loads(args.variants)
@@ -111,36 +161,69 @@ def main() -> None:
     from dexonomy_plugins.validate_mjwarp.config import MjwarpValidateConfig
 
     t0 = time.perf_counter()
-    sources = load_grasps(args.runs, args.per_run, args.seed)
+    sources = load_grasps(args.runs, args.per_run, args.seed, args.objects_dir)
+    if args.export_records:
+        import dataclasses
+        import pickle
+
+        slim = [(n, d, [dataclasses.replace(r, contacts=()) for r in recs]) for n, d, recs in sources]
+        Path(args.export_records).write_bytes(pickle.dumps(slim))
+        print(f"wrote {sum(len(r) for _, _, r in slim)} grasps to {args.export_records}")
+        return
+    cpu_file = json.loads(Path(args.load_cpu).read_text()) if args.load_cpu else None
     n_all = sum(len(r) for _, _, r in sources)
     print(
         f"grasps: {n_all} from {', '.join(f'{n} ({len(r)})' for n, _, r in sources)}, read in {time.perf_counter() - t0:.1f} s"
     )
     base = {"device": args.device, "worlds": args.worlds}
     warmup: dict[str, float] = {}
-    for _, objects_dir, records in sources:  # each hand's kernels compile on its first batch
+    if args.cpu_only:
+        variants = []
+    for _, objects_dir, records in (
+        [] if args.cpu_only else sources
+    ):  # each hand's kernels compile on its first batch
         if records and records[0].hand not in warmup:
             t0 = time.perf_counter()
-            judge("mjwarp", {**base, **variants[0]}, objects_dir, records[:1])
+            # a real batch (its size picks MuJoCo Warp's kernel variants, as the measured ones will)
+            judge("mjwarp", {**base, **variants[0]}, objects_dir, records[: args.warmup_grasps])
             warmup[records[0].hand] = time.perf_counter() - t0
-    print(f"MuJoCo Warp warm-up (kernel compile + one grasp) per hand, s: {warmup}")
+    print(f"MuJoCo Warp warm-up (kernel compile + one batch) per hand, s: {warmup}")
+    if args.warmup_only:
+        return
 
     results: dict[str, Any] = {}
     rows = []
     for friction in args.frictions:
         cpu: dict[str, Any] = {}
         cpu_wall = 0.0
-        if not args.no_cpu:
+        cpu_jobs = args.jobs
+        if cpu_file is not None:
+            saved = cpu_file[friction]
+            cpu = {i: SimpleNamespace(**v) for i, v in saved["verdicts"].items()}
+            cpu_wall, cpu_jobs = saved["wall_s"], saved["jobs"]
+        elif not args.no_cpu:
             for _, objects_dir, records in sources:
-                v, wall = judge("mujoco", {"friction": friction, "jobs": args.jobs}, objects_dir, records)
+                v, wall, _ = judge("mujoco", {"friction": friction, "jobs": args.jobs}, objects_dir, records)
                 cpu.update(v)
                 cpu_wall += wall
+            if args.save_cpu:
+                saved_all = (
+                    json.loads(Path(args.save_cpu).read_text()) if Path(args.save_cpu).is_file() else {}
+                )
+                saved_all[friction] = {
+                    "jobs": args.jobs,
+                    "wall_s": cpu_wall,
+                    "verdicts": {i: {"success": bool(v.success), "reason": v.reason} for i, v in cpu.items()},
+                }
+                Path(args.save_cpu).write_text(json.dumps(saved_all))
+        if cpu:
+            ok = sum(bool(v.success) for v in cpu.values())
             rows.append(
                 [
                     friction,
-                    f"CPU validate:mujoco --jobs {args.jobs}",
+                    f"CPU validate:mujoco --jobs {cpu_jobs}",
                     n_all,
-                    sum(v.success for v in cpu.values()),
+                    ok,
                     "",
                     "",
                     cpu_wall,
@@ -153,26 +236,23 @@ def main() -> None:
             warp: dict[str, Any] = {}
             wall_all = 0.0
             per_run: dict[str, Any] = {}
+            worlds_seen: list[int] = []
             for run_name, objects_dir, records in sources:
-                v, wall = judge("mjwarp", cfg, objects_dir, records)
+                v, wall, batches = judge("mjwarp", cfg, objects_dir, records)
+                worlds_seen += batches
                 warp.update(v)
                 wall_all += wall
                 per_run[run_name] = {"grasps": len(records), "wall_s": wall}
                 if cpu:
                     sub = {r.id: cpu[r.id] for r in records}
                     per_run[run_name]["table"] = table(sub, {i: v[i] for i in sub})
-            units: dict[tuple[str, float], int] = defaultdict(int)
-            for _, _, records in sources:
-                for r in records:
-                    units[(r.object_id, r.scale)] += 1
-            worlds = min(args.worlds // 6, max(units.values())) * 6
             entry: dict[str, Any] = {
                 "settings": MjwarpValidateConfig(**cfg).protocol(),
                 "grasps": n_all,
                 "successes": sum(bool(x.success) for x in warp.values()),
                 "wall_s": wall_all,
                 "grasps_per_s": n_all / wall_all,
-                "largest_batch_worlds": worlds,
+                "batch_worlds": worlds_seen,
                 "per_run": per_run,
                 "gpu_memory": gpu_memory(args.device),
             }
@@ -192,10 +272,11 @@ def main() -> None:
             rows.append([friction, f"MuJoCo Warp {args.device} {json.dumps(variant)}", n_all, entry["successes"],
                          agree, f"{t.get('cpu_only', '')}/{t.get('warp_only', '')}", wall_all, n_all / wall_all])  # fmt: skip
         results[friction] = {
-            "cpu": {"jobs": args.jobs, "successes": sum(bool(v.success) for v in cpu.values()), "wall_s": cpu_wall,
+            "cpu": {"jobs": cpu_jobs, "successes": sum(bool(v.success) for v in cpu.values()), "wall_s": cpu_wall,
                     "grasps_per_s": n_all / cpu_wall if cpu_wall else None} if cpu else None,
             "mjwarp": per_variant,
         }  # fmt: skip
+        write(args, results, warmup)  # after every friction: a cut-off run keeps what it measured
     print_table(
         f"validate:mjwarp vs validate:mujoco, {n_all} grasps",
         [
@@ -210,27 +291,7 @@ def main() -> None:
         ],
         rows,
     )
-    import mujoco
-    import mujoco_warp
-    import warp
-
-    path = write_json(
-        args.json,
-        {
-            "bench": "validate_mjwarp",
-            "runs": [str(Path(r).resolve()) for r in args.runs],
-            "per_run": args.per_run,
-            "seed": args.seed,
-            "device": args.device,
-            "warmup_s": warmup,
-            "results": results,
-            "versions": {
-                "mujoco": mujoco.__version__,
-                "mujoco_warp": mujoco_warp.__version__,
-                "warp": warp.__version__,
-            },
-        },
-    )
+    path = write(args, results, warmup)
     print(f"wrote {path}")
 
 
