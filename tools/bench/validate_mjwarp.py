@@ -268,6 +268,10 @@ def main() -> None:
                     for i in disagree[:50]
                 ]
             per_variant.append(entry)
+            results[friction] = {"cpu": None, "mjwarp": per_variant}  # completed below
+            write(args, results, warmup)  # a cut-off call keeps what it measured
+            print(f"{friction} {json.dumps(variant)}: agreement {entry.get('agreement')}, {entry.get('table')},"
+                  f" {n_all / wall_all:.1f} grasps/s, batches {worlds_seen} worlds", flush=True)  # fmt: skip
             t = entry.get("table", {})
             rows.append([friction, f"MuJoCo Warp {args.device} {json.dumps(variant)}", n_all, entry["successes"],
                          agree, f"{t.get('cpu_only', '')}/{t.get('warp_only', '')}", wall_all, n_all / wall_all])  # fmt: skip
@@ -276,7 +280,7 @@ def main() -> None:
                     "grasps_per_s": n_all / cpu_wall if cpu_wall else None} if cpu else None,
             "mjwarp": per_variant,
         }  # fmt: skip
-        write(args, results, warmup)  # after every friction: a cut-off run keeps what it measured
+        write(args, results, warmup)
     print_table(
         f"validate:mjwarp vs validate:mujoco, {n_all} grasps",
         [
