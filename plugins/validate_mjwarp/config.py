@@ -26,7 +26,10 @@ class MjwarpValidateConfig(MujocoValidateConfig):
             direction) after its trajectory.
         timestep: seconds per step; a divisor of 0.004 (the protocol's step counts are scaled).
         integrator, cone, impratio, solver, iterations, ls_iterations, tolerance: MuJoCo solver
-            options (MuJoCo Warp has no no-slip solver: its iterations are always 0).
+            options, the CPU validator's except ``impratio``: MuJoCo Warp has no no-slip solver
+            (its iterations are always 0), and at the CPU's impratio 10 grasps creep and fail
+            that hold on the CPU; 100 brings the verdicts to 99.3 % (normal) and 99.6 % (hard)
+            agreement on 7473 grasps (docs/decisions/0002-validation-on-mujoco-warp.md).
         nconmax: contacts per world to allocate (pooled over the batch).
         njmax: constraint rows per world to allocate.
         Any overflow of ``nconmax`` or ``njmax`` is an error, never a silent truncation.
@@ -37,7 +40,7 @@ class MjwarpValidateConfig(MujocoValidateConfig):
     timestep: float = Field(0.004, gt=0)
     integrator: Literal["implicitfast", "euler", "implicit"] = "implicitfast"
     cone: Literal["elliptic", "pyramidal"] = "elliptic"
-    impratio: float = Field(10.0, gt=0)
+    impratio: float = Field(100.0, gt=0)
     solver: Literal["newton", "cg"] = "newton"
     iterations: int = Field(100, ge=1)
     ls_iterations: int = Field(50, ge=1)

@@ -1,9 +1,10 @@
-"""The validation protocol of ``validate:mujoco`` on MuJoCo Warp, many grasps of one scene per batch.
+"""The validation protocol of ``validate:mujoco`` on MuJoCo Warp, many grasps per batch.
 
-One scene (hand, object, scale) is compiled by the CPU validator's own code
-(:func:`~dexonomy_plugins.validate_mujoco.engine.scene_for`), its solver options set from the
-config (no no-slip: MuJoCo Warp has none), and put on the Warp device once. A batch of G
-grasps of that scene then runs in two parts:
+A batch (:class:`WarpBatch`) holds G grasps of one hand and one or more object-scales. Its model
+is the CPU validator's scene (:func:`~dexonomy_plugins.validate_mujoco.engine.scene_for`) with
+the solver options of the config (no no-slip: MuJoCo Warp has none), holding the pieces of every
+object-scale of the batch (each world keeps only its own in reach), put on the Warp device. It
+runs in two parts:
 
 1. the trajectory (pre-grasp → grasp → squeeze, the CPU validator's waypoints) in G worlds;
 2. its final state copied six times (``get_state`` / ``set_state``, the full integration

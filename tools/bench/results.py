@@ -107,6 +107,20 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
                 f"{proto[:140]} | {what} | {_when(d)} |"
             )
         return out
+    if bench == "validate_mjwarp" and isinstance(results, dict):
+        for friction, r in results.items():
+            cpu = r.get("cpu") or {}
+            for v in r.get("mjwarp") or []:
+                t, st = v.get("table") or {}, v.get("settings") or {}
+                dev = (v.get("gpu_memory") or {}).get("name") or d.get("device", "?")
+                solver = f"impratio {st.get('impratio')}, {st.get('iterations')} iterations, dt {st.get('timestep')}"
+                out.append(
+                    f"| `{name}` | validate:mjwarp ({dev}) vs validate:mujoco ({cpu.get('jobs')} processes), {friction}, "
+                    f"{solver} | {v['grasps']} grasps: agreement {_pct(v.get('agreement'))} (CPU only "
+                    f"{t.get('cpu_only')}, Warp only {t.get('warp_only')}); {_num(v['grasps_per_s'])} vs "
+                    f"{_num(cpu.get('grasps_per_s'))} grasps/s | {_when(d)} |"
+                )
+        return out
     return [f"| `{name}` | {bench}: {proto[:140]} | see the JSON | {_when(d)} |"]
 
 
