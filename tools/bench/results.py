@@ -113,7 +113,10 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
             for v in r.get("mjwarp") or []:
                 t, st = v.get("table") or {}, v.get("settings") or {}
                 dev = (v.get("gpu_memory") or {}).get("name") or d.get("device", "?")
-                solver = f"impratio {st.get('impratio')}, {st.get('iterations')} iterations, dt {st.get('timestep')}"
+                solver = (
+                    f"impratio {st.get('impratio')}, {st.get('cone')} cones, {st.get('iterations')}/"
+                    f"{st.get('ls_iterations')} iterations, dt {st.get('timestep')}"
+                )
                 out.append(
                     f"| `{name}` | validate:mjwarp ({dev}) vs validate:mujoco ({cpu.get('jobs')} processes), {friction}, "
                     f"{solver} | {v['grasps']} grasps: agreement {_pct(v.get('agreement'))} (CPU only "

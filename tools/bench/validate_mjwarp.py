@@ -20,6 +20,17 @@ For a machine without the runs (the GPU machine), ``--export-records FILE`` writ
 grasps (poses only) to one file that replaces the RUN arguments there, with ``--objects-dir``
 naming the prepared objects; ``--save-cpu FILE`` / ``--load-cpu FILE`` keep the CPU
 validator's verdicts and times between calls, and ``--warmup-only`` just compiles the kernels.
+How docs/bench/validate_mjwarp_h100_*.json were made (one H100, Python 3.12, warp-lang without
+its CPU compiler, xz-compressed, in two ~50 MB parts with the other wheels and the data):
+
+    # here: the grasps of five runs, and one 600-grasp warm-up file per hand
+    python tools/bench/validate_mjwarp.py out/dgb_runs*/... --per-run 0 --export-records records.pkl
+    # there, call 1: install, then in parallel: each hand's kernels (setsid, 271 s) and the CPU pool
+    validate_mjwarp.py allegro_warm.pkl --objects-dir OBJ --device cuda --warmup-only --warmup-grasps 600
+    validate_mjwarp.py records.pkl --objects-dir OBJ --cpu-only --jobs 13 --save-cpu cpu.json
+    # call 2 (warm machine, kernels cached):
+    validate_mjwarp.py records.pkl --objects-dir OBJ --device cuda --load-cpu cpu.json \
+        --warmup-grasps 600 --worlds 6144 [--variants '[{"impratio": 10}]']
 """
 
 from __future__ import annotations
