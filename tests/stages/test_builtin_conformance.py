@@ -11,11 +11,13 @@ from dexonomy_core.conformance import run_checks, standard_input
 from dexonomy_core.plugins import registries
 
 BUILTIN = [e.name for e in registries().stages.entries() if e.source in {
-    "align_warp", "refine_mujoco", "validate_mujoco", "evolve_contacts"}]  # fmt: skip
+    "align_warp", "refine_mujoco", "validate_mujoco", "validate_mjwarp", "evolve_contacts"}]  # fmt: skip
+CONFIG = {"validate:mjwarp": {"device": "cpu"}}  # Warp's CPU device: CI has no GPU
 
 
 def test_every_builtin_kind_is_covered() -> None:
     assert {n.split(":")[0] for n in BUILTIN} == {"align", "refine", "validate", "evolve"}
+    assert "validate:mjwarp" in BUILTIN
 
 
 @pytest.mark.parametrize("stage", BUILTIN)
@@ -34,7 +36,13 @@ def test_builtin_stage_conforms(stage: str, demo_objects: Path) -> None:
         objects_dir=demo_objects,
         registries=regs,
     )
+    if stage == "validate:mjwarp":
+        pytest.importorskip(
+            "mujoco_warp", reason="validate:mjwarp needs mujoco-warp (pip install 'dexonomy[gpu]')"
+        )
     kind, name = stage.split(":")
-    outcome = run_checks(regs.stages.get_stage(kind, name), standard_input(kind, context), {}, context)
+    outcome = run_checks(
+        regs.stages.get_stage(kind, name), standard_input(kind, context), CONFIG.get(stage, {}), context
+    )
     assert [(rule, problem) for rule, problem in outcome if problem] == []
     assert len(outcome) == (6 if kind == "align" else 7)
