@@ -211,6 +211,7 @@ def validate(
     protocol: str | None = None,
     progress: Callable[[int, int], None] | None = None,
     registries: Any = None,
+    chunk: int = FILE_CHUNK,
 ) -> ValidationReport:
     """Judge grasps with a registered validate stage (the protocol of docs/protocol.md).
 
@@ -234,6 +235,8 @@ def validate(
         progress: called with (grasps done, grasps in all) after each chunk.
         registries: the plugin registries to find the stage and readers in (default: those of
             the installed plugins).
+        chunk: grasps handed to the stage per call (progress granularity; a GPU validator
+            batches only what one call gives it).
 
     Raises:
         ConfigError: a missing path, an unknown stage or format, files without ``hand``.
@@ -294,8 +297,8 @@ def validate(
         assert loaded is not None
         context = RunContext(hand=loaded, objects_dir=Path(objects_dir).resolve(), registries=regs)
         with Pipeline([stage], registries=regs, context=context) as pipeline:
-            for i in range(0, len(records), FILE_CHUNK):
-                result: StageResult[list[Grasp]] = pipeline.run_stage(stage, records[i : i + FILE_CHUNK])
+            for i in range(0, len(records), chunk):
+                result: StageResult[list[Grasp]] = pipeline.run_stage(stage, records[i : i + chunk])
                 for g in result.output:
                     judged[g.id] = g
                 for d in result.drops:

@@ -45,6 +45,15 @@ def validate_command(
         "--protocol",
         help="A named protocol of the validator: dexgraspbench reproduces DexGraspBench's verdicts (docs/protocol.md).",
     ),
+    device: str | None = typer.Option(
+        None, "--device", help="Device of a validator that runs on one (mjwarp: cuda, cuda:N or cpu)."
+    ),
+    chunk: int = typer.Option(
+        64,
+        "--chunk",
+        min=1,
+        help="Grasps handed to the validator per call (a GPU validator wants thousands).",
+    ),
 ) -> None:
     """Validate grasps under the six-force protocol (docs/protocol.md) and write the verdicts."""
     import json
@@ -67,6 +76,8 @@ def validate_command(
             validator=validator,
             reader=reader,
             protocol=protocol,
+            config={"device": device} if device else None,
+            chunk=chunk,
             progress=lambda done, total: bar.update(task, completed=done, total=total),
         )
     n, ok = len(report.grasps), report.successes
