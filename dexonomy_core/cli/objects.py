@@ -31,6 +31,12 @@ def prepare(
     coacd_threshold: float = typer.Option(0.05, "--coacd-threshold", help="CoACD concavity threshold."),
     max_pieces: int = typer.Option(32, "--max-pieces", help="Most convex pieces per object (-1: no limit)."),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="No progress bar."),
+    accept_repairs: bool = typer.Option(
+        False,
+        "--accept-repairs",
+        help="Keep objects whose repairs change the shape (volume by over 10 %, holes capped, NaN vertices "
+        "dropped, thin walls thickened) instead of failing them.",
+    ),
 ) -> None:
     """Prepare every INPUT into OBJECTS_DIR/<id>/; exit status 1 if any object failed."""
     from rich.console import Console
@@ -80,6 +86,7 @@ def prepare(
             force=force,
             on_start=on_start,
             on_record=on_record,
+            accept_repairs=accept_repairs,
         )
     n_ok, n_cached, n_failed = len(result.ok), len(result.cached), len(result.failed)
     typer.echo(f"{n_ok} prepared, {n_cached} already up to date, {n_failed} failed -> {out}")

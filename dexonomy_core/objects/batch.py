@@ -120,7 +120,12 @@ def _failure(source: Path, object_id: str | None, reason: str) -> dict[str, Any]
 
 
 def run_job(
-    source: str, objects_dir: str, object_id: str, params: dict[str, Any], sha256: str
+    source: str,
+    objects_dir: str,
+    object_id: str,
+    params: dict[str, Any],
+    sha256: str,
+    accept_repairs: bool = False,
 ) -> dict[str, Any]:
     """Prepare one object and return its record; never raises (worker-process entry point)."""
     from dexonomy_core.objects.prepare import prepare_object
@@ -128,7 +133,12 @@ def run_job(
     params.pop("pipeline_version", None)
     try:
         record = prepare_object(
-            Path(source), Path(objects_dir), object_id, PrepareParams(**params), source_sha256=sha256
+            Path(source),
+            Path(objects_dir),
+            object_id,
+            PrepareParams(**params),
+            source_sha256=sha256,
+            accept_repairs=accept_repairs,
         )
         record["source"] = str(Path(source).resolve())
         return record
@@ -163,6 +173,7 @@ def prepare_batch(
     on_start: Callable[[int], None] | None = None,
     on_record: Callable[[dict[str, Any]], None] | None = None,
     in_process: bool = False,
+    accept_repairs: bool = False,
 ) -> BatchResult:
     """Prepare every input into ``objects_dir`` (see the module docstring).
 
@@ -175,6 +186,8 @@ def prepare_batch(
         on_start: called once with the number of sources to process.
         on_record: called with each source's record as it finishes (progress).
         in_process: run in this process, one after another (tests, debugging).
+        accept_repairs: keep objects whose repairs change the shape past the thresholds
+            (:func:`~dexonomy_core.objects.prepare.shape_changes`) instead of failing them.
 
     Returns:
         One record per input source, and per input path that was refused before loading.
@@ -208,8 +221,15 @@ def prepare_batch(
         else:
             todo.append(job)
 
-    def args(job: Job) -> tuple[str, str, str, dict[str, Any], str]:
-        return (str(job.source), str(objects_dir), job.object_id, params.to_json(), job.sha256)
+    def args(job: Job) -> tuple[str, str, str, dict[str, Any], str, bool]:
+        return (
+            str(job.source),
+            str(objects_dir),
+            job.object_id,
+            params.to_json(),
+            job.sha256,
+            accept_repairs,
+        )
 
     if in_process:
         for job in todo:

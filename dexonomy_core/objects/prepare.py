@@ -30,6 +30,15 @@ GENERIC_STEMS = frozenset(
 #: Bump when the output of the same parameters changes (it invalidates every cache entry).
 PIPELINE_VERSION = 1
 
+#: Repairs past these change the object's shape: the object is refused unless ``accept_repairs``.
+#: (Prepared YCB scans: volume within 3 %, nothing invented, no NaN; docs/bench/objects_ycb.json.)
+MAX_REPAIR_VOLUME_CHANGE = 0.10
+"""Relative change of the enclosed volume (query surface vs the source's winding-number volume)."""
+MAX_REPAIR_INVENTED_FRACTION = 0.05
+"""Share of the query surface that had to be invented to close holes."""
+MAX_REPAIR_DROPPED_VERTICES = 0.001
+"""Share of the source's vertices dropped for being NaN/inf (their triangles go with them)."""
+
 
 @dataclass(frozen=True)
 class PrepareParams:
@@ -173,12 +182,31 @@ def oriented_box(vertices: np.ndarray) -> dict[str, Any]:
     }
 
 
+def shape_changes(repairs: list[Repair], quality: dict[str, float], vertices_in: int) -> list[str]:
+    """The repairs that changed the shape past the thresholds above, one phrase each."""
+    out = []
+    nonfinite = sum(r.count for r in repairs if r.kind == "nonfinite_vertices")
+    if vertices_in and nonfinite / vertices_in > MAX_REPAIR_DROPPED_VERTICES:
+        out.append(
+            f"{nonfinite} of {vertices_in} vertices were NaN/inf and were dropped with their triangles "
+            "(the surface there is guessed)"
+        )
+    change = quality["volume_ratio"] - 1.0
+    if abs(change) > MAX_REPAIR_VOLUME_CHANGE:
+        why = " (thin walls were thickened)" if any(r.kind == "thickened" for r in repairs) else ""
+        out.append(f"the volume changes by {change:+.0%}{why}")
+    if quality["invented_fraction"] > MAX_REPAIR_INVENTED_FRACTION:
+        out.append(f"{quality['invented_fraction']:.0%} of the surface was invented to close holes")
+    return out
+
+
 def prepare_object(
     source: str | Path,
     objects_dir: str | Path,
     object_id: str,
     params: PrepareParams | None = None,
     source_sha256: str | None = None,
+    accept_repairs: bool = False,
 ) -> dict[str, Any]:
     """Run the whole pipeline on one source file and publish ``objects_dir/<object_id>/``.
 
@@ -188,6 +216,8 @@ def prepare_object(
         object_id: the folder name to publish under.
         params: preparation parameters (defaults if None).
         source_sha256: the source's hash if already known.
+        accept_repairs: keep an object whose repairs change its shape past the thresholds
+            (:func:`shape_changes`); by default it is refused, naming them.
 
     Returns:
         A summary: ``id``, ``status`` ("ok"), ``pieces``, ``faces``, ``volume``, ``seconds``,
@@ -246,8 +276,20 @@ def prepare_object(
     normalised = (vertices - centre) * scale
     timings["repair"] = time.perf_counter() - t0
 
-    surface = build_query_surface(normalised, faces, params, name=str(source))
+    try:
+        surface = build_query_surface(normalised, faces, params, name=str(source))
+    except ObjectError as exc:
+        nonfinite = [r for r in repairs if r.kind == "nonfinite_vertices"]
+        if nonfinite:  # the refusal may be the NaN drop's doing: say so
+            raise ObjectError(f"{exc.what} (after: {nonfinite[0].detail})", exc.fix) from None
+        raise
     repairs.extend(surface.repairs)
+    changes = shape_changes(repairs, surface.quality, repaired.stats["vertices_in"])
+    if changes and not accept_repairs:
+        raise ObjectError(
+            f"{source}: the repairs change the shape: {'; '.join(changes)}",
+            "fix the mesh, or pass --accept-repairs to keep the repaired object",
+        )
     timings.update(surface.timings)
 
     t0 = time.perf_counter()
@@ -334,6 +376,7 @@ def prepare_object(
                 "units_guess": units,
             },
             "repairs": [r.to_json() for r in repairs],
+            "accepted_shape_changes": changes,
             "query_surface": {
                 **stats,
                 "genus": surface.genus,

@@ -107,17 +107,20 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
         )
     if len(faces) == 0:
         raise ObjectError(f"{name}: every triangle uses a NaN/inf vertex", "re-export the mesh")
+    after_nan = (
+        f" once the {repairs[0].count} NaN/inf vertices and their triangles are dropped" if repairs else ""
+    )
 
     used = np.unique(faces)
     lo, hi = vertices[used].min(axis=0), vertices[used].max(axis=0)
     diagonal = float(np.linalg.norm(hi - lo))
     if not diagonal > 0:
-        raise ObjectError(f"{name}: all vertices coincide", "give a mesh with a non-zero extent")
+        raise ObjectError(f"{name}: all vertices coincide{after_nan}", "give a mesh with a non-zero extent")
     extent = hi - lo
     if extent.min() <= 1e-9 * diagonal:
         raise ObjectError(
-            f"{name}: the mesh is flat (extent {extent.tolist()}): it encloses no volume",
-            "give a solid object",
+            f"{name}: the mesh is flat (extent {extent.tolist()}): it encloses no volume{after_nan}",
+            "re-export the mesh without NaN/inf vertices" if after_nan else "give a solid object",
         )
 
     # Merge coincident vertices (relative tolerance 1e-9 of the diagonal).
@@ -150,7 +153,9 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
             )
         )
     if len(faces) == 0:
-        raise ObjectError(f"{name}: every triangle is degenerate (zero area)", "re-export the mesh")
+        raise ObjectError(
+            f"{name}: every triangle is degenerate (zero area){after_nan}", "re-export the mesh"
+        )
 
     # Duplicated triangles: same vertex set. Same orientation -> keep one; opposite -> they cancel.
     sorted_faces = np.sort(faces, axis=1)

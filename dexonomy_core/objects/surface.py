@@ -167,21 +167,36 @@ def _choose_step(volume: float, area: float, extent: np.ndarray, params: Prepare
     return max(h, h_memory)
 
 
+def _manifold(vertices: np.ndarray, faces: np.ndarray) -> Any:
+    """``manifold3d.Manifold`` of a mesh, or None if it is not a closed 2-manifold.
+
+    manifold3d 4 raises ``ManifoldError`` from the constructor where 3.x returned a solid with an
+    error status: both mean "not manifold" here, never an internal error.
+    """
+    import manifold3d
+
+    try:
+        solid = manifold3d.Manifold(
+            manifold3d.Mesh(
+                np.ascontiguousarray(vertices, dtype=np.float32), np.ascontiguousarray(faces, dtype=np.uint32)
+            )
+        )
+    except manifold3d.ManifoldError:
+        return None
+    if solid.status() != manifold3d.Error.NoError:
+        return None
+    return solid
+
+
 def _largest_component(
     vertices: np.ndarray, faces: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, float, float, int]:
     """Keep the largest-volume component. Returns (v, f, its volume, dropped fraction, n comps)."""
-    import manifold3d
     import trimesh
 
     merged = trimesh.Trimesh(vertices, faces, process=True, validate=False)
-    solid = manifold3d.Manifold(
-        manifold3d.Mesh(
-            np.ascontiguousarray(merged.vertices, dtype=np.float32),
-            np.ascontiguousarray(merged.faces, dtype=np.uint32),
-        )
-    )
-    if solid.status() != manifold3d.Error.NoError:
+    solid = _manifold(merged.vertices, merged.faces)
+    if solid is None:
         parts = merged.split(only_watertight=False)
         volumes = np.array([abs(p.volume) for p in parts])
         best = parts[int(np.argmax(volumes))]
@@ -189,7 +204,7 @@ def _largest_component(
             np.asarray(best.vertices),
             np.asarray(best.faces),
             float(volumes.max()),
-            1.0 - volumes.max() / volumes.sum(),
+            1.0 - float(volumes.max() / volumes.sum()) if volumes.sum() > 0 else 0.0,
             len(parts),
         )
     pieces = solid.decompose()
@@ -208,14 +223,8 @@ def _largest_component(
 
 def _as_manifold(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray, int] | None:
     """manifold3d round trip; None if the mesh is not a closed 2-manifold. Returns (v, f, genus)."""
-    import manifold3d
-
-    solid = manifold3d.Manifold(
-        manifold3d.Mesh(
-            np.ascontiguousarray(vertices, dtype=np.float32), np.ascontiguousarray(faces, dtype=np.uint32)
-        )
-    )
-    if solid.status() != manifold3d.Error.NoError or solid.is_empty():
+    solid = _manifold(vertices, faces)
+    if solid is None or solid.is_empty():
         return None
     if len(solid.decompose()) != 1:
         return None
@@ -232,60 +241,70 @@ def _volume(vertices: np.ndarray, faces: np.ndarray) -> float:
     return float(np.einsum("ij,ij->i", tri[:, 0], np.cross(tri[:, 1], tri[:, 2])).sum()) / 6.0
 
 
-def build_query_surface(
-    vertices: np.ndarray, faces: np.ndarray, params: PrepareParams, name: str = "mesh"
-) -> QuerySurface:
-    """Remesh a cleaned, normalised soup into the query surface (see the module docstring).
+class _RemeshFailed(Exception):
+    """The remesh at grid step ``h`` gave no usable surface; ``error`` says why to the user.
 
-    Args:
-        vertices: (N, 3) float64, normalised frame (AABB centred, diagonal 2).
-        faces: (M, 3) int64.
-        params: preparation parameters (grid steps, decimation target, seeds).
-        name: used in error messages.
+    ``thin_walls``: the grid was already at its finest step, so thickening may help.
+    """
 
-    Returns:
-        The query surface and how it was made.
+    def __init__(self, error: ObjectError, h: float, thin_walls: bool) -> None:
+        super().__init__(str(error))
+        self.error, self.h, self.thin_walls = error, h, thin_walls
+
+
+@dataclass
+class _Remeshed:
+    result: tuple[np.ndarray, np.ndarray, int]
+    h: float
+    target: int
+    dropped: float
+    repairs: list[Repair]
+    timings: dict[str, float]
+
+
+def _remesh(
+    query: SoupQuery,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    h: float,
+    params: PrepareParams,
+    volume_w: float,
+    volume_se: float,
+    name: str,
+    dilate: float,
+) -> _Remeshed:
+    """Marching cubes (refining the grid while volume is missing), largest component, decimation.
+
+    ``dilate`` > 0 takes the level set at that distance outside the surface (thin walls).
 
     Raises:
-        ObjectError: the soup encloses no volume, is too open (too much of the closed surface would
-            be invented), or is several bodies of similar size.
+        _RemeshFailed: no closed surface holding the winding-number volume could be made.
     """
     from skimage.measure import marching_cubes
 
-    from dexonomy_core.objects.winding import SoupQuery, monte_carlo_volume
-
-    timings: dict[str, float] = {}
     repairs: list[Repair] = []
-    t0 = time.perf_counter()
-    query = SoupQuery(vertices, faces)
-    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
-    volume_w, volume_se = monte_carlo_volume(query, lo, hi, params.volume_samples, params.seed)
-    box = float(np.prod(hi - lo))
-    if volume_w < 1e-3 * box:
-        raise ObjectError(
-            f"{name}: the surface encloses no volume (winding-number volume {volume_w / box:.2%} of its box): an open sheet or a wire frame",
-            "give a solid object (closed or nearly closed surface)",
-        )
-    tri = vertices[faces]
-    area = float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
-    h = _choose_step(volume_w, area, hi - lo, params)
-    timings["winding_volume"] = time.perf_counter() - t0
-
+    timings: dict[str, float] = {}
+    at_finest = dilate > 0
     t0 = time.perf_counter()
     for attempt in range(params.max_refinements + 1):
         sdf, origin = signed_distance_grid(query, lo, hi, h, seed=params.seed)
+        if dilate:
+            sdf -= np.float32(dilate)
         mc_v, mc_f, _, _ = marching_cubes(-sdf, level=0.0, spacing=(h, h, h))
         del sdf
         mc_v = mc_v.astype(np.float64) + origin
         mc_f = np.asarray(mc_f, dtype=np.int64)[:, ::-1]
+        at_finest = at_finest or h <= params.grid_h_min * 1.0001
         if len(mc_f) == 0:
-            raise ObjectError(
-                f"{name}: the remesh found no solid at grid step {h:.4g}", "give a solid object"
+            raise _RemeshFailed(
+                ObjectError(f"{name}: the remesh found no solid at grid step {h:.4g}", "give a solid object"),
+                h,
+                at_finest,
             )
         cv, cf, c_volume, dropped, n_components = _largest_component(mc_v, mc_f)
         total = c_volume / max(1.0 - dropped, 1e-9)  # every component
         short = total < (1.0 - params.volume_tol) * volume_w - 3.0 * volume_se
-        if not short or h <= params.grid_h_min * 1.0001 or attempt == params.max_refinements:
+        if not short or at_finest or attempt == params.max_refinements:
             break
         h = max(h * 0.6, params.grid_h_min)
     timings["remesh"] = time.perf_counter() - t0
@@ -298,15 +317,23 @@ def build_query_surface(
             )
         )
     if dropped > params.max_dropped_fraction:
-        raise ObjectError(
-            f"{name}: the mesh is {n_components} separate bodies; the largest holds only {1 - dropped:.0%} of the volume",
-            "prepare each body as its own file, or join them into one solid",
+        raise _RemeshFailed(
+            ObjectError(
+                f"{name}: the mesh is {n_components} separate bodies; the largest holds only {1 - dropped:.0%} of the volume",
+                "prepare each body as its own file, or join them into one solid",
+            ),
+            h,
+            at_finest,
         )
-    if c_volume / max(1.0 - dropped, 1e-9) < 0.5 * volume_w:
-        raise ObjectError(
-            f"{name}: the surface does not bound a solid (the remesh keeps {c_volume / max(1.0 - dropped, 1e-9) / volume_w:.0%} of the "
-            "winding-number volume): an open sheet or a surface with very large holes",
-            "give a closed or nearly closed surface",
+    if total < 0.5 * volume_w:
+        raise _RemeshFailed(
+            ObjectError(
+                f"{name}: the surface does not bound a solid (the remesh keeps {total / volume_w:.0%} of the "
+                "winding-number volume): an open sheet or a surface with very large holes",
+                "give a closed or nearly closed surface (a sheet needs a thickness, e.g. Blender's Solidify)",
+            ),
+            h,
+            at_finest,
         )
     if n_components > 1:
         repairs.append(
@@ -340,16 +367,23 @@ def build_query_surface(
             break
         target *= 2
     if result is None:  # keep the marching-cubes surface, decimated by manifold3d with a bound on the error
-        import manifold3d
-
-        solid = manifold3d.Manifold(
-            manifold3d.Mesh(np.ascontiguousarray(cv, np.float32), np.ascontiguousarray(cf, np.uint32))
-        )
-        mesh = solid.simplify(0.25 * h).to_mesh()
+        solid = _manifold(cv, cf)
+        if solid is None:
+            raise _RemeshFailed(
+                ObjectError(
+                    f"{name}: the remesh could not make a closed 2-manifold surface at grid step {h:.4g} "
+                    "(walls or gaps thinner than the grid pinch it)",
+                    "thicken the thinnest walls, or widen the narrowest gaps, of the mesh",
+                ),
+                h,
+                at_finest,
+            )
+        simplified = solid.simplify(0.25 * h)
+        mesh = simplified.to_mesh()
         result = (
             np.asarray(mesh.vert_properties[:, :3], np.float64),
             np.asarray(mesh.tri_verts, np.int64),
-            int(solid.genus()),
+            int(simplified.genus()),
         )
         repairs.append(
             Repair(
@@ -367,12 +401,88 @@ def build_query_surface(
                 f"thin walls: the query surface keeps about {target} vertices instead of {params.target_vertices}",
             )
         )
+    timings["simplify"] = time.perf_counter() - t0
+    return _Remeshed(
+        result=result,
+        h=float(h),
+        target=int(target),
+        dropped=float(dropped),
+        repairs=repairs,
+        timings=timings,
+    )
+
+
+def build_query_surface(
+    vertices: np.ndarray, faces: np.ndarray, params: PrepareParams, name: str = "mesh"
+) -> QuerySurface:
+    """Remesh a cleaned, normalised soup into the query surface (see the module docstring).
+
+    Args:
+        vertices: (N, 3) float64, normalised frame (AABB centred, diagonal 2).
+        faces: (M, 3) int64.
+        params: preparation parameters (grid steps, decimation target, seeds).
+        name: used in error messages.
+
+    Returns:
+        The query surface and how it was made.
+
+    Raises:
+        ObjectError: the soup encloses no volume, is too open (too much of the closed surface would
+            be invented), or is several bodies of similar size.
+    """
+    from dexonomy_core.objects.winding import SoupQuery, monte_carlo_volume
+
+    timings: dict[str, float] = {}
+    repairs: list[Repair] = []
+    t0 = time.perf_counter()
+    query = SoupQuery(vertices, faces)
+    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+    volume_w, volume_se = monte_carlo_volume(query, lo, hi, params.volume_samples, params.seed)
+    box = float(np.prod(hi - lo))
+    if volume_w < 1e-3 * box:
+        raise ObjectError(
+            f"{name}: the surface encloses no volume (winding-number volume {volume_w / box:.2%} of its box): an open sheet or a wire frame",
+            "give a solid object (closed or nearly closed surface)",
+        )
+    tri = vertices[faces]
+    area = float(0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1).sum())
+    h = _choose_step(volume_w, area, hi - lo, params)
+    timings["winding_volume"] = time.perf_counter() - t0
+
+    try:
+        made = _remesh(query, lo, hi, h, params, volume_w, volume_se, name, dilate=0.0)
+    except _RemeshFailed as failed:
+        if not failed.thin_walls:
+            raise failed.error from None
+        # Walls thinner than the finest grid fall apart into fragments (or pinch into a
+        # non-manifold surface): thicken them so that the grid resolves the wall.
+        thickness = 2.0 * volume_w / max(area, 1e-12)
+        dilate = float(
+            np.clip(
+                0.5 * params.cells_per_thickness * failed.h - 0.5 * thickness, 0.5 * failed.h, 1.5 * failed.h
+            )
+        )
+        try:
+            made = _remesh(query, lo, hi, failed.h, params, volume_w, volume_se, name, dilate=dilate)
+        except _RemeshFailed:
+            raise failed.error from None
+        made.repairs.insert(
+            0,
+            Repair(
+                "thickened",
+                1,
+                f"walls about {thickness:.2g} thick (normalised units; the object is 2 across), thinner than the finest "
+                f"remesh grid {failed.h:.2g}: every wall was thickened by {dilate:.2g} on each side",
+            ),
+        )
+    repairs.extend(made.repairs)
+    timings.update(made.timings)
+    h, target, result, dropped = made.h, made.target, made.result, made.dropped
     qv, qf, genus = result
     volume = _volume(qv, qf)
     if volume < 0:
         qf = qf[:, ::-1]
         volume = -volume
-    timings["simplify"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
     samples = _sample_surface(qv, qf, params.quality_samples, params.seed)
@@ -387,7 +497,7 @@ def build_query_surface(
         raise ObjectError(
             f"{name}: the surface is too open: {quality['invented_fraction']:.0%} of the closed surface lies farther "
             f"than {params.invented_distance} (normalised) from the source, i.e. it had to be invented",
-            "close the large holes of the mesh, or give a solid object",
+            "close the large holes of the mesh; a one-sided scan or a sheet needs a thickness (e.g. Blender's Solidify)",
         )
     timings["quality"] = time.perf_counter() - t0
     return QuerySurface(

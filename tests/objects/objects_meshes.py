@@ -50,3 +50,11 @@ def write(mesh: trimesh.Trimesh, path: Path) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     mesh.export(path)
     return path
+
+
+def dish(thickness: float = 0.0005, radius: float = 0.1, depth: float = 0.02) -> trimesh.Trimesh:
+    """A closed, thin, shallow dish (metres): a paraboloid cap with a wall ``thickness`` thick."""
+    r = np.linspace(0.0, radius, 30)
+    z = depth * (r / radius) ** 2
+    profile = np.vstack([np.c_[r, z], np.c_[r[::-1], z[::-1] + thickness]])
+    return trimesh.creation.revolve(profile, sections=64)

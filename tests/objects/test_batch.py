@@ -176,7 +176,8 @@ def test_cli_prepare_list_show_and_exit_status(inputs: Path, tmp_path: Path):
 
 
 def test_a_repair_that_changes_the_shape_is_printed(tmp_path: Path):
-    """A box with a NaN corner loses the triangles at that corner: the batch says so per object."""
+    """A box with a NaN corner loses the triangles at that corner: refused unless
+    --accept-repairs, then the batch says what was repaired, per object."""
     import numpy as np
     import trimesh
 
@@ -190,9 +191,11 @@ def test_a_repair_that_changes_the_shape_is_printed(tmp_path: Path):
         "".join(f"v {x} {y} {z}\n" for x, y, z in v)
         + "".join(f"f {a + 1} {b + 1} {c + 1}\n" for a, b, c in box.faces)
     )
-    result = CliRunner().invoke(
-        build_app(), ["objects", "prepare", str(src), "--out", str(tmp_path / "o"), "--jobs", "1"]
-    )
+    args = ["objects", "prepare", str(src), "--out", str(tmp_path / "o"), "--jobs", "1"]
+    refused = CliRunner().invoke(build_app(), args)
+    assert refused.exit_code == 1, refused.output  # a corner cut off is past the threshold
+    assert "1 of 8 vertices were NaN/inf" in refused.output and "--accept-repairs" in refused.output
+    result = CliRunner().invoke(build_app(), [*args, "--accept-repairs"])
     assert result.exit_code == 0, result.output
     assert "repaired nanbox: nonfinite_vertices" in result.output
     assert sorted(p.name for p in (tmp_path / "o").iterdir()) == ["nanbox"]  # no empty .tmp/ left

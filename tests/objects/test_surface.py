@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 import trimesh
 from objects_meshes import FAST, mug, torus
 
 from dexonomy_core.errors import ObjectError
+from dexonomy_core.objects.prepare import shape_changes
 from dexonomy_core.objects.repair import repair_mesh
 from dexonomy_core.objects.surface import build_query_surface
 
@@ -127,7 +130,7 @@ def test_overlapping_shells_are_united():
     assert out.volume == pytest.approx(union.volume * scale**3, rel=0.06)
 
 
-def test_open_sheet_is_refused():
+def test_open_sheet_is_thickened_and_that_is_a_shape_change():
     n = 20
     x, y = np.meshgrid(np.linspace(-0.05, 0.05, n), np.linspace(-0.05, 0.05, n), indexing="ij")
     v = np.stack([x, y, 0.01 * np.sin(60 * x)], axis=-1).reshape(-1, 3)  # a wavy open sheet
@@ -135,8 +138,15 @@ def test_open_sheet_is_refused():
     a, b, c, d = idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()
     f = np.concatenate([np.stack([a, b, c], 1), np.stack([a, c, d], 1)])
     v_n, f_n, _, _ = normalise(trimesh.Trimesh(v, f, process=False))
-    with pytest.raises(ObjectError, match=r"does not bound a solid|encloses no volume|too open"):
-        build_query_surface(v_n, f_n, FAST)
+    # A sheet has no thickness: the remesh gives it one (recorded), which prepare refuses
+    # unless --accept-repairs (test_thin.py), since the volume is invented.
+    try:
+        qs = build_query_surface(v_n, f_n, FAST)
+    except ObjectError as exc:
+        assert re.search(r"does not bound a solid|encloses no volume|too open", str(exc))
+        return
+    assert "thickened" in [r.kind for r in qs.repairs]
+    assert shape_changes(qs.repairs, qs.quality, len(v_n))
 
 
 def test_same_seed_same_surface():
