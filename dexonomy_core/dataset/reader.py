@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import hashlib
 import json
 import os
 from collections.abc import Iterator
@@ -86,7 +85,8 @@ class RunDataset:
 
     @functools.cached_property
     def _shard_columns(self) -> list[dict[str, np.ndarray]]:
-        return [read_shard(self.folder / name) for name in self.shards]
+        entries = {s["file"]: s for s in self.manifest["shards"]}
+        return [read_shard(self.folder / name, entries.get(name)) for name in self.shards]
 
     @functools.cached_property
     def columns(self) -> dict[str, np.ndarray]:
@@ -214,7 +214,8 @@ def load_run(run_dir: str | os.PathLike[str], *, verify: bool = False) -> RunDat
 
     Args:
         run_dir: ``RUN_DIR`` (with ``RUN_DIR/dataset/manifest.json``) or the dataset folder.
-        verify: check every shard's size and SHA-256 against the manifest.
+        verify: check every shard's size and SHA-256 against the manifest now (they are
+            checked anyway when the columns are first read).
 
     Raises:
         DatasetError: no dataset there, an unreadable or mismatching shard.
@@ -246,14 +247,7 @@ def load_run(run_dir: str | os.PathLike[str], *, verify: bool = False) -> RunDat
         manifest["shards"].append({"file": path.name, "records": len(cols["id"]), "units": keys})
         shards.append(path.name)
         known.update(tuple(k) for k in keys)
+    ds = RunDataset(folder, manifest, shards)
     if verify:
-        for s in manifest["shards"]:
-            if "sha256" not in s:
-                continue
-            data = (folder / s["file"]).read_bytes()
-            if len(data) != s["bytes"] or hashlib.sha256(data).hexdigest() != s["sha256"]:
-                raise DatasetError(
-                    f"{folder / s['file']}: content differs from the manifest",
-                    "the file is damaged; delete it and resume the run",
-                )
-    return RunDataset(folder, manifest, shards)
+        _ = ds._shard_columns
+    return ds

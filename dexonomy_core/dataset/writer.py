@@ -23,11 +23,13 @@ from __future__ import annotations
 
 import contextlib
 import datetime as _dt
+import errno
 import hashlib
 import io
 import json
 import os
 import re
+import shutil
 import time
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
@@ -77,14 +79,37 @@ def _fsync_dir(path: Path) -> None:
         os.close(fd)
 
 
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically: temp file in the same folder, fsync, rename, fsync dir."""
+def is_disk_full(exc: BaseException) -> bool:
+    """Whether an error is "no space left" (or a full quota)."""
+    return isinstance(exc, OSError) and exc.errno in (errno.ENOSPC, errno.EDQUOT)
+
+
+def atomic_write_bytes(path: Path, data: bytes, more: str = "") -> None:
+    """Write ``data`` to ``path`` atomically: temp file in the same folder, fsync, rename, fsync dir.
+
+    Raises:
+        DatasetError: the disk is full (nothing was replaced; the temporary file is removed);
+            ``more`` is appended to the space needed (e.g. the estimate for the rest of a run).
+    """
     tmp = path.parent / f"{TMP_PREFIX}{path.name}-{os.getpid()}"
-    with open(tmp, "wb") as f:
-        f.write(data)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        if is_disk_full(exc):
+            free = shutil.disk_usage(path.parent).free
+            raise DatasetError(
+                f"{path.parent}: no space left on the device to write {path.name} "
+                f"({len(data) / 1e6:.3g} MB needed, {free / 1e6:.3g} MB free{more})",
+                "free some space there (or move the run folder), then run the same command again: "
+                "it resumes after the last unit written",
+            ) from None
+        raise
     _fsync_dir(path.parent)
 
 
@@ -95,10 +120,37 @@ def shard_bytes(cols: Mapping[str, np.ndarray]) -> bytes:
     return buf.getvalue()
 
 
-def read_shard(path: Path) -> dict[str, np.ndarray]:
-    """Every column of one shard (no pickles: ``allow_pickle=False``); checked against the schema."""
+def read_shard(path: Path, entry: Mapping[str, Any] | None = None) -> dict[str, np.ndarray]:
+    """Every column of one shard (no pickles: ``allow_pickle=False``); checked against the schema.
+
+    Args:
+        path: the shard file.
+        entry: its manifest entry; when it has ``sha256``/``bytes`` the file must match them.
+
+    Raises:
+        DatasetError: the file is missing, damaged (checksum, zip or schema), naming it.
+    """
     try:
-        with np.load(path, allow_pickle=False) as z:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise DatasetError(
+            f"{path}: shard listed in the manifest cannot be read ({exc.strerror})",
+            "restore it from a copy, or delete it and its manifest entry and resume the run",
+        ) from None
+    damaged = (
+        entry is not None
+        and "sha256" in entry
+        and (
+            len(data) != entry.get("bytes", len(data)) or hashlib.sha256(data).hexdigest() != entry["sha256"]
+        )
+    )
+    if damaged:
+        raise DatasetError(
+            f"{path}: the shard is damaged (its SHA-256 differs from the manifest's)",
+            "restore it from a copy, or delete it and resume the run to redo its units",
+        )
+    try:
+        with np.load(io.BytesIO(data), allow_pickle=False) as z:
             cols = {k: z[k] for k in z.files}
     except Exception as exc:  # a damaged file must say which file it is
         raise DatasetError(
@@ -408,7 +460,7 @@ class DatasetWriter:
         name = shard_name(seq)
         manifest = json.loads(json.dumps(self._manifest))
         self._note_hand(manifest, cols)
-        atomic_write_bytes(self.folder / name, data)  # commit point
+        atomic_write_bytes(self.folder / name, data, self._space_estimate(len(data)))  # commit point
         manifest["shards"].append(self._shard_entry(name, cols, data))
         self._write_manifest(manifest)
         self._manifest = manifest
@@ -417,6 +469,16 @@ class DatasetWriter:
         self._pending_keys = set()
         self._pending_since = None
         return name
+
+    def _space_estimate(self, pending_bytes: int) -> str:
+        """ ", about N MB for the remaining M units" from the shards so far and meta units_planned."""
+        planned = self._manifest["meta"].get("units_planned")
+        done = len(self._done) + len(self._pending)
+        if not isinstance(planned, int) or planned <= done:
+            return ""
+        written = sum(int(s.get("bytes", 0)) for s in self._manifest["shards"]) + pending_bytes
+        per_unit = written / max(done, 1)
+        return f"; about {per_unit * (planned - done) / 1e6:.3g} MB more for the remaining {planned - done} units"
 
     def _next_seq(self) -> int:
         seqs = [

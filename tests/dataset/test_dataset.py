@@ -178,7 +178,7 @@ def test_reader_errors_are_one_line(tmp_path: Path) -> None:
         w.add_unit(UnitKey("a", 0.1), unit_grasps(0))
     shard = next((tmp_path / "dataset").glob("shard-*.npz"))
     shard.write_bytes(shard.read_bytes()[:-10] + b"0123456789")
-    with pytest.raises(DatasetError, match="differs from the manifest"):
+    with pytest.raises(DatasetError, match="damaged"):
         load_run(tmp_path, verify=True)
 
 
