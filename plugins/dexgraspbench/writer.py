@@ -77,6 +77,10 @@ def _hand_convention(ds: RunDataset, hand: str | None) -> tuple[str, RootConvent
     return loaded.name, RootConvention.of_hand(loaded)
 
 
+#: In the export root while an export runs; a killed export is redone without --overwrite.
+IN_PROGRESS = ".export-in-progress"
+
+
 def export_dexgraspbench(
     run: str | os.PathLike[str] | RunDataset,
     out_dir: str | os.PathLike[str],
@@ -125,6 +129,11 @@ def export_dexgraspbench(
         )
     resolved: dict[str, Path] = {}
     counters: dict[Path, int] = {}
+    # An export killed before its end leaves this marker: the same export again replaces its files.
+    marker = out / IN_PROGRESS
+    resuming = marker.is_file() and marker.read_text().strip() == str(ds.folder.resolve())
+    out.mkdir(parents=True, exist_ok=True)
+    marker.write_text(str(ds.folder.resolve()) + "\n")
     for i in np.flatnonzero(chosen):
         oid = str(cols["object_id"][i])
         if oid not in resolved:
@@ -133,8 +142,10 @@ def export_dexgraspbench(
         folder = out / "graspdata" / oid / config_dirname(scale)
         if folder not in counters:
             folder.mkdir(parents=True, exist_ok=True)
+            for stale in folder.glob(".tmp-*.npy"):
+                stale.unlink()
             old = sorted(folder.glob("*.npy"))
-            if old and not overwrite:
+            if old and not (overwrite or resuming):
                 raise DatasetError(
                     f"{folder} already holds {len(old)} grasp files", "pass --overwrite or another --out"
                 )
@@ -173,6 +184,8 @@ def export_dexgraspbench(
             "meaning": "each *_qpos[:7] is the pose of the hand file's world frame; the root body sits at T_frame_root in it",
         },
     }
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "export.json").write_text(json.dumps(info, indent=1) + "\n")
+    tmp = out / "export.json.tmp"
+    tmp.write_text(json.dumps(info, indent=1) + "\n")
+    os.replace(tmp, out / "export.json")
+    marker.unlink()
     return report

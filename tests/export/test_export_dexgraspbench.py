@@ -110,6 +110,28 @@ def test_all_grasps_overwrite_and_errors(tmp_path: Path, allegro) -> None:
         export_dexgraspbench(run, tmp_path / "e4", hand="no_such_hand")
 
 
+def test_a_killed_export_is_redone_by_the_same_command(tmp_path: Path, allegro) -> None:
+    """What a kill leaves (the in-progress marker, a truncated file, a temporary file) does not
+    block the same export again, which writes the very same bytes (issue 25 kill campaign)."""
+    from dexonomy_plugins.dexgraspbench.writer import IN_PROGRESS
+
+    run = _run(tmp_path, tuple(allegro.joint_names))
+    out = tmp_path / "export"
+    export_dexgraspbench(run, out, successes_only=False)
+    files = {p: p.read_bytes() for p in sorted((out / "graspdata").rglob("*.npy"))}
+    assert not (out / IN_PROGRESS).exists()
+    (out / IN_PROGRESS).write_text(str(load_run(run).folder.resolve()) + "\n")
+    first = next(iter(files))
+    first.write_bytes(files[first][:50])
+    (first.parent / ".tmp-9.npy").write_bytes(b"half")
+    (out / "export.json").unlink()
+    export_dexgraspbench(run, out, successes_only=False)
+    assert {p: p.read_bytes() for p in sorted((out / "graspdata").rglob("*.npy"))} == files
+    assert (out / "export.json").is_file() and not (out / IN_PROGRESS).exists()
+    with pytest.raises(DatasetError, match="already holds"):  # a finished export is still protected
+        export_dexgraspbench(run, out, successes_only=False)
+
+
 # ---------------------------------------------------------------------- round trip through the validator
 
 
