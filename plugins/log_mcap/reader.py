@@ -20,6 +20,8 @@ class McapContents:
         messages: topic -> decoded JSON messages, in log-time order.
         metadata: metadata record name -> its key/value map.
         message_count: total messages (from the file's statistics).
+        truncated: the file ends early (its writer was killed): everything up to the last
+            complete chunk was read.
     """
 
     profile: str = ""
@@ -28,10 +30,55 @@ class McapContents:
     messages: dict[str, list[Any]] = field(default_factory=lambda: defaultdict(list))
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)
     message_count: int = 0
+    truncated: bool = False
 
 
 def read_mcap(path: Path | str) -> McapContents:
-    """Decode a dexonomy MCAP file (JSON channels) into :class:`McapContents`."""
+    """Decode a dexonomy MCAP file (JSON channels) into :class:`McapContents`.
+
+    A file whose writer was killed has no summary and ends mid-record: it is read record by
+    record up to the damage (``truncated`` is then True).
+    """
+    from mcap.exceptions import McapError
+
+    try:
+        return _read_complete(path)
+    except (McapError, EOFError, ValueError):
+        return _read_truncated(path)
+
+
+def _read_truncated(path: Path | str) -> McapContents:
+    from mcap.records import Channel, Header, Message, Metadata, Schema
+    from mcap.stream_reader import StreamReader
+
+    out = McapContents(truncated=True)
+    schemas: dict[int, str] = {}
+    topics: dict[int, str] = {}
+    with open(path, "rb") as f:
+        try:
+            for record in StreamReader(f).records:
+                if isinstance(record, Header):
+                    out.profile = record.profile
+                elif isinstance(record, Schema):
+                    schemas[record.id] = record.name
+                    out.schemas[record.name] = (
+                        record.encoding,
+                        json.loads(record.data) if record.data else None,
+                    )
+                elif isinstance(record, Channel):
+                    topics[record.id] = record.topic
+                    out.channels[record.topic] = (record.message_encoding, schemas.get(record.schema_id, ""))
+                elif isinstance(record, Message):
+                    out.messages[topics[record.channel_id]].append(json.loads(record.data))
+                    out.message_count += 1
+                elif isinstance(record, Metadata):
+                    out.metadata[record.name] = dict(record.metadata)
+        except Exception:  # the damaged tail: what came before it is kept
+            pass
+    return out
+
+
+def _read_complete(path: Path | str) -> McapContents:
     from mcap.reader import make_reader
 
     out = McapContents()

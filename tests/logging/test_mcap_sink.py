@@ -149,6 +149,23 @@ def test_mcap_file_reads_back(tmp_path) -> None:
     assert data.metadata["dexonomy.versions"]["mcap"] == run.versions["mcap"]
 
 
+def test_a_log_cut_short_by_a_kill_is_still_readable(tmp_path) -> None:
+    """A killed run's MCAP file has no summary and ends mid-record: it reads up to the damage."""
+    from dexonomy_plugins.log_mcap.reader import read_mcap
+
+    _, sink, _, _ = write_run(tmp_path)
+    whole = read_mcap(sink.path)
+    assert not whole.truncated
+    data = sink.path.read_bytes()
+    cut = tmp_path / "cut.mcap"
+    for keep in (len(data) - 200, len(data) // 2, 100):
+        cut.write_bytes(data[:keep])
+        part = read_mcap(cut)
+        assert part.truncated and part.profile == "dexonomy"
+        for topic, msgs in part.messages.items():
+            assert msgs == whole.messages[topic][: len(msgs)]  # a prefix, in order
+
+
 def test_every_message_matches_its_schema(tmp_path) -> None:
     from dexonomy_plugins.log_mcap.reader import read_mcap
 
