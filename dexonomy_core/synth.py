@@ -424,7 +424,7 @@ def synthesize(config: SynthConfig, progress: ProgressFn | None = None) -> dict[
                 close()
 
     summary = summarise_run(out)
-    summary["seconds_total"] = time.perf_counter() - started
+    summary["seconds_this_process"] = time.perf_counter() - started  # seconds_total: every process
     write_summary(out, summary)
     return summary
 

@@ -296,8 +296,17 @@ def summarise_run(
         "per_object_scale": _per_object_scale(tried, objects, success),
         "failed_at": dict(Counter(str(s) for s in np.asarray(cols["failed_stage"]).astype(str) if s)),
         "contact_metrics_over": "successes",
+        "seconds_total": _seconds_total(ds),
+        "processes": len((ds.manifest.get("sessions") or []) if ds is not None else []) or None,
     }
     return summary
+
+
+def _seconds_total(ds: Any) -> float | None:
+    """Wall seconds of every process that wrote the run (from the writer's sessions), like
+    ``seconds_by_stage``, which sums the units of every process."""
+    sessions = (ds.manifest.get("sessions") or []) if ds is not None else []
+    return round(sum(float(s.get("seconds", 0.0)) for s in sessions), 3) if sessions else None
 
 
 def _per_object_scale(

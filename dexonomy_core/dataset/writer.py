@@ -281,6 +281,10 @@ class DatasetWriter:
         self._pending_keys: set[UnitKey] = set()
         self._pending_since: float | None = None
         self._closed = False
+        # this process's wall time, kept in the manifest at every commit (a killed process
+        # counts up to its last commit): summarise_run's seconds_total sums every process
+        self._session_start = time.monotonic()
+        self._manifest.setdefault("sessions", []).append({"started": _now(), "seconds": 0.0})
 
     # ------------------------------------------------------------------ lock + recovery
 
@@ -369,6 +373,9 @@ class DatasetWriter:
 
     def _write_manifest(self, manifest: dict[str, Any]) -> None:
         manifest["updated"] = _now()
+        sessions = manifest.get("sessions")
+        if sessions and hasattr(self, "_session_start"):
+            sessions[-1]["seconds"] = round(time.monotonic() - self._session_start, 3)
         atomic_write_bytes(
             self.folder / MANIFEST_NAME, json.dumps(manifest, indent=1, allow_nan=True).encode()
         )
@@ -499,7 +506,8 @@ class DatasetWriter:
         if self._closed:
             return
         try:
-            self.flush()
+            if self.flush() is None and self._manifest.get("sessions"):
+                self._write_manifest(self._manifest)  # this process's time, up to now
         finally:
             self._closed = True
             self._release_lock()

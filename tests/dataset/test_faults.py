@@ -101,3 +101,32 @@ def test_a_full_disk_is_one_error_and_the_run_resumes(small_disk) -> None:
     ds = load_run(run, verify=True)
     assert sorted(u.key.attempt for u in ds.units) == list(range(40))
     assert ds.columns["id"].tolist() == [g.id for u in range(40) for g in unit_grasps(u)]
+
+
+def test_seconds_total_sums_every_process_like_seconds_by_stage(tmp_path: Path) -> None:
+    """A resumed run: seconds_by_stage sums the units of both processes, and so must
+    seconds_total (it was the last process's alone); a killed process counts to its last commit."""
+    run = tmp_path / "run"
+    child = (
+        "import os, signal, sys, time\n"
+        f"sys.path.insert(0, {str(Path(__file__).parent)!r})\n"
+        "from test_dataset import unit_grasps\n"
+        "from dexonomy_core.dataset import DatasetWriter, UnitKey\n"
+        f"w = DatasetWriter({str(run)!r}, flush_units=1)\n"
+        "time.sleep(0.6)\n"
+        "w.add_unit(UnitKey('obj0', 0.05, 0, 0), unit_grasps(0), stats={'seconds_by_stage': {'align:warp': 0.6}})\n"
+        "os.kill(os.getpid(), signal.SIGKILL)\n"
+    )
+    res = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True)
+    assert res.returncode == -9, res.stderr
+    with DatasetWriter(run, flush_units=1) as w:  # the resume
+        import time
+
+        time.sleep(0.4)
+        w.add_unit(
+            UnitKey("obj1", 0.08, 0, 1), unit_grasps(1), stats={"seconds_by_stage": {"align:warp": 0.4}}
+        )
+    summary = summarise_run(run)
+    assert summary["processes"] == 2
+    assert summary["seconds_by_stage"]["align:warp"] == pytest.approx(1.0)
+    assert 1.0 <= summary["seconds_total"] < 5.0
