@@ -12,6 +12,7 @@ import errno
 import importlib
 import os
 import sys
+from typing import Any
 
 import typer
 
@@ -57,10 +58,35 @@ def _root(
     """Synthesise dexterous grasps of every GRASP-taxonomy type, for any object and any hand."""
 
 
+def _tidy_help() -> None:
+    """Help as click writes it: a flag shows no ``<bool>``, an argument reads ``RUN_DIR`` (not
+    ``{run_dir}``) in the usage line."""
+    from typer import core
+
+    if getattr(core, "_dexonomy_tidy", False):
+        return
+    display_type = core.TyperOption.display_type_rich
+
+    def display_type_rich(self: core.TyperOption, ctx: Any) -> str | None:
+        return None if self.is_flag and not self.count else display_type(self, ctx)
+
+    def usage_name(self: core.TyperArgument) -> str:
+        name = (self.metavar or self.name or "").upper()
+        name = name if self.required else f"[{name}]"
+        return name + ("..." if self.nargs != 1 else "")
+
+    core.TyperOption.display_type_rich = display_type_rich  # type: ignore[method-assign]
+    core.TyperArgument._usage_display_name = usage_name  # type: ignore[method-assign]
+    rich_name = core.TyperArgument._rich_display_name
+    core.TyperArgument._rich_display_name = lambda self: rich_name(self).upper()  # type: ignore[method-assign]
+    core._dexonomy_tidy = True  # type: ignore[attr-defined]
+
+
 def build_app() -> typer.Typer:
     """Attach the core commands and every plugin's commands to the root app (once)."""
     if getattr(app, "_dexonomy_built", False):
         return app
+    _tidy_help()
     for name in CORE_COMMAND_MODULES:
         module = importlib.import_module(f"dexonomy_core.cli.{name}")
         module.register(app)
