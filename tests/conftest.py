@@ -13,6 +13,7 @@ reason (naming ``MENAGERIE_ROOT`` / ``DEXONOMY_ASSETS``) instead of erroring.
 from __future__ import annotations
 
 import os
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -150,3 +151,23 @@ def shadow_tendon(tmp_path_factory: pytest.TempPathFactory):
     folder = tmp_path_factory.mktemp("shadow_tendon")
     (folder / "hand.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
     return load_hand(folder / "hand.yaml")
+
+
+@pytest.fixture
+def small_disk(tmp_path: Path):
+    """A 64 KiB tmpfs (needs root and mount; skipped otherwise), grown by calling it with a size."""
+    mnt = tmp_path / "small"
+    mnt.mkdir()
+    if os.geteuid() != 0:
+        pytest.skip("mounting a small tmpfs needs root")
+    res = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mnt)], capture_output=True)
+    if res.returncode:
+        pytest.skip(f"cannot mount a tmpfs here: {res.stderr.decode().strip()}")
+
+    def grow(size: str) -> None:
+        subprocess.run(["mount", "-o", f"remount,size={size}", str(mnt)], check=True)
+
+    try:
+        yield mnt, grow
+    finally:
+        subprocess.run(["umount", "-l", str(mnt)], check=False)

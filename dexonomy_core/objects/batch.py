@@ -9,8 +9,10 @@ recorded.
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import shutil
 import time
 import traceback
 from collections.abc import Callable, Iterable
@@ -144,18 +146,33 @@ def run_job(
         return record
     except ObjectError as exc:
         return _failure(Path(source), object_id, str(exc))
+    except OSError as exc:
+        if exc.errno not in (errno.ENOSPC, errno.EDQUOT):
+            return _internal_error(source, object_id, exc)
+        free = shutil.disk_usage(objects_dir).free if Path(objects_dir).exists() else 0
+        return _failure(
+            Path(source),
+            object_id,
+            f"{objects_dir}: no space left on the device to write {object_id} ({free / 1e6:.3g} MB free; it needs "
+            f"about {(2e6 + Path(source).stat().st_size) / 1e6:.2g} MB: up to 2 MB plus a cleaned copy of the source) — "
+            "free some space, then run the same command again (finished objects are kept)",
+        )
     except MemoryError:
         return _failure(
             Path(source), object_id, f"{source}: ran out of memory — try fewer --jobs or a smaller mesh"
         )
     except Exception as exc:
-        where = traceback.extract_tb(exc.__traceback__)[-1]
-        return _failure(
-            Path(source),
-            object_id,
-            f"{source}: internal error {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''} "
-            f"(at {Path(where.filename).name}:{where.lineno}) — report this mesh",
-        )
+        return _internal_error(source, object_id, exc)
+
+
+def _internal_error(source: str, object_id: str, exc: BaseException) -> dict[str, Any]:
+    where = traceback.extract_tb(exc.__traceback__)[-1]
+    return _failure(
+        Path(source),
+        object_id,
+        f"{source}: internal error {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''} "
+        f"(at {Path(where.filename).name}:{where.lineno}) — report this mesh",
+    )
 
 
 def _init_worker() -> None:

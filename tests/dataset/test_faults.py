@@ -3,7 +3,6 @@ the run resumes once space is there."""
 
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -61,26 +60,6 @@ def test_stats_names_a_damaged_shard_in_one_line(tmp_path: Path) -> None:
     )
     assert res.returncode == 2
     assert shard.name in res.stderr and "damaged" in res.stderr and "Traceback" not in res.stderr
-
-
-@pytest.fixture
-def small_disk(tmp_path: Path):
-    """A 64 KiB tmpfs (needs root and mount; skipped otherwise), grown by calling it with a size."""
-    mnt = tmp_path / "small"
-    mnt.mkdir()
-    if os.geteuid() != 0:
-        pytest.skip("mounting a small tmpfs needs root")
-    res = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=64k", "tmpfs", str(mnt)], capture_output=True)
-    if res.returncode:
-        pytest.skip(f"cannot mount a tmpfs here: {res.stderr.decode().strip()}")
-
-    def grow(size: str) -> None:
-        subprocess.run(["mount", "-o", f"remount,size={size}", str(mnt)], check=True)
-
-    try:
-        yield mnt, grow
-    finally:
-        subprocess.run(["umount", "-l", str(mnt)], check=False)
 
 
 def test_a_full_disk_is_one_error_and_the_run_resumes(small_disk) -> None:

@@ -62,3 +62,25 @@ def test_a_thick_plate_needs_no_repair(tmp_path):
     rec = run_job(str(src), str(tmp_path / "o"), "plate", FAST.to_json(), "x")
     assert rec["status"] == "ok", rec.get("reason")
     assert "thickened" not in rec["repairs"]
+
+
+def test_a_full_disk_is_a_recorded_failure_and_the_batch_resumes(tmp_path, small_disk):
+    """objects prepare on a full disk: each object's failure names the folder and the space
+    (no internal error, nothing half-published); with space, the same batch prepares them."""
+    from dexonomy_core.objects.batch import prepare_batch
+    from dexonomy_core.objects.folder import list_prepared_objects
+
+    mnt, grow = small_disk
+    src = tmp_path / "src"
+    write(trimesh.creation.box([0.1, 0.06, 0.04]), src / "box.obj")
+    write(trimesh.creation.icosphere(2, radius=0.05), src / "ball.ply")
+    full = prepare_batch([src], mnt / "objs", params=FAST, in_process=True)
+    assert len(full.failed) == 2
+    for rec in full.failed:
+        assert "no space left" in rec["reason"] and str(mnt / "objs") in rec["reason"], rec["reason"]
+        assert "MB" in rec["reason"] and "internal error" not in rec["reason"]
+    assert not list_prepared_objects(mnt / "objs")
+    assert not (mnt / "objs" / ".tmp").exists()
+    grow("8m")
+    again = prepare_batch([src], mnt / "objs", params=FAST, in_process=True)
+    assert not again.failed and len(again.ok) == 2
