@@ -290,11 +290,24 @@ def _remesh(
         sdf, origin = signed_distance_grid(query, lo, hi, h, seed=params.seed)
         if dilate:
             sdf -= np.float32(dilate)
+        at_finest = at_finest or h <= params.grid_h_min * 1.0001
+        if not (sdf.min() < 0.0 < sdf.max()):  # no grid point inside: thinner than the grid
+            if not at_finest and attempt < params.max_refinements:
+                h = max(h * 0.6, params.grid_h_min)
+                continue
+            raise _RemeshFailed(
+                ObjectError(
+                    f"{name}: the remesh found no solid at grid step {h:.4g}: the object is thinner than "
+                    "the grid everywhere (a sheet, or a solid squashed flat)",
+                    "give a solid object with some thickness",
+                ),
+                h,
+                at_finest,
+            )
         mc_v, mc_f, _, _ = marching_cubes(-sdf, level=0.0, spacing=(h, h, h))
         del sdf
         mc_v = mc_v.astype(np.float64) + origin
         mc_f = np.asarray(mc_f, dtype=np.int64)[:, ::-1]
-        at_finest = at_finest or h <= params.grid_h_min * 1.0001
         if len(mc_f) == 0:
             raise _RemeshFailed(
                 ObjectError(f"{name}: the remesh found no solid at grid step {h:.4g}", "give a solid object"),

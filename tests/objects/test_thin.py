@@ -84,3 +84,14 @@ def test_a_full_disk_is_a_recorded_failure_and_the_batch_resumes(tmp_path, small
     grow("8m")
     again = prepare_batch([src], mnt / "objs", params=FAST, in_process=True)
     assert not again.failed and len(again.ok) == 2
+
+
+def test_a_solid_squashed_thinner_than_the_grid_is_not_an_internal_error(tmp_path):
+    """Found by the fuzzer: a sphere squashed to 1e-5 of its width left no grid point inside,
+    and marching cubes raised "Surface level must be within volume data range"."""
+    mesh = trimesh.creation.icosphere(2, radius=0.05)
+    mesh.apply_scale([1.0, 1.0, 1e-5])
+    src = write(mesh, tmp_path / "squashed.obj")
+    rec = run_job(str(src), str(tmp_path / "o"), "squashed", FAST.to_json(), "x")
+    assert "internal error" not in rec.get("reason", ""), rec["reason"]
+    assert rec["status"] == "failed" or "thickened" in rec["repairs"]
