@@ -5,6 +5,7 @@ The CLI prints ``str(error)`` as one line (no traceback unless ``DEXONOMY_DEBUG=
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections.abc import Iterable
 
@@ -79,3 +80,25 @@ def _closest(name: str, valid: list[str]) -> str | None:
 
     matches = difflib.get_close_matches(name, valid, n=1, cutoff=0.6)
     return matches[0] if matches else None
+
+
+def disk_full_error(folder: str | os.PathLike[str], needed_bytes: int | None = None) -> DexonomyError:
+    """ "No space left" as one error naming ``folder``, the space needed if known and what is free."""
+    import shutil
+
+    free = ""
+    with contextlib.suppress(OSError):
+        free = f"{shutil.disk_usage(folder).free / 1e6:.3g} MB free"
+    needed = f"about {needed_bytes / 1e6:.3g} MB needed" if needed_bytes is not None else ""
+    detail = ", ".join(x for x in (needed, free) if x)
+    return DexonomyError(
+        f"{folder}: no space left on the device" + (f" ({detail})" if detail else ""),
+        "free some space there (or write elsewhere), then run the same command again: finished work is kept",
+    )
+
+
+def is_disk_full(exc: BaseException) -> bool:
+    """Whether an error is "no space left on the device" (or a full quota)."""
+    import errno
+
+    return isinstance(exc, OSError) and exc.errno in (errno.ENOSPC, errno.EDQUOT)

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Protocol
 
-from dexonomy_core.errors import ConfigError
+from dexonomy_core.errors import ConfigError, disk_full_error, is_disk_full
 from dexonomy_core.records.grasp import Grasp, RefinedGrasp
 
 FILE_CHUNK = 64
@@ -310,14 +310,22 @@ def _write(report: ValidationReport, out: Path, inputs: list[Path], hand: str | 
     """``validation.jsonl`` (atomic) and ``summary.json`` into ``out``."""
     out.mkdir(parents=True, exist_ok=True)
     tmp = out / "validation.jsonl.tmp"
-    with tmp.open("w") as fh:
-        for g in report.grasps:
-            line: dict[str, Any] = {"id": g.id}
-            if g.id in report.paths:
-                line["path"] = report.paths[g.id]
-            line.update(g.validation.to_dict() if g.validation is not None else {"success": False})
-            fh.write(json.dumps(line, allow_nan=True) + "\n")
-    os.replace(tmp, out / "validation.jsonl")
+    lines = []
+    for g in report.grasps:
+        line: dict[str, Any] = {"id": g.id}
+        if g.id in report.paths:
+            line["path"] = report.paths[g.id]
+        line.update(g.validation.to_dict() if g.validation is not None else {"success": False})
+        lines.append(json.dumps(line, allow_nan=True) + "\n")
+    text = "".join(lines)
+    try:
+        tmp.write_text(text)
+        os.replace(tmp, out / "validation.jsonl")
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        if is_disk_full(exc):
+            raise disk_full_error(out, len(text.encode()) + 4096) from None
+        raise
     summary = {
         "inputs": [str(p) for p in inputs],
         "source": report.source,
@@ -330,4 +338,11 @@ def _write(report: ValidationReport, out: Path, inputs: list[Path], hand: str | 
         "failures_by_filter": report.failures_by_filter(),
         "skipped_rejected_by_refinement": report.skipped_rejected_by_refinement,
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, allow_nan=True))
+    try:
+        (out / "summary.json.tmp").write_text(json.dumps(summary, indent=2, allow_nan=True))
+        os.replace(out / "summary.json.tmp", out / "summary.json")
+    except OSError as exc:
+        (out / "summary.json.tmp").unlink(missing_ok=True)
+        if is_disk_full(exc):
+            raise disk_full_error(out, 4096) from None
+        raise

@@ -7,7 +7,6 @@ inside the command functions that need them.
 
 from __future__ import annotations
 
-import contextlib
 import errno
 import importlib
 import os
@@ -119,23 +118,12 @@ def main(argv: list[str] | None = None) -> None:
     except OSError as exc:
         if debug_enabled() or exc.errno not in (errno.ENOSPC, errno.EDQUOT):
             raise
-        report_error(disk_full_error(exc))
+        from pathlib import Path
+
+        from dexonomy_core.errors import disk_full_error
+
+        report_error(disk_full_error(Path(exc.filename).parent if exc.filename else Path.cwd()))
         sys.exit(2)
-
-
-def disk_full_error(exc: OSError) -> DexonomyError:
-    """ "No space left" as one line naming the folder (and what is free there)."""
-    import shutil
-    from pathlib import Path
-
-    where = Path(exc.filename).parent if exc.filename else Path.cwd()
-    free = ""
-    with contextlib.suppress(OSError):
-        free = f" ({shutil.disk_usage(where).free / 1e6:.3g} MB free)"
-    return DexonomyError(
-        f"{where}: no space left on the device{free}",
-        "free some space there (or write elsewhere), then run the same command again: finished work is kept",
-    )
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -27,6 +27,7 @@ from dexonomy_plugins.dexgraspbench.format import (
 )
 
 from dexonomy_core.dataset import DatasetError, RunDataset, load_run
+from dexonomy_core.errors import disk_full_error, is_disk_full
 from dexonomy_core.export import ExportReport
 from dexonomy_core.records.poses import IDENTITY_POSE, qpos_in_object_frame
 
@@ -132,8 +133,13 @@ def export_dexgraspbench(
     # An export killed before its end leaves this marker: the same export again replaces its files.
     marker = out / IN_PROGRESS
     resuming = marker.is_file() and marker.read_text().strip() == str(ds.folder.resolve())
-    out.mkdir(parents=True, exist_ok=True)
-    marker.write_text(str(ds.folder.resolve()) + "\n")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        marker.write_text(str(ds.folder.resolve()) + "\n")
+    except OSError as exc:
+        if is_disk_full(exc):
+            raise disk_full_error(out, int(chosen.sum()) * 2048) from None
+        raise
     for i in np.flatnonzero(chosen):
         oid = str(cols["object_id"][i])
         if oid not in resolved:
@@ -168,8 +174,15 @@ def export_dexgraspbench(
         }
         path = folder / f"{counters[folder]}.npy"
         tmp = folder / f".tmp-{counters[folder]}.npy"
-        np.save(tmp, np.array(data, dtype=object), allow_pickle=True)
-        os.replace(tmp, path)
+        try:
+            np.save(tmp, np.array(data, dtype=object), allow_pickle=True)
+            os.replace(tmp, path)
+        except OSError as exc:
+            tmp.unlink(missing_ok=True)
+            if is_disk_full(exc):
+                left = int(chosen.sum()) - len(report.files)
+                raise disk_full_error(out, left * 2048) from None  # a grasp file is about 1.5 kB
+            raise
         counters[folder] += 1
         report.files.append(path)
         report.ids.append(str(ids[i]))
@@ -185,7 +198,13 @@ def export_dexgraspbench(
         },
     }
     tmp = out / "export.json.tmp"
-    tmp.write_text(json.dumps(info, indent=1) + "\n")
-    os.replace(tmp, out / "export.json")
+    try:
+        tmp.write_text(json.dumps(info, indent=1) + "\n")
+        os.replace(tmp, out / "export.json")
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        if is_disk_full(exc):
+            raise disk_full_error(out, 65536) from None
+        raise
     marker.unlink()
     return report

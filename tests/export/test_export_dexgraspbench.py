@@ -132,6 +132,27 @@ def test_a_killed_export_is_redone_by_the_same_command(tmp_path: Path, allegro) 
         export_dexgraspbench(run, out, successes_only=False)
 
 
+def test_a_full_disk_names_the_export_folder_and_the_same_export_then_finishes(
+    tmp_path: Path, allegro, small_disk
+) -> None:
+    import shutil
+
+    from dexonomy_core.errors import DexonomyError
+
+    mnt, _ = small_disk
+    run = _run(tmp_path, tuple(allegro.joint_names))
+    out = mnt / "export"
+    filler = mnt / "filler"
+    filler.write_bytes(b"x" * (shutil.disk_usage(mnt).free - 2048))
+    with pytest.raises(DexonomyError, match="no space left") as err:
+        export_dexgraspbench(run, out, successes_only=False)
+    assert str(out) in str(err.value) and "MB" in str(err.value)
+    assert not list(out.rglob(".tmp-*"))
+    filler.unlink()
+    report = export_dexgraspbench(run, out, successes_only=False)  # the same command, with space
+    assert len(report.files) == 4
+
+
 # ---------------------------------------------------------------------- round trip through the validator
 
 

@@ -49,7 +49,8 @@ def case(name: str, cmd: list[str], mnt: Path, size: str, compare: Any, trust: A
     try:
         rc, err = run(cmd)
         errors = [line for line in err.splitlines() if "error" in line.lower() or "no space" in line]
-        full_line = next((line for line in err.splitlines() if "no space left" in line), "")
+        flat = " ".join(err.split())  # rich wraps long lines
+        full_line = flat[flat.find("no space left") - 200 :][:600] if "no space left" in flat else ""
         trusted = trust()
         grow(mnt, "500m")
         rc2, err2 = run(cmd)
@@ -138,7 +139,7 @@ def main() -> None:
         out["equal"] = out["equal"] and not bad
         return out
 
-    for size in (args.size, "2m"):  # full at the first commit, and later in the run
+    for size in (args.size, "400k"):  # full at an early commit, and later in the run
         cases.append(
             case(f"synth (tmpfs {size})", [*synth, str(mnt / "run")], mnt, size, synth_compare, synth_trust)
         )
