@@ -132,10 +132,11 @@ def export_dexgraspbench(
     counters: dict[Path, int] = {}
     # An export killed before its end leaves this marker: the same export again replaces its files.
     marker = out / IN_PROGRESS
-    resuming = marker.is_file() and marker.read_text().strip() == str(ds.folder.resolve())
+    resuming = marker.exists()  # (whatever it names: that export's files are unfinished too)
     try:
         out.mkdir(parents=True, exist_ok=True)
-        marker.write_text(str(ds.folder.resolve()) + "\n")
+        (out / f"{IN_PROGRESS}.tmp").write_text(str(ds.folder.resolve()) + "\n")
+        os.replace(out / f"{IN_PROGRESS}.tmp", marker)
     except OSError as exc:
         if is_disk_full(exc):
             raise disk_full_error(out, int(chosen.sum()) * 2048) from None
@@ -152,6 +153,7 @@ def export_dexgraspbench(
                 stale.unlink()
             old = sorted(folder.glob("*.npy"))
             if old and not (overwrite or resuming):
+                marker.unlink()  # this refused export wrote nothing: it leaves no marker
                 raise DatasetError(
                     f"{folder} already holds {len(old)} grasp files", "pass --overwrite or another --out"
                 )

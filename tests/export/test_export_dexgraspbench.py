@@ -128,8 +128,10 @@ def test_a_killed_export_is_redone_by_the_same_command(tmp_path: Path, allegro) 
     export_dexgraspbench(run, out, successes_only=False)
     assert {p: p.read_bytes() for p in sorted((out / "graspdata").rglob("*.npy"))} == files
     assert (out / "export.json").is_file() and not (out / IN_PROGRESS).exists()
-    with pytest.raises(DatasetError, match="already holds"):  # a finished export is still protected
-        export_dexgraspbench(run, out, successes_only=False)
+    for _ in range(2):  # a finished export stays protected: a refusal leaves no marker behind
+        with pytest.raises(DatasetError, match="already holds"):
+            export_dexgraspbench(run, out, successes_only=False)
+        assert not (out / IN_PROGRESS).exists()
 
 
 def test_a_full_disk_names_the_export_folder_and_the_same_export_then_finishes(

@@ -182,9 +182,13 @@ def kill_chain(
             leftovers += reap_group(proc)
             err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
             tracebacks += err.count("Traceback")
+            if "Traceback" in err:
+                problems.append(f"{name} killed run printed: {err.strip()[-600:]}")
             continue
         err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
         tracebacks += err.count("Traceback")
+        if "Traceback" in err:
+            problems.append(f"{name} run printed: {err.strip()[-600:]}")
         leftovers += reap_group(proc)
         if proc.returncode != 0:
             problems.append(f"{name} chain {chain}: exit {proc.returncode}: {err.strip()[-300:]}")

@@ -170,6 +170,8 @@ def write_case(case: Case, path: Path) -> Path:
 
 
 def big_sphere(faces: int) -> trimesh.Trimesh:
-    """A UV sphere (10 cm) with about ``faces`` triangles."""
-    n = int(np.sqrt(faces / 2))
-    return trimesh.creation.uv_sphere(radius=0.05, count=[n, n])
+    """An icosphere (10 cm) with at least ``faces`` triangles (20 * 4**k: 5.24 M for 5 M).
+
+    (trimesh's uv_sphere returns no faces at all at this size.)"""
+    k = int(np.ceil(np.log(faces / 20) / np.log(4)))
+    return trimesh.creation.icosphere(k, radius=0.05)
