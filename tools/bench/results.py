@@ -107,6 +107,27 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
                 f"{proto[:140]} | {what} | {_when(d)} |"
             )
         return out
+    if bench == "faults_fuzz":
+        s = d["summary"]
+        what = (
+            f"{s['cases']} meshes: {s['prepared']} prepared, {s['refused']} refused; internal errors "
+            f"{s['internal_errors']}, tracebacks {s['tracebacks']}, crashed {s['crashed_workers']}"
+        )
+        return [
+            f"| `{name}` | mesh fuzzing through objects prepare ({s['params']} parameters) | {what} | {_when(d)} |"
+        ]
+    if bench == "faults_kill":
+        what = "; ".join(
+            f"{c['command']}: {c['kills']} kills, {c['equal']}/{c['finished_runs_compared']} equal"
+            for c in d["chains"]
+        )
+        return [f"| `{name}` | kill -9 at random moments, then the same command | {what} | {_when(d)} |"]
+    if bench == "faults_diskfull":
+        what = "; ".join(
+            f"{c['command']}: exit {c['exit_full']}, then {'equal' if c['resumed_equal'] else 'DIFFERENT'}"
+            for c in d["cases"]
+        )
+        return [f"| `{name}` | a full disk under --out, then space | {what} | {_when(d)} |"]
     return [f"| `{name}` | {bench}: {proto[:140]} | see the JSON | {_when(d)} |"]
 
 

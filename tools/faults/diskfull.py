@@ -50,7 +50,8 @@ def case(name: str, cmd: list[str], mnt: Path, size: str, compare: Any, trust: A
         rc, err = run(cmd)
         errors = [line for line in err.splitlines() if "error" in line.lower() or "no space" in line]
         flat = " ".join(err.split())  # rich wraps long lines
-        full_line = flat[flat.find("no space left") - 200 :][:600] if "no space left" in flat else ""
+        at = flat.find("no space left")
+        full_line = flat[max(0, at - 200) :][:600] if at >= 0 else ""
         trusted = trust()
         grow(mnt, "500m")
         rc2, err2 = run(cmd)
@@ -139,7 +140,7 @@ def main() -> None:
         out["equal"] = out["equal"] and not bad
         return out
 
-    for size in (args.size, "400k"):  # full at an early commit, and later in the run
+    for size in (args.size, "300k"):  # full at an early commit, and later in the run
         cases.append(
             case(f"synth (tmpfs {size})", [*synth, str(mnt / "run")], mnt, size, synth_compare, synth_trust)
         )
@@ -189,7 +190,10 @@ def main() -> None:
         and c["resumed_equal"]
         for c in cases
     )
-    write_json(args.json, {"cases": cases, "passed": passed, "command": " ".join(sys.argv)})
+    write_json(
+        args.json,
+        {"bench": "faults_diskfull", "cases": cases, "passed": passed, "command": " ".join(sys.argv)},
+    )
     print(f"wrote {args.json}")
     print(json.dumps({"passed": passed}))
     sys.exit(0 if passed else 1)

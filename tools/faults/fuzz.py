@@ -250,6 +250,7 @@ def main() -> None:
     write_json(
         args.json,
         {
+            "bench": "faults_fuzz",
             "summary": summary,
             "per_kind": {k: dict(c) for k, c in sorted(per_kind.items())},
             "refusal_reasons": dict(reasons.most_common()),

@@ -232,7 +232,7 @@ def main() -> None:
     work.mkdir(parents=True, exist_ok=True)
     commands = args.commands.split(",")
     jobs_values = [int(j) for j in args.jobs.split(",")]
-    report: dict[str, Any] = {"chains": [], "determinism": None}
+    report: dict[str, Any] = {"bench": "faults_kill", "chains": [], "determinism": None}
 
     def fresh_in(base: Path) -> Any:
         def fresh(chain: int) -> Path:
