@@ -216,6 +216,7 @@ class RunSinks:
     """
 
     def __init__(self, sinks: Sequence[Sink | str], registry: Any = None) -> None:
+        self._run_dir: Any = None  # named by a "no space left" error
         self._factories: list[tuple[str, Any]] = []
         for spec in sinks:
             if isinstance(spec, str):
@@ -233,6 +234,7 @@ class RunSinks:
 
     def open(self, run: RunInfo) -> RunSinks:
         """Build and open every sink; if one fails, those already opened are closed first."""
+        self._run_dir = run.run_dir
         try:
             for name, factory in self._factories:
                 sink = self._call(name, "open", lambda f=factory: f(run))
@@ -266,8 +268,7 @@ class RunSinks:
     def __exit__(self, *exc: object) -> None:
         self.close(quiet=exc[0] is not None)
 
-    @staticmethod
-    def _call(name: str, what: str, fn: Any) -> Any:
+    def _call(self, name: str, what: str, fn: Any) -> Any:
         from dexonomy_core.errors import DexonomyError, StageError
 
         try:
@@ -275,6 +276,10 @@ class RunSinks:
         except DexonomyError:
             raise
         except Exception as exc:
+            from dexonomy_core.errors import disk_full_error, is_disk_full
+
+            if is_disk_full(exc):
+                raise disk_full_error(getattr(self, "_run_dir", None) or ".") from exc
             raise StageError(
                 f"sink {name!r} failed to {what}: {exc}", "fix the sink, or leave it out of --log"
             ) from exc

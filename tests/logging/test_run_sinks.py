@@ -70,3 +70,19 @@ def test_a_failed_run_keeps_its_own_error_over_a_sink_that_cannot_close(tmp_path
     sinks = RunSinks(["bad_close"], reg).open(run)
     with pytest.raises(StageError, match="sink 'bad_close' failed to close: cannot flush"):
         sinks.close()
+
+
+def test_a_log_that_fills_the_disk_names_the_run_folder(small_disk) -> None:
+    """Found by tools/faults/diskfull.py: the MCAP sink failing to close on a full disk said "fix
+    the sink, or leave it out of --log" without naming the folder."""
+    import shutil
+
+    from dexonomy_core.errors import DexonomyError
+
+    mnt, _ = small_disk
+    run = RunInfo(run_id="t", run_dir=mnt, seed=0, config={})
+    sinks = RunSinks(["mcap"]).open(run)
+    (mnt / "filler").write_bytes(b"x" * shutil.disk_usage(mnt).free)
+    with pytest.raises(DexonomyError, match="no space left") as err:
+        sinks.close()
+    assert str(mnt) in str(err.value) and "leave it out" not in str(err.value)
