@@ -9,8 +9,10 @@ recorded.
 
 from __future__ import annotations
 
+import errno
 import json
 import os
+import shutil
 import time
 import traceback
 from collections.abc import Callable, Iterable
@@ -120,7 +122,12 @@ def _failure(source: Path, object_id: str | None, reason: str) -> dict[str, Any]
 
 
 def run_job(
-    source: str, objects_dir: str, object_id: str, params: dict[str, Any], sha256: str
+    source: str,
+    objects_dir: str,
+    object_id: str,
+    params: dict[str, Any],
+    sha256: str,
+    accept_repairs: bool = False,
 ) -> dict[str, Any]:
     """Prepare one object and return its record; never raises (worker-process entry point)."""
     from dexonomy_core.objects.prepare import prepare_object
@@ -128,24 +135,44 @@ def run_job(
     params.pop("pipeline_version", None)
     try:
         record = prepare_object(
-            Path(source), Path(objects_dir), object_id, PrepareParams(**params), source_sha256=sha256
+            Path(source),
+            Path(objects_dir),
+            object_id,
+            PrepareParams(**params),
+            source_sha256=sha256,
+            accept_repairs=accept_repairs,
         )
         record["source"] = str(Path(source).resolve())
         return record
     except ObjectError as exc:
         return _failure(Path(source), object_id, str(exc))
+    except OSError as exc:
+        if exc.errno not in (errno.ENOSPC, errno.EDQUOT):
+            return _internal_error(source, object_id, exc)
+        free = shutil.disk_usage(objects_dir).free if Path(objects_dir).exists() else 0
+        return _failure(
+            Path(source),
+            object_id,
+            f"{objects_dir}: no space left on the device to write {object_id} ({free / 1e6:.3g} MB free; it needs "
+            f"about {(2e6 + Path(source).stat().st_size) / 1e6:.2g} MB: up to 2 MB plus a cleaned copy of the source) — "
+            "free some space, then run the same command again (finished objects are kept)",
+        )
     except MemoryError:
         return _failure(
             Path(source), object_id, f"{source}: ran out of memory — try fewer --jobs or a smaller mesh"
         )
     except Exception as exc:
-        where = traceback.extract_tb(exc.__traceback__)[-1]
-        return _failure(
-            Path(source),
-            object_id,
-            f"{source}: internal error {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''} "
-            f"(at {Path(where.filename).name}:{where.lineno}) — report this mesh",
-        )
+        return _internal_error(source, object_id, exc)
+
+
+def _internal_error(source: str, object_id: str, exc: BaseException) -> dict[str, Any]:
+    where = traceback.extract_tb(exc.__traceback__)[-1]
+    return _failure(
+        Path(source),
+        object_id,
+        f"{source}: internal error {type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''} "
+        f"(at {Path(where.filename).name}:{where.lineno}) — report this mesh",
+    )
 
 
 def _init_worker() -> None:
@@ -163,6 +190,7 @@ def prepare_batch(
     on_start: Callable[[int], None] | None = None,
     on_record: Callable[[dict[str, Any]], None] | None = None,
     in_process: bool = False,
+    accept_repairs: bool = False,
 ) -> BatchResult:
     """Prepare every input into ``objects_dir`` (see the module docstring).
 
@@ -175,6 +203,8 @@ def prepare_batch(
         on_start: called once with the number of sources to process.
         on_record: called with each source's record as it finishes (progress).
         in_process: run in this process, one after another (tests, debugging).
+        accept_repairs: keep objects whose repairs change the shape past the thresholds
+            (:func:`~dexonomy_core.objects.prepare.shape_changes`) instead of failing them.
 
     Returns:
         One record per input source, and per input path that was refused before loading.
@@ -208,8 +238,15 @@ def prepare_batch(
         else:
             todo.append(job)
 
-    def args(job: Job) -> tuple[str, str, str, dict[str, Any], str]:
-        return (str(job.source), str(objects_dir), job.object_id, params.to_json(), job.sha256)
+    def args(job: Job) -> tuple[str, str, str, dict[str, Any], str, bool]:
+        return (
+            str(job.source),
+            str(objects_dir),
+            job.object_id,
+            params.to_json(),
+            job.sha256,
+            accept_repairs,
+        )
 
     if in_process:
         for job in todo:

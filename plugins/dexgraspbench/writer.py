@@ -27,6 +27,7 @@ from dexonomy_plugins.dexgraspbench.format import (
 )
 
 from dexonomy_core.dataset import DatasetError, RunDataset, load_run
+from dexonomy_core.errors import disk_full_error, is_disk_full
 from dexonomy_core.export import ExportReport
 from dexonomy_core.so3 import IDENTITY_POSE, qpos_in_object_frame
 
@@ -77,6 +78,10 @@ def _hand_convention(ds: RunDataset, hand: str | None) -> tuple[str, RootConvent
     return loaded.name, RootConvention.of_hand(loaded)
 
 
+#: In the export root while an export runs; a killed export is redone without --overwrite.
+IN_PROGRESS = ".export-in-progress"
+
+
 def export_dexgraspbench(
     run: str | os.PathLike[str] | RunDataset,
     out_dir: str | os.PathLike[str],
@@ -125,6 +130,17 @@ def export_dexgraspbench(
         )
     resolved: dict[str, Path] = {}
     counters: dict[Path, int] = {}
+    # An export killed before its end leaves this marker: the same export again replaces its files.
+    marker = out / IN_PROGRESS
+    resuming = marker.exists()  # (whatever it names: that export's files are unfinished too)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / f"{IN_PROGRESS}.tmp").write_text(str(ds.folder.resolve()) + "\n")
+        os.replace(out / f"{IN_PROGRESS}.tmp", marker)
+    except OSError as exc:
+        if is_disk_full(exc):
+            raise disk_full_error(out, int(chosen.sum()) * 2048) from None
+        raise
     for i in np.flatnonzero(chosen):
         oid = str(cols["object_id"][i])
         if oid not in resolved:
@@ -133,8 +149,11 @@ def export_dexgraspbench(
         folder = out / "graspdata" / oid / config_dirname(scale)
         if folder not in counters:
             folder.mkdir(parents=True, exist_ok=True)
+            for stale in folder.glob(".tmp-*.npy"):
+                stale.unlink()
             old = sorted(folder.glob("*.npy"))
-            if old and not overwrite:
+            if old and not (overwrite or resuming):
+                marker.unlink()  # this refused export wrote nothing: it leaves no marker
                 raise DatasetError(
                     f"{folder} already holds {len(old)} grasp files", "pass --overwrite or another --out"
                 )
@@ -157,8 +176,15 @@ def export_dexgraspbench(
         }
         path = folder / f"{counters[folder]}.npy"
         tmp = folder / f".tmp-{counters[folder]}.npy"
-        np.save(tmp, np.array(data, dtype=object), allow_pickle=True)
-        os.replace(tmp, path)
+        try:
+            np.save(tmp, np.array(data, dtype=object), allow_pickle=True)
+            os.replace(tmp, path)
+        except OSError as exc:
+            tmp.unlink(missing_ok=True)
+            if is_disk_full(exc):
+                left = int(chosen.sum()) - len(report.files)
+                raise disk_full_error(out, left * 2048) from None  # a grasp file is about 1.5 kB
+            raise
         counters[folder] += 1
         report.files.append(path)
         report.ids.append(str(ids[i]))
@@ -173,6 +199,14 @@ def export_dexgraspbench(
             "meaning": "each *_qpos[:7] is the pose of the hand file's world frame; the root body sits at T_frame_root in it",
         },
     }
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "export.json").write_text(json.dumps(info, indent=1) + "\n")
+    tmp = out / "export.json.tmp"
+    try:
+        tmp.write_text(json.dumps(info, indent=1) + "\n")
+        os.replace(tmp, out / "export.json")
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        if is_disk_full(exc):
+            raise disk_full_error(out, 65536) from None
+        raise
+    marker.unlink()
     return report
