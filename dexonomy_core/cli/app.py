@@ -106,8 +106,32 @@ def report_error(exc: DexonomyError) -> None:
     typer.secho(f"error: {exc}", fg=typer.colors.RED, err=True)
 
 
+def name_glfw_library() -> None:
+    """Point pyGLFW at the library it bundles (``PYGLFW_LIBRARY``), the one it would pick.
+
+    MuJoCo imports pyGLFW when ``MUJOCO_GL`` is unset, and pyGLFW then starts a Python child per
+    candidate library to read its version: a command killed meanwhile leaves that child to print
+    a BrokenPipeError traceback, and every command pays the child's start. A user's own
+    ``PYGLFW_LIBRARY`` or ``MUJOCO_GL`` backend is left alone."""
+    import importlib.util
+    from pathlib import Path
+
+    if sys.platform != "linux" or os.environ.get("PYGLFW_LIBRARY"):
+        return
+    if os.environ.get("MUJOCO_GL", "").strip().lower() not in ("", "glfw"):
+        return
+    spec = importlib.util.find_spec("glfw")
+    if spec is None or not spec.submodule_search_locations:
+        return
+    variant = "wayland" if os.environ.get("XDG_SESSION_TYPE") == "wayland" else "x11"
+    library = Path(next(iter(spec.submodule_search_locations))) / variant / "libglfw.so"
+    if library.is_file():
+        os.environ["PYGLFW_LIBRARY"] = str(library)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Console-script entry point: run the CLI, turning DexonomyError into one line + exit 2."""
+    name_glfw_library()
     try:
         build_app()
         app(args=argv, prog_name="dexonomy", standalone_mode=True)
