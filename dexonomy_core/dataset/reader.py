@@ -165,15 +165,20 @@ class RunDataset:
     def units(self) -> list[UnitInfo]:
         """Every committed unit, in commit order."""
         out = []
+        entries = {s["file"]: s for s in self.manifest["shards"]}
         for name, p in zip(self.shards, self._shard_columns, strict=True):
             counts = np.bincount(p["unit"], minlength=len(p["unit.object_id"]))
+            timings = entries.get(name, {}).get("unit_timings") or []
             for j, key in enumerate(shard_units(p)):
                 out.append(
                     UnitInfo(
                         key=key,
                         shard=name,
                         records=int(counts[j]),
-                        stats=json.loads(str(p["unit.stats"][j])),
+                        stats={
+                            **json.loads(str(p["unit.stats"][j])),
+                            **(timings[j] if j < len(timings) else {}),
+                        },
                         templates=json.loads(str(p["unit.templates"][j])),
                     )
                 )

@@ -157,7 +157,11 @@ COLUMNS: dict[str, tuple[str, str, str]] = {
     "unit.scale": ("float64", "(U,)", "unit key: object scale, metres per normalised unit"),
     "unit.epoch": ("int64", "(U,)", "unit key: epoch"),
     "unit.attempt": ("int64", "(U,)", "unit key: the orchestrator's attempt / batch index"),
-    "unit.stats": ("str", "(U,)", "JSON object: stage_counts, seconds_by_stage, peak_rss_mb... of the unit"),
+    "unit.stats": (
+        "str",
+        "(U,)",
+        "JSON object: stage_counts... of the unit (its timings are in the manifest: unit_timings)",
+    ),
     "unit.templates": ("str", "(U,)", "JSON list of GraspTemplate dicts evolved in the unit"),
     "unit": ("int64", "(N,)", "row of the unit table the record belongs to"),
     **_from_records(),
@@ -184,6 +188,11 @@ def _str_array(values: Sequence[str]) -> np.ndarray:
 
 def _json(value: Any) -> str:
     return json.dumps(value, allow_nan=True, sort_keys=True, separators=(",", ":"))
+
+
+TIMING_STATS = ("seconds_by_stage", "peak_rss_mb")
+"""Unit stats that differ from run to run: kept in the manifest (``unit_timings``), not in the
+shard, so that the same seed writes the same shard bytes."""
 
 
 @dataclass(frozen=True)
@@ -240,7 +249,9 @@ def encode_units(units: Sequence[UnitPayload]) -> dict[str, np.ndarray]:
         "unit.scale": np.array([u.key.scale for u in units], dtype=np.float64),
         "unit.epoch": np.array([u.key.epoch for u in units], dtype=np.int64),
         "unit.attempt": np.array([u.key.attempt for u in units], dtype=np.int64),
-        "unit.stats": _str_array([_json(dict(u.stats or {})) for u in units]),
+        "unit.stats": _str_array(
+            [_json({k: v for k, v in (u.stats or {}).items() if k not in TIMING_STATS}) for u in units]
+        ),
         "unit.templates": _str_array(
             [_json([t.to_dict() if hasattr(t, "to_dict") else dict(t) for t in u.templates]) for u in units]
         ),

@@ -41,6 +41,7 @@ import numpy as np
 from dexonomy_core.dataset.schema import (
     FORMAT_NAME,
     SCHEMA_VERSION,
+    TIMING_STATS,
     DatasetError,
     UnitKey,
     UnitPayload,
@@ -114,9 +115,17 @@ def atomic_write_bytes(path: Path, data: bytes, more: str = "") -> None:
 
 
 def shard_bytes(cols: Mapping[str, np.ndarray]) -> bytes:
-    """The ``.npz`` bytes of a shard (uncompressed: scanning is I/O-bound, floats barely compress)."""
+    """The ``.npz`` bytes of a shard (uncompressed: scanning is I/O-bound, floats barely compress),
+    the same bytes for the same columns: every member is dated 1980-01-01 (``np.savez`` dates
+    them now)."""
+    import zipfile
+
     buf = io.BytesIO()
-    np.savez(buf, **cols)  # type: ignore[arg-type]
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_STORED, allowZip64=True) as zf:
+        for name, value in cols.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            with zf.open(info, "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, np.asanyarray(value), allow_pickle=False)
     return buf.getvalue()
 
 
@@ -468,7 +477,11 @@ class DatasetWriter:
         manifest = json.loads(json.dumps(self._manifest))
         self._note_hand(manifest, cols)
         atomic_write_bytes(self.folder / name, data, self._space_estimate(len(data)))  # commit point
-        manifest["shards"].append(self._shard_entry(name, cols, data))
+        entry = self._shard_entry(name, cols, data)
+        entry["unit_timings"] = [
+            {k: v for k, v in (u.stats or {}).items() if k in TIMING_STATS} for u in self._pending
+        ]
+        manifest["shards"].append(entry)
         self._write_manifest(manifest)
         self._manifest = manifest
         self._done.update(self._pending_keys)

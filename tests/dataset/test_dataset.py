@@ -290,3 +290,22 @@ def test_sigkill_between_the_two_renames(tmp_path: Path, die_at: str) -> None:
     assert resumed == ({2, 3, 4} if die_at == "before_manifest" else {1, 2, 3, 4})
     _check_complete(run_dir, committed, 5)
     assert len(json.loads((folder / "manifest.json").read_text())["shards"]) == 5
+
+
+def test_the_same_units_write_the_same_shard_bytes_whatever_their_timings(tmp_path) -> None:
+    """A unit's timings differ from run to run: they go to the manifest, so that the same
+    seed gives byte-identical shards (and readers still see them in the unit's stats)."""
+    from factory import make_grasp
+
+    from dexonomy_core.dataset import DatasetWriter, UnitKey, load_run
+
+    grasps = [make_grasp(i, object_id="box", scale=0.05, success=i % 2 == 0) for i in range(3)]
+    for run, seconds in (("a", 1.5), ("b", 7.25)):
+        with DatasetWriter(tmp_path / run, meta={"hand": "allegro"}, flush_units=1) as writer:
+            stats = {"stage_counts": {"align": {"in": 9, "out": 3}}, "seconds_by_stage": {"align": seconds}}
+            writer.add_unit(UnitKey("box", 0.05, 0), grasps, stats=stats)
+    (a,) = (tmp_path / "a" / "dataset").glob("shard-*.npz")
+    b = tmp_path / "b" / "dataset" / a.name
+    assert a.read_bytes() == b.read_bytes()
+    (unit,) = load_run(tmp_path / "b").units
+    assert unit.stats == {"stage_counts": {"align": {"in": 9, "out": 3}}, "seconds_by_stage": {"align": 7.25}}
