@@ -128,6 +128,17 @@ STAGE_KINDS = ("align", "refine", "validate", "evolve")
 DEVICE_FAMILIES = ("cpu", "cuda")
 """Device families a stage can be the default on (``cuda:1`` is of family ``cuda``)."""
 
+
+def check_device_name(value: str) -> str:
+    """``value`` if it names a device (``cpu``, ``cuda``, ``cuda:N``); ValueError otherwise (a
+    pydantic field validator: ``Annotated[str, AfterValidator(check_device_name)]``)."""
+    import re
+
+    if not re.fullmatch(r"cpu|cuda(:\d+)?", value):
+        raise ValueError(f"device {value!r} is not cpu, cuda or cuda:N (a GPU is 'cuda')")
+    return value
+
+
 STAGE_OPTIONS = {
     "align": "--aligner",
     "refine": "--refiner",

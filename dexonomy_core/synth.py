@@ -17,7 +17,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import re
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -95,9 +94,9 @@ class SynthConfig(BaseModel):
     @field_validator("device")
     @classmethod
     def _device(cls, v: str) -> str:
-        if not re.fullmatch(r"cpu|cuda(:\d+)?", v):
-            raise ValueError(f"device {v!r} is not cpu, cuda or cuda:N (a GPU is 'cuda')")
-        return v
+        from dexonomy_core.registries import check_device_name
+
+        return check_device_name(v)
 
     def with_stages(self, registries: Any) -> SynthConfig:
         """This config with every stage named: those left None get the registered default of

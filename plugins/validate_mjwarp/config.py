@@ -3,11 +3,12 @@ the device and the solver settings that calibration varies (docs/decisions/0002)
 
 from __future__ import annotations
 
-import re
 from typing import Literal
 
 from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from pydantic import Field, field_validator, model_validator
+
+from dexonomy_core.registries import check_device_name
 
 PROTOCOL_TIMESTEP = 0.004
 """Seconds per step of the CPU protocol (``SolverOptions.timestep``); ``segment_steps``,
@@ -49,9 +50,7 @@ class MjwarpValidateConfig(MujocoValidateConfig):
     @field_validator("device")
     @classmethod
     def _device_name(cls, value: str) -> str:
-        if not re.fullmatch(r"cpu|cuda(:\d+)?", value):
-            raise ValueError(f"device {value!r} is not 'cpu', 'cuda' or 'cuda:N'")
-        return value
+        return check_device_name(value)
 
     @model_validator(mode="after")
     def _timestep_divides(self) -> MjwarpValidateConfig:

@@ -13,7 +13,7 @@ from dexonomy_plugins.dexgraspbench.reader import read_grasp_file
 from dexonomy_plugins.validate_mujoco.batch import ValidationJob, validate_jobs
 from dexonomy_plugins.validate_mujoco.config import MujocoValidateConfig
 from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
-from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
+from validate_helpers import allegro_box_grasp, box_vertices, refined_grasp, write_object_folder
 
 from dexonomy_core.conformance import StageConformance
 from dexonomy_core.records.grasp import HandPose, RefinedGrasp
@@ -205,19 +205,7 @@ def test_processes_give_the_same_outcomes_as_one(cube_folder, grasps):
 
 
 def refined(gid, g, *, scale=SCALE, object_id="cube"):
-    return RefinedGrasp(
-        id=gid,
-        hand="allegro",
-        object_id=object_id,
-        scale=scale,
-        template="fingertip_test",
-        grasp_type="fingertip",
-        T_world_obj=g["obj_pose"],
-        joint_names=tuple(f"{f}j{i}" for f in ("ff", "mf", "rf", "th") for i in range(4)),
-        pregrasp=HandPose.from_qpos(g["pregrasp"]),
-        grasp=HandPose.from_qpos(g["grasp"]),
-        squeeze=HandPose.from_qpos(g["squeeze"]),
-    )
+    return refined_grasp(gid, g, scale=scale, object_id=object_id)
 
 
 def test_stage_keeps_successes_and_drops_failures_with_records(cube_folder, grasps):

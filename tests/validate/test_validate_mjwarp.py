@@ -11,11 +11,11 @@ import math
 
 import numpy as np
 import pytest
-from validate_helpers import allegro_box_grasp, box_vertices, write_object_folder
+from validate_helpers import allegro_box_grasp, box_vertices, refined_grasp, write_object_folder
 
 from dexonomy_core.conformance import StageConformance
 from dexonomy_core.errors import ConfigError
-from dexonomy_core.records.grasp import DIRECTIONS, HandPose, RefinedGrasp
+from dexonomy_core.records.grasp import DIRECTIONS, RefinedGrasp
 
 pytest.importorskip("mujoco_warp", reason="validate:mjwarp needs mujoco-warp (pip install 'dexonomy[gpu]')")
 
@@ -25,19 +25,7 @@ CPU = {"device": "cpu"}
 
 
 def refined(gid: str, g: dict, object_id: str = "cube") -> RefinedGrasp:
-    return RefinedGrasp(
-        id=gid,
-        hand="allegro",
-        object_id=object_id,
-        scale=SCALE,
-        template="fingertip_test",
-        grasp_type="fingertip",
-        T_world_obj=g["obj_pose"],
-        joint_names=tuple(f"{f}j{i}" for f in ("ff", "mf", "rf", "th") for i in range(4)),
-        pregrasp=HandPose.from_qpos(g["pregrasp"]),
-        grasp=HandPose.from_qpos(g["grasp"]),
-        squeeze=HandPose.from_qpos(g["squeeze"]),
-    )
+    return refined_grasp(gid, g, scale=SCALE, object_id=object_id)
 
 
 _WORLD: dict = {}

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -73,3 +74,22 @@ def allegro_box_grasp(
         "squeeze": np.concatenate([ROOT_IDENTITY, q_grasp + squeeze * closing]),
         "closing": closing,
     }
+
+
+def refined_grasp(gid: str, g: dict, *, scale: float, object_id: str = "cube") -> Any:
+    """A RefinedGrasp of an Allegro grasp dict (``obj_pose``, ``pregrasp``, ``grasp``, ``squeeze``)."""
+    from dexonomy_core.records.grasp import HandPose, RefinedGrasp
+
+    return RefinedGrasp(
+        id=gid,
+        hand="allegro",
+        object_id=object_id,
+        scale=scale,
+        template="fingertip_test",
+        grasp_type="fingertip",
+        T_world_obj=g["obj_pose"],
+        joint_names=tuple(f"{f}j{i}" for f in ("ff", "mf", "rf", "th") for i in range(4)),
+        pregrasp=HandPose.from_qpos(g["pregrasp"]),
+        grasp=HandPose.from_qpos(g["grasp"]),
+        squeeze=HandPose.from_qpos(g["squeeze"]),
+    )
