@@ -60,3 +60,17 @@ def import_warp() -> Any:
             _init_quietly(wp)
         _initialised = True
     return wp
+
+
+def missing_cuda_device(device: str) -> str | None:
+    """What this machine has, when Warp device ``device`` (``cuda``, ``cuda:N``) is not among
+    its CUDA devices (``"no CUDA device (no NVIDIA GPU or driver)"``, ``"1 CUDA device(s)"``);
+    None when it is there or ``device`` is not a CUDA one."""
+    if not device.startswith("cuda"):
+        return None
+    wp = import_warp()
+    count = int(wp.get_cuda_device_count()) if wp.is_cuda_available() else 0
+    index = int(device.split(":", 1)[1]) if ":" in device else 0
+    if index < count:
+        return None
+    return f"{count} CUDA device(s)" if count else "no CUDA device (no NVIDIA GPU or driver)"

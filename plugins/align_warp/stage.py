@@ -329,15 +329,10 @@ class PoseEvaluation:
 def _check_device(device: str) -> None:
     """Refuse a CUDA device this machine lacks before any work (Warp itself would print native
     errors first)."""
-    if not device.startswith("cuda"):
-        return
-    from dexonomy_core.warp_support import import_warp
+    from dexonomy_core.warp_support import missing_cuda_device
 
-    wp = import_warp()
-    count = int(wp.get_cuda_device_count()) if wp.is_cuda_available() else 0
-    index = int(device.split(":", 1)[1]) if ":" in device else 0
-    if index >= count:
-        have = f"{count} CUDA device(s)" if count else "no CUDA device (no NVIDIA GPU or driver)"
+    have = missing_cuda_device(device)
+    if have is not None:
         raise StageError(
             f"Warp device {device!r} is not available: this machine has {have}",
             "use --device cpu, or cuda / cuda:N on a machine with an NVIDIA GPU",

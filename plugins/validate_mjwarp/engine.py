@@ -69,13 +69,12 @@ def import_mjwarp() -> tuple[Any, Any]:
 
 def check_device(device: str) -> None:
     """Refuse a CUDA device this machine lacks, in one line, before any work."""
-    if not device.startswith("cuda"):
-        return
-    wp, _ = import_mjwarp()
-    count = int(wp.get_cuda_device_count()) if wp.is_cuda_available() else 0
-    index = int(device.split(":", 1)[1]) if ":" in device else 0
-    if index >= count:
-        have = f"{count} CUDA device(s)" if count else "no CUDA device (no NVIDIA GPU or driver)"
+    from dexonomy_core.warp_support import missing_cuda_device
+
+    if device.startswith("cuda"):
+        import_mjwarp()  # a missing mujoco-warp is said first
+    have = missing_cuda_device(device)
+    if have is not None:
         raise ConfigError(
             f"validate:mjwarp device {device!r} is not available: this machine has {have}",
             "set device: cpu (Warp's CPU device, slow) or run on a machine with an NVIDIA GPU",
