@@ -216,6 +216,40 @@ RULES = (
 )
 
 
+def _rules(
+    factory: StageFactory,
+    make_input: Callable[[], Any],
+    config: dict[str, Any],
+    context: RunContext | None,
+    seen: dict[str, Any],
+) -> tuple[Stage, list[tuple[str, Callable[[], None]]]]:
+    """The stage under check and every rule as ``(name, check)`` in order; a check returns or
+    raises. The first run's result goes to ``seen["result"]`` once its checks hold."""
+    stage = factory(config)
+    batch = make_input()
+
+    def first_run() -> None:
+        result = opened(stage, context).run(batch)
+        check_result(stage, batch, result)
+        seen["result"] = result
+
+    def log() -> None:
+        assert "result" in seen, "no result to log (the run failed)"
+        check_log_serialisable(seen["result"])
+
+    rules: list[tuple[str, Callable[[], None]]] = [
+        (RULES[0], lambda: check_attributes(stage)),
+        (RULES[1], lambda: check_rejects_unknown_keys(factory, config)),
+        (RULES[2], first_run),
+        (RULES[3], lambda: check_deterministic(factory, config, make_input, context)),
+        (RULES[4], log),
+    ]
+    if getattr(stage, "kind", None) != "align":
+        rules.append((RULES[5], lambda: check_empty_batch(factory(config), context)))
+    rules.append((RULES[6], lambda: check_close(stage)))
+    return stage, rules
+
+
 def run_checks(
     factory: StageFactory,
     make_input: Callable[[], Any],
@@ -227,40 +261,17 @@ def run_checks(
     A rule whose check raises something other than AssertionError fails with that error's
     message; later rules still run where they can.
     """
-    config = dict(config or {})
     outcome: list[tuple[str, str]] = []
-
-    def rule(name: str, fn: Callable[[], Any]) -> Any:
+    _stage, rules = _rules(factory, make_input, dict(config or {}), context, {})
+    for name, check in rules:
         try:
-            value = fn()
+            check()
         except AssertionError as exc:
             outcome.append((name, str(exc) or "assertion failed"))
-            return None
         except Exception as exc:
             outcome.append((name, f"{type(exc).__name__}: {exc}"))
-            return None
-        outcome.append((name, ""))
-        return value if value is not None else True
-
-    stage = factory(config)
-    rule(RULES[0], lambda: check_attributes(stage))
-    rule(RULES[1], lambda: check_rejects_unknown_keys(factory, config))
-    batch = make_input()
-
-    def first_run() -> StageResult[Any]:
-        result = opened(stage, context).run(batch)
-        check_result(stage, batch, result)
-        return result
-
-    result = rule(RULES[2], first_run)
-    rule(RULES[3], lambda: check_deterministic(factory, config, make_input, context))
-    if isinstance(result, StageResult):
-        rule(RULES[4], lambda: check_log_serialisable(result))
-    else:
-        outcome.append((RULES[4], "no result to log (the run failed)"))
-    if stage.kind != "align":
-        rule(RULES[5], lambda: check_empty_batch(factory(config), context))
-    rule(RULES[6], lambda: check_close(stage))
+        else:
+            outcome.append((name, ""))
     return outcome
 
 
@@ -270,7 +281,8 @@ def check_stage(
     config: Mapping[str, Any] | None = None,
     context: RunContext | None = None,
 ) -> StageResult[Any]:
-    """Run every rule once; returns the result of the first run (for further checks).
+    """Run every rule once, raising AssertionError at the first that breaks; returns the result
+    of the first run (for further checks).
 
     Args:
         factory: builds the stage from a config mapping (the registered factory).
@@ -278,21 +290,14 @@ def check_stage(
         config: config values to start from (must be valid).
         context: the run context the stage is opened with (None: not opened).
     """
-    config = dict(config or {})
-    stage = factory(config)
-    check_attributes(stage)
-    check_rejects_unknown_keys(factory, config)
-    batch = make_input()
+    seen: dict[str, Any] = {}
+    stage, rules = _rules(factory, make_input, dict(config or {}), context, seen)
     try:
-        result = opened(stage, context).run(batch)
-        check_result(stage, batch, result)
+        for _name, check in rules:
+            check()
     finally:
         stage.close()
-    check_deterministic(factory, config, make_input, context)
-    check_log_serialisable(result)
-    if stage.kind != "align":
-        check_empty_batch(factory(config), context)
-    check_close(stage)
+    result: StageResult[Any] = seen["result"]
     return result
 
 
