@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from types import TracebackType
 from typing import TYPE_CHECKING, Any
 
@@ -68,11 +68,9 @@ def build_stage(spec: StageSpec | Mapping[str, Any], registries: Any = None) -> 
         raise ConfigError(
             f"stage kind {spec.kind!r} is not one of {', '.join(STAGE_KINDS)}", "use a known kind"
         )
-    if registries is None:
-        from dexonomy_core.plugins import registries as _registries
+    from dexonomy_core.plugins import or_installed
 
-        registries = _registries()
-    factory = registries.stages.get_stage(spec.kind, spec.name)
+    factory = or_installed(registries).stages.get_stage(spec.kind, spec.name)
     stage = factory(dict(spec.config))
     if not isinstance(stage, Stage):
         raise StageError(
@@ -189,7 +187,6 @@ class Pipeline:
         self.run_info = run
         self.context = context
         self._open = False
-        self._opened: list[Stage] = []
 
     # ------------------------------------------------------------------ life cycle
 
@@ -199,8 +196,8 @@ class Pipeline:
         return self._sinks.sinks
 
     def open(self) -> Pipeline:
-        """Open every sink, then every stage with the context (idempotent); a failure closes
-        what was opened."""
+        """Open every sink, then every stage with the context (its ``sinks`` the pipeline's;
+        idempotent); a failure closes what was opened."""
         if self._open:
             return self
         try:
@@ -208,9 +205,10 @@ class Pipeline:
                 assert self.run_info is not None
                 self._sinks.open(self.run_info)
             if self.context is not None:
+                if self.context.sinks is None and self._sinks:
+                    self.context = replace(self.context, sinks=self._sinks)
                 for stage in self.stages:
                     stage.open(self.context)
-                    self._opened.append(stage)
         except BaseException:
             self._close(quiet=True)
             raise
@@ -230,7 +228,6 @@ class Pipeline:
                 stage.close()
             except Exception as exc:
                 first = first or exc
-        self._opened.clear()
         try:
             self._sinks.close(quiet=quiet)
         except Exception as exc:

@@ -218,3 +218,9 @@ def collect_registries(pm: pluggy.PluginManager) -> Registries:
 def registries() -> Registries:
     """The process-wide registries, filled from the process-wide plugin manager."""
     return collect_registries(plugin_manager())
+
+
+def or_installed(given: Registries | None) -> Registries:
+    """``given`` registries, else those of the installed plugins (:func:`registries`): the
+    default of every API that takes the registries it looks names up in."""
+    return given if given is not None else registries()

@@ -101,16 +101,23 @@ class SynthConfig(BaseModel):
     def with_stages(self, registries: Any) -> SynthConfig:
         """This config with every stage named: those left None get the registered default of
         their kind on ``device``."""
-        from dexonomy_core.registries import STAGE_OPTIONS
-
-        fields = {"align": "aligner", "refine": "refiner", "validate": "validator", "evolve": "evolver"}
-        assert set(fields) == set(STAGE_OPTIONS)
         update = {
             f: registries.stages.default_name(kind, self.device)
-            for kind, f in fields.items()
+            for kind, f in _stage_fields().items()
             if getattr(self, f) is None
         }
         return self.model_copy(update=update) if update else self
+
+    def stage_names(self) -> dict[str, str]:
+        """Stage kind -> the stage this config names (after :meth:`with_stages`)."""
+        names = {kind: getattr(self, f) for kind, f in _stage_fields().items()}
+        unnamed = [kind for kind, name in names.items() if name is None]
+        if unnamed:
+            raise ConfigError(
+                f"no {', '.join(unnamed)} stage is named",
+                "resolve the defaults with config.with_stages(registries)",
+            )
+        return names
 
     def repeatable(self) -> dict[str, Any]:
         """The fields that define the run's results (a resumed run must match them)."""
@@ -122,6 +129,13 @@ class SynthConfig(BaseModel):
     def attempts_in_epoch(self, epoch: int) -> int:
         base, extra = divmod(self.attempts, self.epochs)
         return base + (1 if epoch < extra else 0)
+
+
+def _stage_fields() -> dict[str, str]:
+    """Stage kind -> the SynthConfig field naming its stage (the synth option without ``--``)."""
+    from dexonomy_core.registries import STAGE_OPTIONS
+
+    return {kind: option.removeprefix("--") for kind, option in STAGE_OPTIONS.items()}
 
 
 def load_config(values: dict[str, Any]) -> SynthConfig:
@@ -256,11 +270,9 @@ def synthesize(
     from dexonomy_core.versions import versions
 
     started = time.perf_counter()
-    if registries is None:
-        from dexonomy_core.plugins import registries as installed
+    from dexonomy_core.plugins import or_installed
 
-        registries = installed()
-    regs = registries
+    regs = or_installed(registries)
     config = config.with_stages(regs)
     out = Path(config.out)
     record = {"synth": config.repeatable(), "versions": versions()}
@@ -286,18 +298,19 @@ def synthesize(
     objects_dir = Path(config.objects_dir).resolve()
 
     per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))
+    names = config.stage_names()
     stages = [
-        regs.stages.get_stage("align", config.aligner)(  # the device now: a missing GPU fails first
+        regs.stages.get_stage("align", names["align"])(  # the device now: a missing GPU fails first
             {"device": config.device, "dedup_max_per_group": per_epoch, **config.align}
         ),
-        regs.stages.get_stage("refine", config.refiner)(dict(config.refine)),
-        regs.stages.get_stage("validate", config.validator)(
+        regs.stages.get_stage("refine", names["refine"])(dict(config.refine)),
+        regs.stages.get_stage("validate", names["validate"])(
             {"friction": config.friction, "jobs": config.jobs, **config.validate_}
         ),
     ]
     evolving = config.evolve
     if evolving:  # an unknown evolver is an error, not a run that silently never evolves
-        stages.append(regs.stages.get_stage("evolve", config.evolver)(dict(config.evolve_config)))
+        stages.append(regs.stages.get_stage("evolve", names["evolve"])(dict(config.evolve_config)))
     run = RunInfo(run_id=out.name, run_dir=out, seed=config.seed, config=record)
     context = RunContext(
         hand=hand,
@@ -374,6 +387,7 @@ def _run_unit(
         the unit's grasps, the templates it evolved, and its stats for the dataset.
     """
     from dexonomy_core.dataset import peak_rss_mb
+    from dexonomy_core.pipeline import adapt
     from dexonomy_core.records import AlignmentRequest
     from dexonomy_core.sim.scene import load_convex_pieces
 
@@ -391,7 +405,7 @@ def _run_unit(
     )
     chain = pipeline.run(request, epoch=epoch, kinds=("align", "refine", "validate"), take=wanted)
     align_result, refine_result, validate_result = chain.results
-    candidates = align_result.output.candidates()[:wanted]
+    candidates = adapt(align_result.output, "refine", wanted)  # what the refine stage was given
     cobj = evaluator.object((obj.id, scale), load_convex_pieces(Path(obj.folder), scale))
     grasps = attempt_records(
         candidates, align_result, refine_result, validate_result, library, evaluator, cobj

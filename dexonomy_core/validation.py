@@ -245,11 +245,9 @@ def validate(
     from dexonomy_core.stages import RunContext, StageResult
 
     paths = _as_paths(grasps)
-    if registries is None:
-        from dexonomy_core.plugins import registries as installed
+    from dexonomy_core.plugins import or_installed
 
-        registries = installed()
-    regs = registries
+    regs = or_installed(registries)
     stage_config: dict[str, Any] = {}
     groups: list[tuple[Path, list[RefinedGrasp]]] = []
     order: list[str] = []

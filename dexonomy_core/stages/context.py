@@ -30,8 +30,9 @@ class RunContext:
         device: the run's compute device (``cpu``, ``cuda``, ``cuda:N``).
         registries: the plugin registries of the run, for a stage that builds another
             registered stage (a wrapper, a fallback).
-        sinks: the run's sinks (a ``dexonomy_core.logging.RunSinks``), for a stage that logs
-            more than its StageResult (the orchestrator logs every StageResult itself).
+        sinks: the run's sinks (a ``dexonomy_core.logging.RunSinks``; the orchestrator puts its
+            own here when it opens the stages), for a stage that logs more than its
+            StageResult (the orchestrator logs every StageResult itself).
     """
 
     hand: LoadedHand
@@ -63,13 +64,3 @@ class RunContext:
         if obj is not None and getattr(obj, "folder", None):
             return Path(obj.folder)
         return self.objects_dir / object_id if self.objects_dir is not None else None
-
-    def describe(self) -> dict[str, Any]:
-        """Plain summary (for logs and errors)."""
-        return {
-            "hand": self.hand.name,
-            "objects": len(self.objects),
-            "objects_dir": str(self.objects_dir) if self.objects_dir else None,
-            "seed": self.seed,
-            "device": self.device,
-        }
