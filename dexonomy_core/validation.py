@@ -151,12 +151,7 @@ def _run_records(run_dir: Path, include_rejected: bool) -> tuple[list[RefinedGra
             continue
         records.append(
             RefinedGrasp(
-                id=g.id,
-                hand=g.hand,
-                object_id=g.object_id,
-                scale=float(g.object_scale),
-                template=g.template,
-                grasp_type=g.grasp_type,
+                **g.attempt(),
                 T_world_obj=g.T_world_obj,
                 joint_names=g.joint_names,
                 pregrasp=g.pregrasp,

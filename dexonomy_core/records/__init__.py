@@ -13,6 +13,7 @@ Quaternions are w, x, y, z everywhere; lengths in metres; angles in radians.
 """
 
 from dexonomy_core.records.alignment import KEPT, AlignmentBatch, AlignmentCandidate, AlignmentRequest
+from dexonomy_core.records.attempt import ATTEMPT_FIELDS, Attempt
 from dexonomy_core.records.base import Record, RecordError, array, record, records
 from dexonomy_core.records.grasp import (
     DIRECTIONS,
@@ -33,12 +34,14 @@ from dexonomy_core.records.template import (
 )
 
 __all__ = [
+    "ATTEMPT_FIELDS",
     "DIRECTIONS",
     "KEPT",
     "PALM_GROUP",
     "AlignmentBatch",
     "AlignmentCandidate",
     "AlignmentRequest",
+    "Attempt",
     "Contact",
     "ContactGroup",
     "Grasp",

@@ -17,6 +17,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from dexonomy_core.records.attempt import Attempt
 from dexonomy_core.records.base import Record, RecordError, array, records
 from dexonomy_core.records.objects import PreparedObject
 from dexonomy_core.records.template import GraspTemplate
@@ -66,16 +67,11 @@ class AlignmentRequest(Record):
 
 
 @dataclass(frozen=True, eq=False)
-class AlignmentCandidate(Record):
-    """One object pose handed on by the alignment stage (one *attempt* in the paper's sense).
+class AlignmentCandidate(Attempt):
+    """One object pose handed on by the alignment stage (one *attempt* in the paper's sense);
+    its :class:`Attempt` fields say which.
 
     Attributes:
-        id: ``f"{batch_id}:{sample_id}"``, unique in a run; every later record keeps it.
-        hand: hand name.
-        object_id: prepared object id.
-        scale: metres per normalised unit.
-        template: template name; the hand sits at its joints.
-        grasp_type: the template's grasp-type slug.
         T_hand_obj: (7,) float64, object pose in the hand root frame (position m, quat w,x,y,z).
         energy: the alignment energy at the end of optimisation (sum over contacts; see the
             stage's config for k_p, k_n).
@@ -83,12 +79,6 @@ class AlignmentCandidate(Record):
             ``"max_contact_distance_m"``, ``"quality"``).
     """
 
-    id: str
-    hand: str
-    object_id: str
-    scale: float
-    template: str
-    grasp_type: str
     T_hand_obj: np.ndarray = array(np.float64, (7,), doc="object pose in the hand root frame, m + quat wxyz")
     energy: float = float("nan")
     values: dict[str, float] | None = None
@@ -297,7 +287,7 @@ class AlignmentBatch(Record):
             id=f"{self.batch_id}:{int(self.sample_id[i])}",
             hand=self.hand,
             object_id=self.object_ids[int(self.object_index[i])],
-            scale=float(self.scale[i]),
+            object_scale=float(self.scale[i]),
             template=self.template_names[t],
             grasp_type=self.template_types[t],
             T_hand_obj=self.T_hand_obj[i],

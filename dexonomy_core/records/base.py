@@ -339,10 +339,17 @@ def field_docs(cls: type) -> dict[str, str]:
     """Field name -> its documentation, read from the ``Attributes:`` section of the class
     docstring (one paragraph each, RST markup reduced to plain backticks), so that tables of
     record fields (the dataset's columns, docs/dataset.md) are derived, not restated."""
+    out: dict[str, str] = {}
+    for base in reversed(cls.__mro__):  # a base class documents the fields it declares
+        out.update(_own_field_docs(vars(base).get("__doc__")))
+    return out
+
+
+def _own_field_docs(doc: str | None) -> dict[str, str]:
     import inspect
     import re
 
-    lines = inspect.cleandoc(cls.__doc__ or "").splitlines()
+    lines = inspect.cleandoc(doc or "").splitlines()
     out: dict[str, str] = {}
     try:
         start = next(i for i, line in enumerate(lines) if line.strip() == "Attributes:")

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from dexonomy_core.records.alignment import AlignmentCandidate
+from dexonomy_core.records.attempt import Attempt
 from dexonomy_core.records.base import Record, RecordError, array, record, records
 
 DIRECTIONS = ("+x", "-x", "+y", "-y", "+z", "-z")
@@ -89,16 +90,11 @@ class StageVerdict(Record):
 
 
 @dataclass(frozen=True, eq=False)
-class RefinedGrasp(Record):
-    """Output of the refinement stage for one candidate.
+class RefinedGrasp(Attempt):
+    """Output of the refinement stage for one candidate (its :class:`Attempt` fields: the
+    candidate's).
 
     Attributes:
-        id: the candidate's id.
-        hand: hand name.
-        object_id: prepared object id.
-        scale: metres per normalised unit.
-        template: template name.
-        grasp_type: grasp-type slug.
         T_world_obj: (7,) float64, object pose in the world (m, quat w,x,y,z).
         joint_names: hand joint names, the order of every ``qpos``.
         pregrasp: hand pushed back by the pre-grasp margin.
@@ -111,12 +107,6 @@ class RefinedGrasp(Record):
         steps: simulation steps the refinement took.
     """
 
-    id: str
-    hand: str
-    object_id: str
-    scale: float
-    template: str
-    grasp_type: str
     T_world_obj: np.ndarray = array(np.float64, (7,), doc="object pose in the world")
     joint_names: tuple[str, ...] = ()
     pregrasp: HandPose | None = record(HandPose, optional=True)
@@ -190,17 +180,12 @@ class ValidationResult(Record):
 
 
 @dataclass(frozen=True, eq=False)
-class Grasp(Record):
-    """The full record of one grasp attempt, whatever stage it reached.
+class Grasp(Attempt):
+    """The full record of one grasp attempt, whatever stage it reached (its :class:`Attempt`
+    fields: the alignment candidate's).
 
     Attributes:
-        id: the attempt's id (the alignment candidate's).
-        hand: hand name.
-        object_id: prepared object id.
-        object_scale: metres per normalised unit.
         T_world_obj: (7,) float64, object pose in the world (m, quat w,x,y,z).
-        template: template name.
-        grasp_type: grasp-type slug.
         n_evo: the template's evolution depth.
         joint_names: hand joint names, the order of every ``qpos``.
         pregrasp: pre-grasp pose (``None`` if refinement never produced one).
@@ -212,12 +197,6 @@ class Grasp(Record):
         validation: the validation outcome (``None`` if the attempt never reached it).
     """
 
-    id: str
-    hand: str
-    object_id: str
-    object_scale: float
-    template: str
-    grasp_type: str
     T_world_obj: np.ndarray = array(np.float64, (7,), doc="object pose in the world")
     n_evo: int = 0
     joint_names: tuple[str, ...] = ()
@@ -291,12 +270,7 @@ class Grasp(Record):
                 "T_world_obj": candidate.T_world_obj(IDENTITY_POSE if T_world_hand is None else T_world_hand)
             }
         return cls(
-            id=candidate.id,
-            hand=candidate.hand,
-            object_id=candidate.object_id,
-            object_scale=candidate.scale,
-            template=candidate.template,
-            grasp_type=candidate.grasp_type,
+            **candidate.attempt(),
             n_evo=n_evo,
             metrics=metrics,
             verdicts=tuple(verdicts),

@@ -152,7 +152,7 @@ class DexGraspBenchReader:
                 id=grasp_id(f),
                 hand=hand,
                 object_id=g.obj_path.name,
-                scale=g.obj_scale,
+                object_scale=g.obj_scale,
                 template="",
                 grasp_type="",
                 T_world_obj=g.obj_pose,

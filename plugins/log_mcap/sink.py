@@ -175,11 +175,8 @@ def _poses_of(record: Any) -> tuple[np.ndarray, np.ndarray] | None:
 
 
 def _scale_of(record: Any) -> float:
-    for attr in ("scale", "object_scale"):
-        value = getattr(record, attr, None)
-        if isinstance(value, float) and math.isfinite(value):
-            return value
-    return 0.05
+    value = getattr(record, "object_scale", None)
+    return value if isinstance(value, float) and math.isfinite(value) else 0.05
 
 
 class McapSink:

@@ -110,7 +110,7 @@ class Case:
             id=f"{self.name}:{index}",
             hand=self.template.hand,
             object_id=self.object_id,
-            scale=self.scale,
+            object_scale=self.scale,
             template=self.template.name,
             grasp_type=self.template.grasp_type,
             T_hand_obj=self.T_world_obj,

@@ -145,13 +145,13 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
     def refine_candidate(self, c: AlignmentCandidate) -> tuple[RefineOutcome, GraspTemplate]:
         """Refine one candidate (raises DexonomyError on bad input)."""
         template = self._template(c.hand, c.template)
-        pieces = self._object_pieces(c.object_id, c.scale)
+        pieces = self._object_pieces(c.object_id, c.object_scale)
         outcome = self._refiner(c.hand).refine(
             template,
             np.asarray(c.T_hand_obj),
             pieces,
-            key=(c.object_id, float(c.scale)),
-            torque_length=float(c.scale),
+            key=(c.object_id, float(c.object_scale)),
+            torque_length=float(c.object_scale),
         )
         return outcome, template
 
@@ -178,12 +178,7 @@ class MujocoRefineStage(BaseStage[Sequence[AlignmentCandidate], list[RefinedGras
 def to_record(c: AlignmentCandidate, outcome: RefineOutcome) -> RefinedGrasp:
     """The RefinedGrasp of one candidate's refinement outcome."""
     return RefinedGrasp(
-        id=c.id,
-        hand=c.hand,
-        object_id=c.object_id,
-        scale=c.scale,
-        template=c.template,
-        grasp_type=c.grasp_type,
+        **c.attempt(),
         T_world_obj=np.asarray(c.T_hand_obj),
         joint_names=outcome.joint_names,
         pregrasp=outcome.pregrasp,

@@ -93,7 +93,7 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
             r.id,
             r.hand,
             str(Path(self.config.objects_dir) / r.object_id),
-            r.scale,
+            r.object_scale,
             np.asarray(r.T_world_obj, dtype=np.float64),
             vec(r.pregrasp),
             vec(r.grasp),
@@ -119,12 +119,7 @@ class MujocoValidateStage(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
             out = outcomes[r.id]
             verdict = StageVerdict(self.kind, self.name, out.success, out.reason, out.filter)
             grasp = Grasp(
-                id=r.id,
-                hand=r.hand,
-                object_id=r.object_id,
-                object_scale=r.scale,
-                template=r.template,
-                grasp_type=r.grasp_type,
+                **r.attempt(),
                 T_world_obj=r.T_world_obj,
                 joint_names=r.joint_names,
                 pregrasp=r.pregrasp,

@@ -191,7 +191,7 @@ def test_round_trip_export_read_back_revalidate_same_verdicts(tmp_path: Path) ->
             id=name,
             hand="allegro",
             object_id="cube",
-            scale=scale,
+            object_scale=scale,
             template="fingertip_wide",
             grasp_type="fingertip",
             T_world_obj=pose_multiply(T, obj),

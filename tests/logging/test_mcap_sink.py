@@ -49,7 +49,7 @@ def refined(i: int) -> RefinedGrasp:
         id=f"e0:{i}",
         hand="allegro",
         object_id="mug",
-        scale=0.08,
+        object_scale=0.08,
         template="fingertip_wide",
         grasp_type="fingertip",
         T_world_obj=np.array([0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]),

@@ -102,7 +102,7 @@ def make_refined() -> RefinedGrasp:
         id="e1:7",
         hand="allegro",
         object_id="mug",
-        scale=0.08,
+        object_scale=0.08,
         template="fingertip_wide",
         grasp_type="fingertip",
         T_world_obj=_pose(),

@@ -128,16 +128,11 @@ class ToyRefiner(BaseStage[Sequence[AlignmentCandidate], list[RefinedGrasp]]):
             back = T_world_hand.copy()
             back[2] += self.config.pregrasp_margin
             contact = MeasuredContact(
-                "tip_a", [0, 0, 0.01], [0, 0, 1.0], [0.0, 0.0, -0.5 * c.scale], 0.001, 0.5
+                "tip_a", [0, 0, 0.01], [0, 0, 1.0], [0.0, 0.0, -0.5 * c.object_scale], 0.001, 0.5
             )
             ok = c.energy < self.config.max_energy
             refined = RefinedGrasp(
-                id=c.id,
-                hand=c.hand,
-                object_id=c.object_id,
-                scale=c.scale,
-                template=c.template,
-                grasp_type=c.grasp_type,
+                **c.attempt(),
                 T_world_obj=np.array([0, 0, 0, 1.0, 0, 0, 0]),
                 joint_names=JOINTS,
                 pregrasp=HandPose(back, pose.qpos),
@@ -183,15 +178,7 @@ class ToyValidator(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 StageVerdict("refine", "toy", True),
                 StageVerdict(self.kind, self.name, ok, reason, "" if ok else "displacement"),
             )
-            cand = AlignmentCandidate(
-                r.id,
-                r.hand,
-                r.object_id,
-                r.scale,
-                r.template,
-                r.grasp_type,
-                np.array([0, 0, 0, 1.0, 0, 0, 0]),
-            )
+            cand = AlignmentCandidate(**r.attempt(), T_hand_obj=np.array([0, 0, 0, 1.0, 0, 0, 0]))
             g = Grasp.from_stages(cand, refined=r, validation=val, verdicts=verdicts, metrics={"cln": 2.0})
             if ok:
                 kept.append(g)

@@ -143,7 +143,7 @@ def test_a_third_party_grasp_reader_plugin_feeds_the_core_validate(
                 d = json.loads(p.read_text())
                 poses = {k: HandPose.from_qpos(np.array(d[k])) for k in ("pregrasp", "grasp", "squeeze")}
                 record = RefinedGrasp(
-                    id=p.stem, hand=hand, object_id=Path(d["object"]).name, scale=d["scale"],
+                    id=p.stem, hand=hand, object_id=Path(d["object"]).name, object_scale=d["scale"],
                     template="", grasp_type="", T_world_obj=np.array(d["obj_pose"]), joint_names=joints,
                     **poses,
                 )  # fmt: skip

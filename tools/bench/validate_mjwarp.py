@@ -69,7 +69,7 @@ def load_grasps(
         if per_run and per_run < len(records):  # whole object-scales: a batch is one's grasps
             units: dict[tuple[str, float], list[Any]] = defaultdict(list)
             for r in records:
-                units[(r.object_id, r.scale)].append(r)
+                units[(r.object_id, r.object_scale)].append(r)
             keys = sorted(units)
             random.Random(seed).shuffle(keys)
             records = []

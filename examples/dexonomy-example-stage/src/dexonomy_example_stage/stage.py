@@ -68,7 +68,7 @@ class GravityFirstValidator(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
             load_convex_pieces,
         )
 
-        key = (r.object_id, float(r.scale))
+        key = (r.object_id, float(r.object_scale))
         if key not in self._scenes:
             assert self.context is not None
             folder = self.context.object_folder(r.object_id)
@@ -76,7 +76,7 @@ class GravityFirstValidator(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 raise ConfigError(f"object {r.object_id!r} is not in the run", "run it in a pipeline")
             self._scenes[key] = build_scene(
                 self.context.hand,
-                load_convex_pieces(folder, r.scale),
+                load_convex_pieces(folder, r.object_scale),
                 contact=ContactOptions(friction=friction_preset(self.config.friction)),
                 solver=SolverOptions(gravity=(0.0, 0.0, -9.81)),
             )
@@ -116,8 +116,7 @@ class GravityFirstValidator(BaseStage[Sequence[RefinedGrasp], list[Grasp]]):
                 continue
             reason = f"moved {moved * 100:.1f} cm under gravity alone (limit {limit * 100:g} cm)"
             failed = Grasp(
-                id=r.id, hand=r.hand, object_id=r.object_id, object_scale=r.scale, template=r.template,
-                grasp_type=r.grasp_type, T_world_obj=r.T_world_obj, joint_names=r.joint_names,
+                **r.attempt(), T_world_obj=r.T_world_obj, joint_names=r.joint_names,
                 pregrasp=r.pregrasp, grasp=r.grasp, squeeze=r.squeeze, contacts=r.contacts,
                 verdicts=(StageVerdict(self.kind, self.name, False, reason, "gravity"),),
                 validation=ValidationResult(id=r.id, success=False, reason=reason, friction=self.config.friction),
