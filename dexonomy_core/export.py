@@ -77,11 +77,9 @@ def export(
 ) -> ExportReport:
     """Export ``run`` with the exporter registered as ``fmt`` (``exporters`` default: the
     plugins' registry). Raises UnknownNameError, listing the formats, for an unknown ``fmt``."""
-    if exporters is None:
-        from dexonomy_core.plugins import registries
+    from dexonomy_core.plugins import or_installed
 
-        exporters = registries().exporters
-    exporter = exporters.get(fmt)
+    exporter = (exporters if exporters is not None else or_installed(None).exporters).get(fmt)
     return exporter(
         run, out_dir, objects_dir=objects_dir, successes_only=successes_only, overwrite=overwrite, hand=hand
     )

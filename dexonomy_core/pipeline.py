@@ -181,9 +181,11 @@ class Pipeline:
 
         if sinks and run is None:
             raise ConfigError("the pipeline has sinks but no run", "pass run=RunInfo.create(run_dir, ...)")
-        self._sinks = RunSinks(
-            list(sinks), registries.sinks if registries is not None else None
-        )  # an unknown sink name is an error now
+        from dexonomy_core.plugins import or_installed
+
+        named = any(isinstance(s, str) for s in sinks)
+        # an unknown sink name is an error now
+        self._sinks = RunSinks(list(sinks), or_installed(registries).sinks if named else None)
         self.run_info = run
         self.context = context
         self._open = False

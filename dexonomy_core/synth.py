@@ -265,7 +265,7 @@ def synthesize(
     from dexonomy_core.objects.folder import prepared_object_records
     from dexonomy_core.pipeline import Pipeline
     from dexonomy_core.stages import RunContext
-    from dexonomy_core.taxonomy import resolve_grasp_types
+    from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
     from dexonomy_core.versions import versions
 
@@ -278,11 +278,11 @@ def synthesize(
     record = {"synth": config.repeatable(), "versions": versions()}
     claim = _check_run_folder(out, config)  # before loading anything: a mismatch is the cheapest error
 
-    hand = load_hand(config.hand)
+    hand = load_hand(config.hand, hands=regs.hands)
     _check_scales_fit(config.scales, hand)
-    types = resolve_grasp_types(config.types)
+    types = resolve_grasp_types(config.types, taxonomy=default_taxonomy(regs.taxonomy))
     slugs = [t.slug for t in types]
-    library = TemplateLibrary(hand)
+    library = TemplateLibrary(hand, taxonomy=regs.taxonomy)
     annotated = library.of_types(slugs)
     if not annotated:
         raise ConfigError(

@@ -281,7 +281,7 @@ def validate(
     validator = validator or regs.stages.default_name("validate", str(stage_config.get("device", "cpu")))
     factory = regs.stages.get_stage("validate", validator)
     friction_name = friction
-    loaded = _hand_of(hand, groups) if total else None
+    loaded = _hand_of(hand, groups, regs.hands) if total else None
     for objects_dir, records in groups:
         if not records:
             continue
@@ -312,14 +312,14 @@ def validate(
     return report
 
 
-def _hand_of(hand: str | None, groups: Sequence[tuple[Path, list[RefinedGrasp]]]) -> Any:
+def _hand_of(hand: str | None, groups: Sequence[tuple[Path, list[RefinedGrasp]]], hands: Any) -> Any:
     """The loaded hand the grasps name (the one given, else the first record's)."""
     from dexonomy_core.hand import load_hand
 
     name = hand or next((r.hand for _, records in groups for r in records), None)
     if name is None:
         raise ConfigError("no grasp to validate names a hand", "pass the hand (--hand NAME)")
-    return load_hand(name)
+    return load_hand(name, hands=hands)
 
 
 def _write(report: ValidationReport, out: Path, inputs: list[Path], hand: str | None, validator: str) -> None:

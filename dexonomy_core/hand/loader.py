@@ -42,6 +42,8 @@ if TYPE_CHECKING:
     import mujoco
     import numpy as np
 
+    from dexonomy_core.registries import HandRegistry
+
 LOADER_VERSION = "2"  # bump when the modifications change (part of the MJCF cache key)
 
 
@@ -171,8 +173,9 @@ def _looks_like_path(name_or_path: str | os.PathLike[str]) -> bool:
     )
 
 
-def resolve_hand_path(name_or_path: str | os.PathLike[str]) -> Path:
-    """The hand.yaml of a registered hand name, or the given path.
+def resolve_hand_path(name_or_path: str | os.PathLike[str], hands: HandRegistry | None = None) -> Path:
+    """The hand.yaml of a hand name registered in ``hands`` (default: the installed plugins'
+    registry), or the given path.
 
     A string that names an existing file, or ends in ``.yaml``/``.yml``, or contains a path
     separator is a path; anything else is looked up in the hand registry.
@@ -189,9 +192,9 @@ def resolve_hand_path(name_or_path: str | os.PathLike[str]) -> Path:
         if not p.is_file():
             raise HandDescriptionError(f"hand description {p} does not exist", "check the path")
         return p.resolve()
-    from dexonomy_core.plugins import registries
+    from dexonomy_core.plugins import or_installed
 
-    return registries().hands.get(text)
+    return (hands if hands is not None else or_installed(None).hands).get(text)
 
 
 def read_description(path: Path) -> HandDescription:
@@ -301,8 +304,11 @@ def _validation_error(path: Path, exc: Any) -> HandDescriptionError:
 # ------------------------------------------------------------------------------- loading
 
 
-def load_hand(name_or_path: str | os.PathLike[str], variant: str | None = None) -> LoadedHand:
-    """Load a hand by registered name (``"allegro"``) or by path to its hand.yaml.
+def load_hand(
+    name_or_path: str | os.PathLike[str], variant: str | None = None, *, hands: HandRegistry | None = None
+) -> LoadedHand:
+    """Load a hand by registered name (``"allegro"``, looked up in ``hands``, default: the
+    installed plugins' registry) or by path to its hand.yaml.
 
     ``variant`` names one of the description's ``variants`` (the hand as another tool models
     it); a hand without that variant loads as described.
@@ -315,7 +321,7 @@ def load_hand(name_or_path: str | os.PathLike[str], variant: str | None = None) 
         HandDescriptionError: the description is invalid or disagrees with the model.
         AssetError: the model files cannot be found or fetched.
     """
-    yaml_path = resolve_hand_path(name_or_path)
+    yaml_path = resolve_hand_path(name_or_path, hands)
     desc = read_description(yaml_path)
     if not _looks_like_path(name_or_path):
         from dexonomy_core.registries import normalise_name

@@ -20,6 +20,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from dexonomy_core.errors import ConfigError
 from dexonomy_core.logging.run import RunInfo
 from dexonomy_core.records.alignment import KEPT, AlignmentBatch
 from dexonomy_core.stages.base import Drop, FilterReport, StageResult
@@ -212,7 +213,7 @@ class RunSinks:
     Args:
         sinks: registered sink names (``--log``), built with ``factory(run)`` on :meth:`open`,
             or sink objects (opened as they are).
-        registry: the sink registry (``registries().sinks``); needed only for names.
+        registry: the sink registry (``Registries.sinks``) that names are looked up in.
     """
 
     def __init__(self, sinks: Sequence[Sink | str], registry: Any = None) -> None:
@@ -221,9 +222,10 @@ class RunSinks:
         for spec in sinks:
             if isinstance(spec, str):
                 if registry is None:
-                    from dexonomy_core.plugins import registries
-
-                    registry = registries().sinks
+                    raise ConfigError(
+                        f"sink {spec!r} is a name but no sink registry was given",
+                        "pass registry=registries.sinks, or a sink object",
+                    )
                 self._factories.append((spec, registry.get(spec)))  # unknown name: error now
             else:
                 self._factories.append((getattr(spec, "name", type(spec).__name__), lambda run, s=spec: s))

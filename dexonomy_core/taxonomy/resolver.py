@@ -23,9 +23,13 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from dexonomy_core.errors import TaxonomyError, UnknownNameError
 from dexonomy_core.taxonomy.schema import GROUPS, GraspType, load_types_file, snake_case
+
+if TYPE_CHECKING:
+    from dexonomy_core.registries import TaxonomyRegistry
 
 
 class UnknownGraspTypeError(UnknownNameError, TaxonomyError):
@@ -213,18 +217,24 @@ class Taxonomy:
 # --------------------------------------------------------------------------- the registered taxonomy
 
 
-def registered_sources() -> list[tuple[Path, str]]:
-    """``(file, plugin)`` of every grasp-types file registered through ``dexonomy_register_taxonomy``."""
-    from dexonomy_core.plugins import registries
+def registered_sources(taxonomy: TaxonomyRegistry | None = None) -> list[tuple[Path, str]]:
+    """``(file, plugin)`` of every grasp-types file registered through ``dexonomy_register_taxonomy``
+    (in ``taxonomy``, default: the installed plugins' registry)."""
+    return [(Path(e.item), e.source) for e in _taxonomy_registry(taxonomy).types_files]
 
-    return [(Path(e.item), e.source) for e in registries().taxonomy.types_files]
+
+def registered_template_dirs(taxonomy: TaxonomyRegistry | None = None) -> list[tuple[Path, str]]:
+    """``(folder, plugin)`` of every template folder registered through the hook (in ``taxonomy``,
+    default: the installed plugins' registry)."""
+    return [(Path(e.item), e.source) for e in _taxonomy_registry(taxonomy).template_dirs]
 
 
-def registered_template_dirs() -> list[tuple[Path, str]]:
-    """``(folder, plugin)`` of every template folder registered through the hook."""
-    from dexonomy_core.plugins import registries
+def _taxonomy_registry(given: TaxonomyRegistry | None) -> TaxonomyRegistry:
+    if given is not None:
+        return given
+    from dexonomy_core.plugins import or_installed
 
-    return [(Path(e.item), e.source) for e in registries().taxonomy.template_dirs]
+    return or_installed(None).taxonomy
 
 
 def load_taxonomy(sources: Iterable[Path | str | tuple[Path | str, str]]) -> Taxonomy:
@@ -237,13 +247,14 @@ def load_taxonomy(sources: Iterable[Path | str | tuple[Path | str, str]]) -> Tax
     return Taxonomy.assemble(pairs)
 
 
-def default_taxonomy() -> Taxonomy:
-    """The taxonomy of every registered file (cached while the files are unchanged).
+def default_taxonomy(taxonomy: TaxonomyRegistry | None = None) -> Taxonomy:
+    """The taxonomy of every file registered in ``taxonomy`` (default: the installed plugins'
+    registry), cached while the files are unchanged.
 
     Raises:
         TaxonomyError: no file is registered, or one is invalid.
     """
-    sources = registered_sources()
+    sources = registered_sources(taxonomy)
     if not sources:
         raise TaxonomyError(
             "no grasp-types file is registered",

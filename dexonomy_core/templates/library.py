@@ -11,14 +11,16 @@ from dexonomy_core.errors import TemplateError, UnknownNameError
 if TYPE_CHECKING:
     from dexonomy_core.hand import LoadedHand
     from dexonomy_core.records import GraspTemplate
+    from dexonomy_core.registries import TaxonomyRegistry
 
 
-def template_files(hand_name: str) -> list[Path]:
-    """Every ``<dir>/<hand>/*.yaml`` of the template folders registered by plugins, sorted."""
+def template_files(hand_name: str, taxonomy: TaxonomyRegistry | None = None) -> list[Path]:
+    """Every ``<dir>/<hand>/*.yaml`` of the template folders registered in ``taxonomy`` (default:
+    the installed plugins' registry), sorted."""
     from dexonomy_core.taxonomy import registered_template_dirs
 
     files: list[Path] = []
-    for folder, _source in registered_template_dirs():
+    for folder, _source in registered_template_dirs(taxonomy):
         sub = Path(folder) / hand_name
         if sub.is_dir():
             files.extend(sorted(sub.glob("*.yaml")))
@@ -30,12 +32,18 @@ class TemplateLibrary:
 
     Args:
         hand: the loaded hand.
-        templates: initial templates (default: every registered template file of the hand).
+        templates: initial templates (default: every template file of the hand registered in
+            ``taxonomy``, default: the installed plugins' registry).
         max_size: cap on evolved templates kept (oldest evolved ones are dropped first).
     """
 
     def __init__(
-        self, hand: LoadedHand, templates: list[GraspTemplate] | None = None, max_size: int = 1024
+        self,
+        hand: LoadedHand,
+        templates: list[GraspTemplate] | None = None,
+        max_size: int = 1024,
+        *,
+        taxonomy: TaxonomyRegistry | None = None,
     ) -> None:
         from dexonomy_core.templates.fileformat import load_template
 
@@ -43,7 +51,7 @@ class TemplateLibrary:
         self.max_size = max_size
         self._by_name: dict[str, GraspTemplate] = {}
         if templates is None:
-            templates = [load_template(p, hand) for p in template_files(hand.name)]
+            templates = [load_template(p, hand) for p in template_files(hand.name, taxonomy)]
         for t in templates:
             self.add(t)
 

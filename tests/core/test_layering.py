@@ -44,6 +44,29 @@ def test_only_the_cli_imports_the_cli(folder: str) -> None:
     assert _violations(folder, "dexonomy_core.cli", allowed) == []
 
 
+def _names_from(path: Path, module: str) -> set[str]:
+    return {
+        a.name
+        for node in ast.walk(ast.parse(path.read_text(), str(path)))
+        if isinstance(node, ast.ImportFrom) and node.module == module
+        for a in node.names
+    }
+
+
+@pytest.mark.parametrize("folder", ["dexonomy_core", "plugins"])
+def test_below_the_cli_registries_are_handed_in(folder: str) -> None:
+    """Only the CLI takes the process-wide registries; every API below it takes them as an
+    argument and falls back to the installed plugins through ``or_installed`` alone."""
+    allowed = ("dexonomy_core/cli/", "dexonomy_core/plugins.py")
+    found = [
+        path.relative_to(REPO).as_posix()
+        for path in sorted((REPO / folder).rglob("*.py"))
+        if not path.relative_to(REPO).as_posix().startswith(allowed)
+        and "registries" in _names_from(path, "dexonomy_core.plugins")
+    ]
+    assert found == []
+
+
 def test_the_contract_sees_a_lazy_import(tmp_path: Path) -> None:
     src = tmp_path / "m.py"
     src.write_text("def f():\n    from dexonomy_plugins.dexgraspbench import writer\n")

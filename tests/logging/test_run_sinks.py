@@ -9,6 +9,7 @@ import pytest
 
 from dexonomy_core.errors import StageError, UnknownNameError
 from dexonomy_core.logging import MemorySink, RunInfo, RunSinks
+from dexonomy_core.plugins import registries
 from dexonomy_core.registries import SinkRegistry
 
 
@@ -81,7 +82,7 @@ def test_a_log_that_fills_the_disk_names_the_run_folder(small_disk) -> None:
 
     mnt, _ = small_disk
     run = RunInfo(run_id="t", run_dir=mnt, seed=0, config={})
-    sinks = RunSinks(["mcap"]).open(run)
+    sinks = RunSinks(["mcap"], registries().sinks).open(run)
     (mnt / "filler").write_bytes(b"x" * shutil.disk_usage(mnt).free)
     with pytest.raises(DexonomyError, match="no space left") as err:
         sinks.close()
