@@ -30,6 +30,7 @@ if TYPE_CHECKING:  # heavy or circular types only for the type checker
 
     from dexonomy_core.registries import (
         CheckResult,
+        ExecutorRegistry,
         ExporterRegistry,
         GraspReaderRegistry,
         HandRegistry,
@@ -144,6 +145,20 @@ def dexonomy_register_exporters(registry: ExporterRegistry) -> None:
             :class:`dexonomy_core.export.ExportReport`.
 
     Call semantics: every implementation is called once; names are unique. Since 0.2.
+    """
+
+
+@hookspec
+def dexonomy_register_executors(registry: ExecutorRegistry) -> None:
+    """Add build executors, so that ``dexonomy build PLAN --executor NAME`` can run a build's
+    units with them.
+
+    Args:
+        registry: ``registry.add(name, factory)`` where ``factory(options)`` takes a
+            :class:`dexonomy_core.build.executor.ExecutorOptions` and returns an object with
+            the :class:`dexonomy_core.build.executor.Executor` protocol.
+
+    Call semantics: every implementation is called once; names are unique. Since 0.3.
     """
 
 

@@ -18,6 +18,7 @@ import pluggy
 from dexonomy_core import hookspecs
 from dexonomy_core.errors import PluginError
 from dexonomy_core.registries import (
+    ExecutorRegistry,
     ExporterRegistry,
     GraspReaderRegistry,
     HandRegistry,
@@ -186,6 +187,7 @@ class Registries:
     sinks: SinkRegistry = field(default_factory=SinkRegistry)
     grasp_readers: GraspReaderRegistry = field(default_factory=GraspReaderRegistry)
     exporters: ExporterRegistry = field(default_factory=ExporterRegistry)
+    executors: ExecutorRegistry = field(default_factory=ExecutorRegistry)
 
 
 def collect_registries(pm: pluggy.PluginManager) -> Registries:
@@ -198,6 +200,7 @@ def collect_registries(pm: pluggy.PluginManager) -> Registries:
         ("dexonomy_register_sinks", regs.sinks),
         ("dexonomy_register_grasp_readers", regs.grasp_readers),
         ("dexonomy_register_exporters", regs.exporters),
+        ("dexonomy_register_executors", regs.executors),
     ):
         hook: Any = getattr(pm.hook, hook_name)
         for impl in reversed(hook.get_hookimpls()):  # registration order, not LIFO

@@ -238,6 +238,14 @@ class ExporterRegistry(Registry[Callable[..., Any]]):
         super().__init__("export format")
 
 
+class ExecutorRegistry(Registry[Callable[..., Any]]):
+    """Build executor name -> factory ``factory(options) -> executor``
+    (:class:`dexonomy_core.build.executor.Executor`): runs a build's units somewhere."""
+
+    def __init__(self) -> None:
+        super().__init__("build executor")
+
+
 @dataclass(frozen=True)
 class CheckResult:
     """One row of ``dexonomy hands check``.

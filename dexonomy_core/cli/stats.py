@@ -91,7 +91,9 @@ def render_summary(summary: dict[str, Any]) -> Any:
 
 
 def stats_command(
-    run_dir: Path = typer.Argument(..., help="A run folder (written by `dexonomy synth --out`)."),
+    run_dir: Path = typer.Argument(
+        ..., help="A run folder (`dexonomy synth --out`) or a build folder (`dexonomy build --out`)."
+    ),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON instead of tables."),
     write: bool = typer.Option(False, "--write", help="Also (re)write RUN_DIR/summary.json."),
     per_object: bool = typer.Option(
@@ -99,9 +101,10 @@ def stats_command(
     ),
 ) -> None:
     """The run's metrics (GSR, OSR, CLN, CDC, PD, SPD, D), per-type and per-stage tables."""
+    from dexonomy_core.build import is_build, summarise_build
     from dexonomy_core.dataset import summarise_run, write_summary
 
-    summary = summarise_run(run_dir)
+    summary = summarise_build(run_dir) if is_build(run_dir) else summarise_run(run_dir)
     if write:
         write_summary(run_dir, summary)
     if as_json:
