@@ -1,0 +1,79 @@
+"""A build's folder read as one dataset: its unit runs, their grasps, and its summary."""
+
+from __future__ import annotations
+
+import json
+import os
+from collections import defaultdict
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from dexonomy_core.build.plan import expand_units, plan_from_dict
+
+
+def is_build(path: str | os.PathLike[str]) -> bool:
+    """Whether ``path`` is a build folder (``dexonomy build``'s ``--out``)."""
+    from dexonomy_core.build.run import PLAN_FILE
+
+    return (Path(path) / PLAN_FILE).is_file()
+
+
+def unit_runs(path: str | os.PathLike[str]) -> Iterator[tuple[str, Path]]:
+    """``(unit key, run folder)`` of every unit of the build that has a dataset, in plan order."""
+    from dexonomy_core.build.run import PLAN_FILE
+
+    root = Path(path)
+    plan = plan_from_dict(json.loads((root / PLAN_FILE).read_text()), where=str(root / PLAN_FILE))
+    for unit in expand_units(plan):
+        run = root / unit.folder
+        if (run / "dataset" / "manifest.json").is_file():
+            yield unit.key, run
+
+
+def iter_build_grasps(path: str | os.PathLike[str]) -> Iterator[Any]:
+    """Every grasp record of the build, one unit run at a time (memory: one unit's grasps)."""
+    from dexonomy_core.dataset import load_run
+
+    for _key, run in unit_runs(path):
+        yield from load_run(run).grasps()
+
+
+def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """The build's summary: the summary keys of a run over every unit's grasps (``attempts``,
+    ``successes``, GSR, the contact metrics...), plus ``units_*`` counts and per hand/type
+    attempts and successes."""
+    from dexonomy_core.build.run import finished_units
+    from dexonomy_core.dataset import load_run, summarise_run
+
+    root = Path(path)
+    grasps: list[Any] = []
+    requested = 0
+    per: dict[str, dict[str, int]] = defaultdict(lambda: {"attempts": 0, "successes": 0, "units": 0})
+    n_units = 0
+    for key, run in unit_runs(root):
+        n_units += 1
+        records = list(load_run(run).grasps())
+        grasps += records
+        summary_file = run / "summary.json"
+        if summary_file.is_file():
+            requested += int(json.loads(summary_file.read_text()).get("attempts_requested") or 0)
+        hand_type = "/".join(key.split("/")[:2])
+        per[hand_type]["units"] += 1
+        per[hand_type]["attempts"] += len(records)
+        per[hand_type]["successes"] += sum(g.success for g in records)
+    summary = summarise_run(grasps, attempts_requested=requested)
+    plan = plan_from_dict(json.loads((root / "plan.json").read_text()))
+    summary.update(
+        {
+            "build": True,
+            "hand": ",".join(plan.hands),
+            "units_planned": len(expand_units(plan)),
+            "units_finished": len(finished_units(root)),
+            "units_with_data": n_units,
+            "per_hand_type": {
+                k: {**v, "gsr": v["successes"] / v["attempts"] if v["attempts"] else 0.0} for k, v in sorted(per.items())
+            },
+        }
+    )
+    return summary

@@ -1,0 +1,158 @@
+"""`dexonomy build`: plans, units, the local and ray executors on real hands and meshes,
+resume, failures recorded, worker deaths retried."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from dexonomy_core.build import (
+    BuildPlan,
+    ExecutorOptions,
+    build,
+    expand_units,
+    iter_build_grasps,
+    load_plan,
+    summarise_build,
+)
+from dexonomy_core.errors import ConfigError
+from dexonomy_core.plugins import registries
+
+def _plan(objects: Path, **over: object) -> BuildPlan:
+    data = dict(hands=["allegro"], types=["fingertip"], objects=[str(objects)], scales=[0.04], attempts=3, seeds=[0, 1])
+    return BuildPlan.model_validate({**data, **over})
+
+
+def _grasps(dataset: Path) -> list[tuple[str, bool, tuple[float, ...] | None]]:
+    return sorted(
+        (g.id, g.object_id, g.success, None if g.grasp is None else tuple(np.round(g.grasp.qpos, 9)))
+        for g in iter_build_grasps(dataset)
+    )
+
+
+def test_a_plan_expands_into_one_unit_per_hand_type_object_scale_friction_seed(demo_objects: Path) -> None:
+    plan = _plan(demo_objects, scales=[0.04, 0.05], frictions=["normal", "hard"])
+    units = expand_units(plan)
+    assert len(units) == 1 * 1 * 2 * 2 * 2 * 2  # hand x type x objects x scales x frictions x seeds
+    assert len({u.key for u in units}) == len(units)
+    assert {u.object_id for u in units} == {"sphere", "cylinder"}
+
+
+@pytest.mark.parametrize(
+    ("change", "says"),
+    [
+        ({"scales": [-1]}, "scales"),
+        ({"types": {"shadow": ["11"]}}, "no entry for hand 'allegro'"),
+        ({"attempts": 0}, "attempts"),
+        ({"synth": {"seed": 3}}, "keys of the plan itself"),
+        ({"colour": "red"}, "colour"),
+    ],
+)
+def test_a_bad_plan_is_one_clear_error(tmp_path: Path, demo_objects: Path, change: dict, says: str) -> None:
+    data = dict(hands=["allegro"], types=["fingertip"], objects=[str(demo_objects)], scales=[0.04])
+    path = tmp_path / "plan.yaml"
+    path.write_text(yaml.safe_dump({**data, **change}))
+    with pytest.raises(ConfigError, match=says):
+        plan, _ = load_plan(path)
+        expand_units(plan)
+
+
+def test_the_cli_builds_resumes_and_refuses_another_plan(tmp_path: Path, demo_objects: Path) -> None:
+    plan = {"hands": ["allegro"], "types": ["fingertip"], "objects": [str(demo_objects)], "scales": [0.04], "attempts": 3}
+    (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
+    out = tmp_path / "ds"
+    cmd = [sys.executable, "-m", "dexonomy_core", "build", str(tmp_path / "plan.yaml"), "--out", str(out), "--jobs", "2"]
+    first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert first.returncode == 0, first.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["units_finished"] == summary["units_planned"] == 2
+    units = [json.loads(line) for line in (out / "units.jsonl").read_text().splitlines()]
+    assert summary["attempts"] == sum(u["result"]["attempts"] for u in units)
+    assert summary["successes"] == sum(u["result"]["successes"] for u in units) > 0
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0 and len((out / "units.jsonl").read_text().splitlines()) == 2, "nothing re-run"
+    stats = subprocess.run([sys.executable, "-m", "dexonomy_core", "stats", str(out), "--json"], capture_output=True, text=True)
+    assert json.loads(stats.stdout)["successes"] == summary["successes"]
+    (tmp_path / "plan.yaml").write_text(yaml.safe_dump({**plan, "attempts": 4}))
+    other = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert other.returncode != 0 and "another plan" in other.stderr and "Traceback" not in other.stderr
+
+
+def test_a_failing_unit_is_recorded_and_the_build_goes_on(tmp_path: Path, demo_objects: Path) -> None:
+    plan = _plan(demo_objects, types=["fingertip", "19"], seeds=[0])  # allegro has no type-19 template
+    summary = build(plan, tmp_path / "ds", options=ExecutorOptions(jobs=2))
+    lines = [json.loads(line) for line in (tmp_path / "ds" / "units.jsonl").read_text().splitlines()]
+    failed = [r for r in lines if r["error"]]
+    assert len(lines) == 4 and len(failed) == 2
+    assert all("no template" in r["error"] for r in failed)
+    assert summary["units_finished"] == 2 and summary["units_planned"] == 4
+
+
+def test_ray_and_local_give_the_same_grasps(tmp_path: Path, demo_objects: Path) -> None:
+    pytest.importorskip("ray")
+    plan = _plan(demo_objects)
+    local = build(plan, tmp_path / "local", options=ExecutorOptions(jobs=1))
+    ray = build(plan, tmp_path / "ray", executor="ray", options=ExecutorOptions(jobs=2))
+    assert _grasps(tmp_path / "local") == _grasps(tmp_path / "ray")
+    assert local["successes"] == ray["successes"] > 0
+    assert summarise_build(tmp_path / "ray")["attempts"] == ray["attempts"]
+
+
+@pytest.mark.parametrize("executor", ["local", "ray"])
+def test_a_unit_whose_worker_dies_is_run_again_and_a_units_error_is_reported(tmp_path: Path, executor: str) -> None:
+    import unit_work
+
+    if executor == "ray":
+        cloudpickle = pytest.importorskip("ray.cloudpickle")
+        cloudpickle.register_pickle_by_value(unit_work)  # Ray's workers do not see tests/
+
+    runner = registries().executors.get(executor)(ExecutorOptions(jobs=2, retries=2))
+    units = [{"object_id": f"o{i}"} for i in range(3)]
+    try:
+        done = list(runner.run(unit_work.dies_once, units, str(tmp_path)))
+        assert sorted(o.result["key"] for o in done if o.result) == ["o0", "o1", "o2"]
+        assert not any(o.error for o in done), "each unit once, none lost, none twice"
+        errors = list(runner.run(unit_work.fails, units[:1], str(tmp_path)))
+        assert len(errors) == 1 and "ValueError: bad unit o0" in errors[0].error
+    finally:
+        runner.close()
+
+
+def test_a_third_party_executor_plugs_in_through_its_hook(tmp_path: Path, demo_objects: Path) -> None:
+    from dexonomy_core import plugins
+    from dexonomy_core.build import UnitOutcome
+    from dexonomy_core.hookspecs import hookimpl
+
+    ran: list[str] = []
+
+    class InDriver:  # runs every unit in the driver process, in plan order
+        def __init__(self, options: ExecutorOptions) -> None:
+            self.options = options
+
+        def run(self, work, units, dataset_dir):  # type: ignore[no-untyped-def]
+            for u in units:
+                ran.append(u["object_id"])
+                yield UnitOutcome(u, result=work(u, dataset_dir))
+
+        def close(self) -> None:
+            pass
+
+    class Plugin:
+        @hookimpl
+        def dexonomy_register_executors(self, registry):  # type: ignore[no-untyped-def]
+            registry.add("in_driver", InDriver)
+
+    pm = plugins.new_plugin_manager()
+    pm.register(Plugin(), name="in_driver_plugin")
+    regs = plugins.collect_registries(pm)
+    summary = build(_plan(demo_objects, seeds=[0]), tmp_path / "ds", executor="in_driver", registries=regs)
+    assert sorted(ran) == ["cylinder", "sphere"]
+    assert summary["units_finished"] == 2 and summary["attempts"] > 0
+    with pytest.raises(Exception, match="in_driver"):
+        build(_plan(demo_objects, seeds=[0]), tmp_path / "other", executor="in_drivr", registries=regs)
