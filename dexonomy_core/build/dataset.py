@@ -72,7 +72,8 @@ def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
             "units_finished": len(finished_units(root)),
             "units_with_data": n_units,
             "per_hand_type": {
-                k: {**v, "gsr": v["successes"] / v["attempts"] if v["attempts"] else 0.0} for k, v in sorted(per.items())
+                k: {**v, "gsr": v["successes"] / v["attempts"] if v["attempts"] else 0.0}
+                for k, v in sorted(per.items())
             },
         }
     )

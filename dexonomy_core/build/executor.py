@@ -46,6 +46,8 @@ class UnitOutcome:
 class Executor(Protocol):
     """Runs units; yields one :class:`UnitOutcome` per unit as each ends (in any order)."""
 
-    def run(self, work: UnitWork, units: Sequence[dict[str, Any]], dataset_dir: str) -> Iterator[UnitOutcome]: ...
+    def run(
+        self, work: UnitWork, units: Sequence[dict[str, Any]], dataset_dir: str
+    ) -> Iterator[UnitOutcome]: ...
 
     def close(self) -> None: ...

@@ -19,6 +19,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from dexonomy_core.errors import ConfigError
 
+Friction = Literal["normal", "hard"]
+DEFAULT_FRICTIONS: tuple[Friction, ...] = ("normal",)
+
 
 class BuildPlan(BaseModel):
     """Everything a build covers (``PLAN.yaml``; written to ``DATASET/plan.json``).
@@ -48,9 +51,7 @@ class BuildPlan(BaseModel):
     scales: list[float] = Field(min_length=1)
     attempts: int = Field(20, ge=1)
     epochs: int = Field(1, ge=1)
-    frictions: list[Literal["normal", "hard"]] = Field(
-        default_factory=lambda: ["normal"], min_length=1  # type: ignore[arg-type]
-    )
+    frictions: list[Friction] = Field(default_factory=lambda: list(DEFAULT_FRICTIONS), min_length=1)
     seeds: list[int] = Field(default_factory=lambda: [0], min_length=1)
     evolve: bool = True
     synth: dict[str, Any] = Field(default_factory=dict)
@@ -114,7 +115,9 @@ class BuildUnit:
     def folder(self) -> str:
         """The unit's run folder, relative to the dataset folder."""
         hand = Path(self.hand).stem if self.hand.endswith((".yaml", ".yml")) else self.hand
-        return f"units/{hand}/{self.grasp_type}/{self.object_id}/s{self.scale:g}_{self.friction}_seed{self.seed}"
+        return (
+            f"units/{hand}/{self.grasp_type}/{self.object_id}/s{self.scale:g}_{self.friction}_seed{self.seed}"
+        )
 
     @property
     def key(self) -> str:
@@ -137,7 +140,10 @@ def load_plan(path: str | Path) -> tuple[BuildPlan, Path]:
     if not path.is_file():
         raise ConfigError(f"plan {path} does not exist", "give the path of a build plan YAML file")
     data = read_yaml_mapping(
-        path, ConfigError, what="build plan", mapping_fix="write the plan as keys: hands:, types:, objects:, ..."
+        path,
+        ConfigError,
+        what="build plan",
+        mapping_fix="write the plan as keys: hands:, types:, objects:, ...",
     )
     plan = plan_from_dict(data, where=str(path))
     folders = [str((path.parent / p).resolve()) if not Path(p).is_absolute() else p for p in plan.objects]
@@ -176,13 +182,16 @@ def expand_units(plan: BuildPlan, registries: Any = None) -> list[BuildUnit]:
         ids = [o.id for o in list_prepared_objects(folder)]
         if not ids:
             raise ConfigError(
-                f"plan: objects: {folder} holds no prepared object", "prepare some with `dexonomy objects prepare`"
+                f"plan: objects: {folder} holds no prepared object",
+                "prepare some with `dexonomy objects prepare`",
             )
         objects += [(folder, i) for i in ids if plan.only is None or i in plan.only]
     if plan.only is not None:
         missing = sorted(set(plan.only) - {i for _, i in objects})
         if missing:
-            raise ConfigError(f"plan: only: {', '.join(missing)} in none of the object folders", "check the ids")
+            raise ConfigError(
+                f"plan: only: {', '.join(missing)} in none of the object folders", "check the ids"
+            )
     units = []
     for hand in plan.hands:
         resolve_hand_path(hand, regs.hands)  # an unknown hand is an error before any work
@@ -191,5 +200,7 @@ def expand_units(plan: BuildPlan, registries: Any = None) -> list[BuildUnit]:
                 for scale in plan.scales:
                     for friction in plan.frictions:
                         for seed in plan.seeds:
-                            units.append(BuildUnit(hand, gtype.slug, folder, object_id, scale, friction, seed))
+                            units.append(
+                                BuildUnit(hand, gtype.slug, folder, object_id, scale, friction, seed)
+                            )
     return units

@@ -24,8 +24,16 @@ from dexonomy_core.build import (
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.plugins import registries
 
+
 def _plan(objects: Path, **over: object) -> BuildPlan:
-    data = dict(hands=["allegro"], types=["fingertip"], objects=[str(objects)], scales=[0.04], attempts=3, seeds=[0, 1])
+    data = dict(
+        hands=["allegro"],
+        types=["fingertip"],
+        objects=[str(objects)],
+        scales=[0.04],
+        attempts=3,
+        seeds=[0, 1],
+    )
     return BuildPlan.model_validate({**data, **over})
 
 
@@ -64,10 +72,26 @@ def test_a_bad_plan_is_one_clear_error(tmp_path: Path, demo_objects: Path, chang
 
 
 def test_the_cli_builds_resumes_and_refuses_another_plan(tmp_path: Path, demo_objects: Path) -> None:
-    plan = {"hands": ["allegro"], "types": ["fingertip"], "objects": [str(demo_objects)], "scales": [0.04], "attempts": 3}
+    plan = {
+        "hands": ["allegro"],
+        "types": ["fingertip"],
+        "objects": [str(demo_objects)],
+        "scales": [0.04],
+        "attempts": 3,
+    }
     (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
     out = tmp_path / "ds"
-    cmd = [sys.executable, "-m", "dexonomy_core", "build", str(tmp_path / "plan.yaml"), "--out", str(out), "--jobs", "2"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "dexonomy_core",
+        "build",
+        str(tmp_path / "plan.yaml"),
+        "--out",
+        str(out),
+        "--jobs",
+        "2",
+    ]
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert first.returncode == 0, first.stderr
     summary = json.loads((out / "summary.json").read_text())
@@ -76,8 +100,12 @@ def test_the_cli_builds_resumes_and_refuses_another_plan(tmp_path: Path, demo_ob
     assert summary["attempts"] == sum(u["result"]["attempts"] for u in units)
     assert summary["successes"] == sum(u["result"]["successes"] for u in units) > 0
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    assert again.returncode == 0 and len((out / "units.jsonl").read_text().splitlines()) == 2, "nothing re-run"
-    stats = subprocess.run([sys.executable, "-m", "dexonomy_core", "stats", str(out), "--json"], capture_output=True, text=True)
+    assert again.returncode == 0 and len((out / "units.jsonl").read_text().splitlines()) == 2, (
+        "nothing re-run"
+    )
+    stats = subprocess.run(
+        [sys.executable, "-m", "dexonomy_core", "stats", str(out), "--json"], capture_output=True, text=True
+    )
     assert json.loads(stats.stdout)["successes"] == summary["successes"]
     (tmp_path / "plan.yaml").write_text(yaml.safe_dump({**plan, "attempts": 4}))
     other = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
@@ -105,7 +133,9 @@ def test_ray_and_local_give_the_same_grasps(tmp_path: Path, demo_objects: Path) 
 
 
 @pytest.mark.parametrize("executor", ["local", "ray"])
-def test_a_unit_whose_worker_dies_is_run_again_and_a_units_error_is_reported(tmp_path: Path, executor: str) -> None:
+def test_a_unit_whose_worker_dies_is_run_again_and_a_units_error_is_reported(
+    tmp_path: Path, executor: str
+) -> None:
     import unit_work
 
     if executor == "ray":
