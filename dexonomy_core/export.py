@@ -28,19 +28,28 @@ class ExportReport:
     Attributes:
         out_dir: the export root.
         files: the files written, in dataset order.
-        ids: the grasp id of each file.
+        ids: what each file holds: its grasp's id (a file per grasp), or its partition
+            (``hand/grasp_type``, a table per partition).
         skipped: grasps not exported, id -> reason (e.g. not a success, no pose).
+        rows: grasps written, for a format with many per file (``None``: one per file).
     """
 
     out_dir: Path
     files: list[Path] = field(default_factory=list)
     ids: list[str] = field(default_factory=list)
     skipped: dict[str, str] = field(default_factory=dict)
+    rows: int | None = None
+
+    @property
+    def grasps(self) -> int:
+        """Grasps written."""
+        return len(self.files) if self.rows is None else self.rows
 
     def to_dict(self) -> dict[str, Any]:
         return {
             "out_dir": str(self.out_dir),
             "count": len(self.files),
+            "grasps": self.grasps,
             "files": {str(p.relative_to(self.out_dir)): i for p, i in zip(self.files, self.ids, strict=True)},
             "skipped": dict(self.skipped),
         }

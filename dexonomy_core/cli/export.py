@@ -41,6 +41,7 @@ def export_command(
     )
     why = Counter(report.skipped.values()).most_common(3)
     skipped = f"; {len(report.skipped)} skipped: " + ", ".join(f"{n} {r}" for r, n in why) if why else ""
-    typer.echo(f"wrote {len(report.files)} grasp files under {out}{skipped}")
+    rows = f" ({report.grasps} grasps)" if report.grasps != len(report.files) else ""
+    typer.echo(f"wrote {len(report.files)} files{rows} under {out}{skipped}")
     if not all_grasps and report.skipped:
         typer.echo("(only successful grasps are exported; --all exports every grasp with its poses)")

@@ -1,0 +1,172 @@
+"""Grasp records as Parquet: one row per grasp, one file per hand and grasp type.
+
+Layout: ``OUT/hand=<hand>/grasp_type=<type>/grasps.parquet`` (Hive partitions: pandas, polars
+and Hugging Face ``datasets`` read the folder as one table with ``hand`` and ``grasp_type``
+columns). Each file's schema metadata holds ``joint_names`` (the order of every ``*_qpos``).
+Units: metres, radians, quaternions w, x, y, z; frames as in the records (docs/dataset.md).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from dexonomy_core.errors import ConfigError
+from dexonomy_core.export import ExportReport, PathLike
+
+POSES = ("pregrasp", "grasp", "squeeze")
+CONTACT_FIELDS = ("link", "point_link", "normal_link", "point_obj", "distance", "normal_force")
+
+
+def _grasps(source: Path) -> Iterator[Any]:
+    from dexonomy_core.build import is_build, iter_build_grasps
+    from dexonomy_core.dataset import load_run
+
+    if is_build(source):
+        yield from iter_build_grasps(source)
+    else:
+        yield from load_run(source).grasps()
+
+
+def _schema(metric_names: list[str], joint_names: list[str]) -> Any:
+    import pyarrow as pa
+
+    f64 = pa.float64()
+    fields = [
+        pa.field("id", pa.string()),
+        pa.field("object_id", pa.string()),
+        pa.field("object_scale", f64),
+        pa.field("template", pa.string()),
+        pa.field("n_evo", pa.int64()),
+        pa.field("success", pa.bool_()),
+        pa.field("failed_stage", pa.string()),
+        pa.field("reason", pa.string()),
+        pa.field("T_world_obj", pa.list_(f64, 7)),
+    ]
+    for label in POSES:
+        fields += [pa.field(f"{label}_root_pose", pa.list_(f64, 7)), pa.field(f"{label}_qpos", pa.list_(f64))]
+    contact = pa.struct(
+        [
+            ("link", pa.string()),
+            ("point_link", pa.list_(f64, 3)),
+            ("normal_link", pa.list_(f64, 3)),
+            ("point_obj", pa.list_(f64, 3)),
+            ("distance", f64),
+            ("normal_force", f64),
+        ]
+    )
+    fields += [
+        pa.field("contacts", pa.list_(contact)),
+        pa.field("displacement", pa.list_(f64, 6)),
+        pa.field("rotation", pa.list_(f64, 6)),
+        pa.field("penetration", f64),
+    ]
+    fields += [pa.field(f"metric_{m}", f64) for m in metric_names]
+    return pa.schema(fields, metadata={"joint_names": json.dumps(joint_names), "units": "m, rad, quat wxyz"})
+
+
+def _row(g: Any, metric_names: list[str]) -> dict[str, Any]:
+    failed = g.failed_stage
+    v = g.validation
+    row: dict[str, Any] = {
+        "id": g.id,
+        "object_id": g.object_id,
+        "object_scale": g.object_scale,
+        "template": g.template,
+        "n_evo": g.n_evo,
+        "success": g.success,
+        "failed_stage": failed.stage if failed is not None else None,
+        "reason": (failed.reason if failed is not None else (v.reason if v is not None else "")) or None,
+        "T_world_obj": g.T_world_obj.tolist(),
+        "contacts": [{k: _plain(getattr(c, k)) for k in CONTACT_FIELDS} for c in g.contacts],
+        "displacement": v.displacement.tolist() if v is not None else None,
+        "rotation": v.rotation.tolist() if v is not None else None,
+        "penetration": v.penetration if v is not None else None,
+    }
+    for label in POSES:
+        pose = getattr(g, label)
+        row[f"{label}_root_pose"] = pose.root_pose.tolist() if pose is not None else None
+        row[f"{label}_qpos"] = pose.qpos.tolist() if pose is not None else None
+    metrics = g.metrics or {}
+    row.update({f"metric_{m}": metrics.get(m) for m in metric_names})
+    return row
+
+
+def _plain(value: Any) -> Any:
+    return value.tolist() if hasattr(value, "tolist") else value
+
+
+def export_parquet(
+    run: PathLike,
+    out_dir: PathLike,
+    *,
+    objects_dir: PathLike | None = None,
+    successes_only: bool = True,
+    overwrite: bool = False,
+    hand: str | None = None,
+    rows_per_group: int = 65536,
+) -> ExportReport:
+    """Write the grasps of a run or build folder as Parquet (streamed: memory is one row group).
+
+    Raises:
+        ConfigError: pyarrow is missing, the source is not a run or build, or ``out_dir`` is
+            not empty (without ``overwrite``).
+    """
+    try:
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+    except ImportError:
+        raise ConfigError("the parquet export needs pyarrow", "pip install 'dexonomy[parquet]'") from None
+    del objects_dir, hand  # the records carry their object and hand
+    source, out = Path(run), Path(out_dir)
+    if not (source / "dataset").is_dir() and not (source / "plan.json").is_file():
+        raise ConfigError(
+            f"{source} is not a run or build folder", "give a `dexonomy synth` or `dexonomy build` --out"
+        )
+    if out.exists() and any(out.iterdir()):
+        if not overwrite:
+            raise ConfigError(f"{out} is not empty", "give an empty folder, or --overwrite")
+        shutil.rmtree(out)
+    metric_names: dict[tuple[str, str], set[str]] = {}
+    joints: dict[str, list[str]] = {}
+    for g in _grasps(source):  # first pass: the columns of each partition
+        if successes_only and not g.success:
+            continue
+        metric_names.setdefault((g.hand, g.grasp_type), set()).update(g.metrics or {})
+        if g.joint_names:
+            joints.setdefault(g.hand, list(g.joint_names))
+    report = ExportReport(out_dir=out, rows=0)
+    writers: dict[tuple[str, str], Any] = {}
+    pending: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    names = {k: sorted(v) for k, v in metric_names.items()}
+
+    def flush(key: tuple[str, str]) -> None:
+        rows = pending.pop(key, [])
+        if rows:
+            writers[key].write_table(pa.Table.from_pylist(rows, schema=writers[key].schema))
+
+    try:
+        for g in _grasps(source):
+            if successes_only and not g.success:
+                report.skipped[g.id] = "not a success"
+                continue
+            key = (g.hand, g.grasp_type)
+            if key not in writers:
+                path = out / f"hand={key[0]}" / f"grasp_type={key[1]}" / "grasps.parquet"
+                path.parent.mkdir(parents=True, exist_ok=True)
+                writers[key] = pq.ParquetWriter(path, _schema(names[key], joints.get(key[0], [])))
+                report.files.append(path)
+                report.ids.append(f"{key[0]}/{key[1]}")
+            pending.setdefault(key, []).append(_row(g, names[key]))
+            report.rows = (report.rows or 0) + 1
+            if len(pending[key]) >= rows_per_group:
+                flush(key)
+        for key in list(pending):
+            flush(key)
+    finally:
+        for w in writers.values():
+            w.close()
+    return report
