@@ -29,6 +29,7 @@ CORE_COMMAND_MODULES = (
     "synth",
     "build",
     "stats",
+    "report",
     "export",
     "render",
     "validate",

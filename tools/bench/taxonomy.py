@@ -28,10 +28,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from _common import add_override_args, overrides_of, print_table, write_json
 
-PAPER = {
-    "normal": {"power": 0.242, "intermediate": 0.230, "precision": 0.360},
-    "hard": {"power": 0.128, "intermediate": 0.066, "precision": 0.114},
-}
+from dexonomy_core.report.paper import PAPER_GROUP_GSR as PAPER
 
 
 def main() -> None:
