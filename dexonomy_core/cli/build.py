@@ -35,8 +35,23 @@ def build_command(
     options = ExecutorOptions(
         jobs=jobs or (os.cpu_count() or 1), device=check_device_name(device), address=ray_address
     )
-    show = _progress_printer()
-    summary = build(plan, out, executor=executor, options=options, progress=show)
+    if sys.stdout.isatty():
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+        columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+        with Progress(*columns) as bar:
+            task = bar.add_task("units", total=None)
+
+            def live(p: Any) -> None:
+                failed = f", [red]{p.units_failed} failed[/red]" if p.units_failed else ""
+                text = f"units: {p.attempts} attempts, {p.successes} successes{failed}"
+                bar.update(
+                    task, total=p.units_total, completed=p.units_done + p.units_failed, description=text
+                )
+
+            summary = build(plan, out, executor=executor, options=options, progress=live)
+    else:
+        summary = build(plan, out, executor=executor, options=options, progress=_progress_printer())
     typer.echo(
         f"{out}: {summary['units_finished']}/{summary['units_planned']} units, "
         f"{summary['attempts']} attempts, {summary['successes']} successes (GSR {100 * summary['gsr']:.1f} %)"
@@ -44,14 +59,13 @@ def build_command(
 
 
 def _progress_printer() -> Any:
-    """A line per unit on a terminal, else at most one every 10 s."""
+    """A line at most every 10 s (and at the end), for output that is not a terminal."""
     last = [0.0]
-    tty = sys.stdout.isatty()
 
     def show(p: Any) -> None:
         now = time.monotonic()
         ended = p.units_done + p.units_failed
-        if not tty and now - last[0] < 10 and ended < p.units_total:
+        if now - last[0] < 10 and ended < p.units_total:
             return
         last[0] = now
         eta = f", ETA {p.eta_s:.0f} s" if p.eta_s is not None else ""
