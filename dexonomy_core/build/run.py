@@ -117,8 +117,14 @@ def _unit_of(item: dict[str, Any]) -> BuildUnit:
 def _append(out: Path, outcome: UnitOutcome) -> None:
     unit = _unit_of(outcome.unit)
     line = json.dumps({"key": unit.key, "result": outcome.result, "error": outcome.error or None})
-    with open(out / UNITS_LOG, "a") as f:
-        f.write(line + "\n")
+    log = out / UNITS_LOG
+    torn = False
+    if log.is_file() and log.stat().st_size:
+        with open(log, "rb") as f:
+            f.seek(-1, os.SEEK_END)
+            torn = f.read(1) != b"\n"
+    with open(log, "a") as f:
+        f.write(("\n" if torn else "") + line + "\n")  # a killed build's torn line stays apart
         f.flush()
         os.fsync(f.fileno())
 

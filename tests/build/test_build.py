@@ -186,3 +186,53 @@ def test_a_third_party_executor_plugs_in_through_its_hook(tmp_path: Path, demo_o
     assert summary["units_finished"] == 2 and summary["attempts"] > 0
     with pytest.raises(Exception, match="in_driver"):
         build(_plan(demo_objects, seeds=[0]), tmp_path / "other", executor="in_drivr", registries=regs)
+
+
+def test_a_killed_build_resumes_to_the_grasps_of_an_undisturbed_one(
+    tmp_path: Path, demo_objects: Path
+) -> None:
+    import os
+    import signal
+    import time
+
+    plan = {
+        "hands": ["allegro"],
+        "types": ["fingertip"],
+        "objects": [str(demo_objects)],
+        "scales": [0.04, 0.05],
+    }
+    plan |= {"attempts": 3, "seeds": [0, 1]}
+    (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
+    reference = build(BuildPlan.model_validate(plan), tmp_path / "reference", options=ExecutorOptions(jobs=2))
+    out = tmp_path / "killed"
+    cmd = [
+        sys.executable,
+        "-m",
+        "dexonomy_core",
+        "build",
+        str(tmp_path / "plan.yaml"),
+        "--out",
+        str(out),
+        "--jobs",
+        "2",
+    ]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    log = out / "units.jsonl"
+    deadline = time.monotonic() + 300
+    while time.monotonic() < deadline and not (log.is_file() and log.read_text().count("\n") >= 2):
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)  # the driver and its workers, mid-build
+    proc.wait()
+    killed_at = log.read_text().count("\n") if log.is_file() else 0
+    assert 0 < killed_at < 8, "killed mid-build"
+    again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert again.returncode == 0, again.stderr
+    from dexonomy_core.build import finished_units
+
+    lines = [
+        json.loads(line) for line in log.read_text().splitlines() if line.endswith("}")
+    ]  # not a torn one
+    assert set(finished_units(out)) == {r["key"] for r in lines if r["result"]}
+    assert len({r["key"] for r in lines}) == len(lines) == 8, "every unit once"
+    assert _grasps(out) == _grasps(tmp_path / "reference")
+    assert json.loads((out / "summary.json").read_text())["successes"] == reference["successes"]
