@@ -139,18 +139,11 @@ def demo_objects(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture(scope="session")
 def shadow_tendon(tmp_path_factory: pytest.TempPathFactory):
-    """The Shadow hand as Menagerie actuates it: J1+J2 of each finger on one tendon actuator (18
-    actuators for 22 joints). The bundled description replaces those four by one actuator per
-    joint; this keeps the fewer-actuators-than-joints paths tested on a real tendon model."""
-    import yaml
-
+    """The bundled Shadow hand, actuated as Menagerie's: J1+J2 of each finger on one tendon
+    actuator (18 actuators for 22 joints), the fewer-actuators-than-joints paths on a real model."""
     from dexonomy_core.hand import load_hand
 
-    data = yaml.safe_load((REPO_ROOT / "hands" / "shadow" / "hand.yaml").read_text())
-    data.pop("actuators", None)
-    folder = tmp_path_factory.mktemp("shadow_tendon")
-    (folder / "hand.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
-    return load_hand(folder / "hand.yaml")
+    return load_hand("shadow")
 
 
 @pytest.fixture

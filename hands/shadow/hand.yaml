@@ -15,17 +15,10 @@ palm_links: [rh_palm]
 # DexGraspBench loads its own Shadow file (forearm and wrist removed, rh_palm under <worldbody>).
 root_frames:
   dexgraspbench: {pos: [0, 0, 0.034], quat: [1, 0, 0, 0]}
-# DexGraspBench's file keeps Menagerie's tendon actuators (J1 + J2 of each finger on one).
+# DexGraspBench's file keeps Menagerie's tendon actuators (J1 + J2 of each finger on one), as
+# does this description; its variant only names DexGraspBench's gains.
 variants:
   dexgraspbench: {actuators: {kp: 5.0, forcerange: [-3, 3]}}
-# Menagerie drives J1+J2 of each finger through one tendon actuator and leaves their split to
-# the dynamics: in simulation the split drifts during the approach and the squeeze (the middle
-# phalanx opens while the distal curls), so grasps refined with both phalanges in contact lose
-# them. Each of J1 and J2 gets its own position actuator instead (22 actuators, as the hand is
-# modelled in DexGraspNet and BODex). See README.md.
-actuators:
-  remove: [rh_A_FFJ0, rh_A_MFJ0, rh_A_RFJ0, rh_A_LFJ0]
-  add: [rh_FFJ2, rh_FFJ1, rh_MFJ2, rh_MFJ1, rh_RFJ2, rh_RFJ1, rh_LFJ2, rh_LFJ1]
 # Grandparent pairs that overlap at the knuckles in 9-12 % of uniform random joint samples, and
 # Menagerie's own thumb exclusion; parent-child pairs are always skipped.
 collision:

@@ -52,7 +52,7 @@ class MujocoValidateConfig(StageConfig):
         friction: ``"normal"`` (0.6 / 0.02), ``"hard"`` (0.3 / 0.002) or a
             ``[tangential, torsional]`` pair.
         object_mass: kg; the object's inertia comes from its convex pieces.
-        force_per_kg: N per kg of object mass for the external force (9.8: ≈ 0.98 N at 0.1 kg).
+        force_per_kg: N per kg of object mass for the external force (10: 1 N at 0.1 kg).
         duration_s: seconds the force is applied in each of the six directions.
         max_displacement_m: the object fails if its origin moves this far (metres) from its
             initial pose at any time while a force acts.
@@ -108,7 +108,7 @@ class MujocoValidateConfig(StageConfig):
 
     friction: str | tuple[float, float] = "normal"
     object_mass: float = Field(0.1, gt=0)
-    force_per_kg: float = Field(9.8, ge=0)
+    force_per_kg: float = Field(10.0, ge=0)
     duration_s: float = Field(2.0, gt=0)
     max_displacement_m: float = Field(0.05, gt=0)
     max_rotation_deg: float = Field(15.0, gt=0)
@@ -117,7 +117,7 @@ class MujocoValidateConfig(StageConfig):
     segment_steps: int = Field(100, ge=1)
     settle_steps: int = Field(0, ge=0)
     preset: Literal["dexonomy", "dexgraspbench"] = "dexonomy"
-    waypoints: int = Field(0, ge=0)
+    waypoints: int = Field(10, ge=0)
     check_every: int = Field(1, ge=1)
     max_self_penetration_m: float | None = Field(0.01, ge=0)
     root: Literal["mocap", "weld"] = "weld"

@@ -3,7 +3,7 @@
 Protocol (docs/protocol.md, paper §IV-D): a free 0.1 kg object, the hand root following a mocap
 target (welded to it by default, or kinematic) and its joints driven by position actuators along
 pre-grasp → grasp → squeeze;
-then, from that state, an external force of ``mass × 9.8`` N along each of the world's ±x, ±y,
+then, from that state, an external force of ``mass × force_per_kg`` N (1 N by default) along each of the world's ±x, ±y,
 ±z for 2 s (the stage and ``dexonomy validate RUN`` pose each grasp in its object's frame first,
 as the reference does: :meth:`~dexonomy_plugins.validate_mujoco.batch.ValidationJob.in_object_frame`).
 The grasp succeeds iff, in every direction and at every step while the force acts, the object

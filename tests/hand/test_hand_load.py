@@ -14,7 +14,7 @@ from dexonomy_core.hand import HandDescription, LoadedHand, load_hand
 EXPECTED = {
     # name: (root body, hand DoF, actuators, equality constraints)
     "allegro": ("palm", 16, 16, 0),
-    "shadow": ("rh_palm", 22, 22, 0),
+    "shadow": ("rh_palm", 22, 18, 0),
     "inspire": ("hand_base_link", 12, 6, 6),
 }
 
@@ -81,15 +81,13 @@ def test_pinocchio_reads_saved_mjcf(hand: LoadedHand) -> None:
     assert pm.nq == hand.model.nq and pm.nv == hand.model.nv
 
 
-def test_shadow_joint_order_and_actuators(shadow_tendon: Any) -> None:
+def test_shadow_joint_order_and_actuators() -> None:
     hand = load_hand("shadow")
     assert hand.joint_names == SHADOW_JOINTS
-    m = hand.model
-    # the description removes Menagerie's four J1+J2 tendon actuators and actuates each joint
-    assert all(m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_JOINT for i in range(m.nu))
-    driven = sorted(m.joint(int(m.actuator_trnid[i, 0])).name for i in range(m.nu))
-    assert driven == sorted(SHADOW_JOINTS)
-    t = shadow_tendon.model  # Menagerie's own actuation, for comparison
+    m = t = hand.model
+    # Menagerie's actuation: one tendon actuator on J1 + J2 of each finger, one per other joint
+    driven = sorted(m.joint(int(m.actuator_trnid[i, 0])).name for i in range(m.nu) if m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_JOINT)
+    assert driven == sorted(j for j in SHADOW_JOINTS if not (j[-2:] in ("J1", "J2") and not j.startswith("rh_TH")))
     assert t.nu == 18 and t.ntendon == 4
     tendon_acts = [
         t.actuator(i).name for i in range(t.nu) if t.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_TENDON

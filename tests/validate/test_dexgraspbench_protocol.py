@@ -118,11 +118,8 @@ def test_the_preset_fixes_its_settings_over_given_values() -> None:
         assert getattr(cfg, key) == value, key
     default = MujocoValidateConfig()  # shares DexGraspBench's physics, keeps stricter checks
     assert (default.root, default.hand_variant, default.object_priority) == ("weld", "dexgraspbench", False)
-    assert (default.waypoints, default.check_every, default.penetration_poses) == (
-        0,
-        1,
-        ("pregrasp", "grasp"),
-    )
+    assert (default.waypoints, default.force_per_kg) == (10, 10.0)  # its motion and force
+    assert (default.check_every, default.penetration_poses) == (1, ("pregrasp", "grasp"))  # our checks
     with pytest.raises(ConfigError, match="preset"):
         from dexonomy_core.plugins import registries
 
@@ -134,7 +131,7 @@ def test_the_dexgraspbench_variant_is_the_hand_as_dexgraspbench_models_it(allegr
     assert np.all(ours.model.dof_armature[6:] == 2e-4) and np.all(allegro_dgb.model.dof_armature[6:] == 0)
     assert ours.model.actuator_forcelimited.all() and not allegro_dgb.model.actuator_forcelimited.any()
     shadow, shadow_dgb = load_hand("shadow"), load_hand("shadow", variant="dexgraspbench")
-    assert shadow.model.nu == 22 and shadow_dgb.model.nu == 18  # J1 + J2 on one tendon actuator
+    assert shadow.model.nu == shadow_dgb.model.nu == 18  # J1 + J2 on one tendon actuator
     assert shadow_dgb.joint_names == shadow.joint_names
 
 

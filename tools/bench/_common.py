@@ -10,16 +10,17 @@ from typing import Any
 
 
 def add_override_args(ap: Any) -> None:
-    """``--align``/``--refine`` (JSON objects of stage settings to override) and ``--tag`` (a
+    """``--align``/``--refine``/``--validate`` (JSON objects of stage settings to override) and ``--tag`` (a
     suffix of the run folders, so runs with other settings do not resume each other's)."""
     ap.add_argument("--align", default="{}", help="JSON object of alignment settings to override")
     ap.add_argument("--refine", default="{}", help="JSON object of refinement settings to override")
+    ap.add_argument("--validate", default="{}", help="JSON object of validation settings to override")
     ap.add_argument("--tag", default="", help="suffix of the run folders (runs with other settings)")
 
 
 def overrides_of(args: Any) -> dict[str, dict[str, Any]]:
-    """The SynthConfig ``align``/``refine`` values of the parsed ``add_override_args`` options."""
-    return {"align": json.loads(args.align), "refine": json.loads(args.refine)}
+    """The SynthConfig ``align``/``refine``/``validate`` values of the parsed ``add_override_args`` options."""
+    return {"align": json.loads(args.align), "refine": json.loads(args.refine), "validate": json.loads(args.validate)}
 
 
 def machine_info() -> dict[str, Any]:

@@ -332,6 +332,25 @@ def _site_root(hand: Any, q: Mapping[str, float], name: str) -> np.ndarray:
     return R @ p + t
 
 
+def tendon_coupled_joints(hand: Any) -> list[tuple[str, str]]:
+    """Joint pairs that one actuator drives through a fixed tendon (Shadow's J1 + J2 of each
+    finger). The hand holds only their sum; its split is left to the dynamics, so templates keep
+    the two equal, as the hand's own coupling and BODex's Shadow data do."""
+    import mujoco
+
+    m = hand.model
+    pairs = []
+    for a in range(m.nu):
+        if m.actuator_trntype[a] != mujoco.mjtTrn.mjTRN_TENDON:
+            continue
+        t = m.actuator_trnid[a, 0]
+        adr, num = m.tendon_adr[t], m.tendon_num[t]
+        joints = [m.wrap_objid[adr + k] for k in range(num) if m.wrap_type[adr + k] == mujoco.mjtWrap.mjWRAP_JOINT]
+        if len(joints) == 2:
+            pairs.append((m.joint(joints[0]).name, m.joint(joints[1]).name))
+    return pairs
+
+
 def solve_sites_ik(
     hand: Any,
     targets: Mapping[str, np.ndarray],
@@ -356,6 +375,11 @@ def solve_sites_ik(
         spec.body(link).add_site(name=f"ik_{i}", pos=list(p))
     for joint, (lo, hi) in (limits or {}).items():
         spec.joint(joint).range = [lo, hi]
+    for a, b in tendon_coupled_joints(hand):  # one actuator drives both: author them equal
+        eq = spec.add_equality()
+        eq.type = mujoco.mjtEq.mjEQ_JOINT
+        eq.name1, eq.name2 = a, b
+        eq.data[:5] = [0, 1, 0, 0, 0]
     model = spec.compile()
     names = [model.joint(j).name for j in range(model.njnt)]
     qv = np.array(model.qpos0)
@@ -369,6 +393,8 @@ def solve_sites_ik(
         )
         task.set_target(mink.SE3.from_translation(np.asarray(target, float)))
         tasks.append(task)
+    if model.neq:
+        tasks.append(mink.EqualityConstraintTask(model, cost=100.0))
     posture = mink.PostureTask(model, cost=1e-3)
     posture.set_target(qv)
     limits = [mink.ConfigurationLimit(model)]
@@ -586,7 +612,7 @@ def _links(fingers: str, phalanges: str) -> list[str]:
     return [f"rh_{f}{ph}" for f in fingers.split() for ph in phalanges.split()]
 
 
-def _curl(fingers: str, j3: float = 1.4, j2: float = 1.4, j1: float = 1.0) -> dict[str, float]:
+def _curl(fingers: str, j3: float = 1.4, j2: float = 1.2, j1: float = 1.2) -> dict[str, float]:
     """Joint angles that fold fingers away (not in contact)."""
     out: dict[str, float] = {}
     for f in fingers.split():

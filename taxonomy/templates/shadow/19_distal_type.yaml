@@ -3,23 +3,23 @@ schema_version: 1
 hand: shadow
 type: 19_distal_type
 joint_units: rad
-joints: {rh_FFJ4: -0.0, rh_FFJ3: 0.440961, rh_FFJ2: 1.5708, rh_FFJ1: 0.3, rh_MFJ4: -0.021489, rh_MFJ3: 0.28645,
-  rh_MFJ2: 1.501133, rh_MFJ1: 1.451875, rh_RFJ4: 0.10604, rh_RFJ3: 0.210333, rh_RFJ2: 1.278072, rh_RFJ1: 1.538789,
-  rh_LFJ5: 0.0, rh_LFJ4: 0.0, rh_LFJ3: 1.5, rh_LFJ2: 1.5, rh_LFJ1: 1.2, rh_THJ5: 1.0472, rh_THJ4: 0.527172, rh_THJ3: -0.20944,
+joints: {rh_FFJ4: -0.0, rh_FFJ3: 0.440961, rh_FFJ2: 1.5708, rh_FFJ1: 1.5708, rh_MFJ4: -0.020521, rh_MFJ3: 0.30187,
+  rh_MFJ2: 1.486199, rh_MFJ1: 1.486199, rh_RFJ4: 0.103534, rh_RFJ3: 0.184964, rh_RFJ2: 1.35076, rh_RFJ1: 1.35076,
+  rh_LFJ5: 0.0, rh_LFJ4: 0.0, rh_LFJ3: 1.5, rh_LFJ2: 1.35, rh_LFJ1: 1.35, rh_THJ5: 1.0472, rh_THJ4: 0.527172, rh_THJ3: -0.20944,
   rh_THJ2: -0.239499, rh_THJ1: 0.0}
 contacts:
 - link: rh_mfproximal
-  point: [-0.000339, -0.008994, 0.026968]
-  normal: [-0.037706, -0.999289, 0.0]
+  point: [-0.000309, -0.008995, 0.027181]
+  normal: [-0.034386, -0.999409, 0.0]
 - link: rh_mfdistal
-  point: [0.001696, -0.006846, 0.017494]
-  normal: [5.9e-05, -0.991025, 0.133675]
+  point: [0.001745, -0.006805, 0.017775]
+  normal: [0.000159, -0.989426, 0.145041]
 - link: rh_rfproximal
-  point: [0.000867, -0.008958, 0.036653]
-  normal: [0.096334, -0.995349, 0.0]
+  point: [0.000743, -0.008969, 0.036324]
+  normal: [0.082565, -0.996586, 0.0]
 - link: rh_rfdistal
-  point: [0.002448, -0.007297, 0.011822]
-  normal: [2.7e-05, -0.999213, 0.039669]
+  point: [0.002564, -0.007338, 0.009383]
+  normal: [0.0, -1.0, -0.00017]
 - link: rh_ffmiddle
   point: [-0.002399, -0.008674, 0.011849]
   normal: [-0.266528, -0.963827, 0.0]
