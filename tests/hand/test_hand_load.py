@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import mujoco
 import numpy as np
@@ -86,8 +85,14 @@ def test_shadow_joint_order_and_actuators() -> None:
     assert hand.joint_names == SHADOW_JOINTS
     m = t = hand.model
     # Menagerie's actuation: one tendon actuator on J1 + J2 of each finger, one per other joint
-    driven = sorted(m.joint(int(m.actuator_trnid[i, 0])).name for i in range(m.nu) if m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_JOINT)
-    assert driven == sorted(j for j in SHADOW_JOINTS if not (j[-2:] in ("J1", "J2") and not j.startswith("rh_TH")))
+    driven = sorted(
+        m.joint(int(m.actuator_trnid[i, 0])).name
+        for i in range(m.nu)
+        if m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_JOINT
+    )
+    assert driven == sorted(
+        j for j in SHADOW_JOINTS if not (j[-2:] in ("J1", "J2") and not j.startswith("rh_TH"))
+    )
     assert t.nu == 18 and t.ntendon == 4
     tendon_acts = [
         t.actuator(i).name for i in range(t.nu) if t.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_TENDON

@@ -345,7 +345,9 @@ def tendon_coupled_joints(hand: Any) -> list[tuple[str, str]]:
             continue
         t = m.actuator_trnid[a, 0]
         adr, num = m.tendon_adr[t], m.tendon_num[t]
-        joints = [m.wrap_objid[adr + k] for k in range(num) if m.wrap_type[adr + k] == mujoco.mjtWrap.mjWRAP_JOINT]
+        joints = [
+            m.wrap_objid[adr + k] for k in range(num) if m.wrap_type[adr + k] == mujoco.mjtWrap.mjWRAP_JOINT
+        ]
         if len(joints) == 2:
             pairs.append((m.joint(joints[0]).name, m.joint(joints[1]).name))
     return pairs
