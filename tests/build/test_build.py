@@ -236,3 +236,86 @@ def test_a_killed_build_resumes_to_the_grasps_of_an_undisturbed_one(
     assert len({r["key"] for r in lines}) == len(lines) == 8, "every unit once"
     assert _grasps(out) == _grasps(tmp_path / "reference")
     assert json.loads((out / "summary.json").read_text())["successes"] == reference["successes"]
+
+
+def _start_ray_node(args: list[str], log: Path) -> subprocess.Popen:
+    """One Ray node in a process group of its own (``ray start --block``), so that killing the
+    group kills the node: its raylet, its workers and its agents."""
+    import os
+
+    ray = Path(sys.executable).with_name("ray")
+    env = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+    with open(log, "w") as out:
+        return subprocess.Popen(
+            [str(ray), "start", "--block", "--num-cpus=1", *args], stdout=out, stderr=subprocess.STDOUT,
+            start_new_session=True, env=env,
+        )  # fmt: skip
+
+
+def test_a_two_node_ray_cluster_loses_a_node_and_the_build_loses_nothing(
+    tmp_path: Path, demo_objects: Path
+) -> None:
+    import os
+    import signal
+    import socket
+    import tempfile
+    import time
+
+    pytest.importorskip("ray")
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    ray_tmp = Path(tempfile.mkdtemp(prefix="rt"))  # Ray's socket paths must stay short
+    head = _start_ray_node(
+        [
+            "--head",
+            f"--port={port}",
+            "--include-dashboard=false",
+            f"--temp-dir={ray_tmp}",
+            "--disable-usage-stats",
+        ],
+        tmp_path / "head.log",
+    )
+    nodes = [head]
+    try:
+        time.sleep(5)
+        nodes.append(_start_ray_node([f"--address=127.0.0.1:{port}"], tmp_path / "node.log"))
+        time.sleep(5)
+        plan = {
+            "hands": ["allegro"],
+            "types": ["fingertip"],
+            "objects": [str(demo_objects)],
+            "scales": [0.04, 0.05],
+        }
+        plan |= {"attempts": 3, "seeds": [0, 1]}
+        (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
+        reference = build(
+            BuildPlan.model_validate(plan), tmp_path / "reference", options=ExecutorOptions(jobs=2)
+        )
+        out = tmp_path / "cluster"
+        cmd = [sys.executable, "-m", "dexonomy_core", "build", str(tmp_path / "plan.yaml"), "--out", str(out)]
+        driver = subprocess.Popen(
+            [*cmd, "--executor", "ray", "--ray-address", f"127.0.0.1:{port}"],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        )  # fmt: skip
+        log = out / "units.jsonl"
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and not (log.is_file() and log.read_text().count("\n") >= 1):
+            time.sleep(0.05)
+        os.killpg(nodes[1].pid, signal.SIGKILL)  # the second node dies mid-build
+        nodes[1].wait()
+        _stdout, stderr = driver.communicate(timeout=600)
+        assert driver.returncode == 0, stderr
+        lines = [json.loads(line) for line in log.read_text().splitlines()]
+        assert len(lines) == 8 and len({r["key"] for r in lines}) == 8, "every unit once"
+        assert not any(r["error"] for r in lines), "none lost"
+        assert _grasps(out) == _grasps(tmp_path / "reference")
+        assert json.loads((out / "summary.json").read_text())["successes"] == reference["successes"]
+    finally:
+        for node in nodes:
+            if node.poll() is None:
+                os.killpg(node.pid, signal.SIGKILL)
+                node.wait()
+        import shutil
+
+        shutil.rmtree(ray_tmp, ignore_errors=True)
