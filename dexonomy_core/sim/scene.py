@@ -459,6 +459,16 @@ def build_scene(
         raise HandDescriptionError(
             f"root body {root_name!r} is not in the hand model", f"valid bodies: {', '.join(names)}"
         )
+    _attach_root(spec, root, root_name, root_mode, root_weld or RootWeld())
+    _set_hand_contacts(spec, contact)
+    _add_object(spec, pieces, object_mass, object_free, contact)
+    _set_solver(spec, solver)
+    return _index_scene(spec.compile(), root_name, root_mode, object_free, contact, solver)
+
+
+def _attach_root(spec: Any, root: Any, root_name: str, root_mode: str, weld: RootWeld) -> None:
+    """The hand root as a mocap body, a free body, or a free body welded to a mocap target."""
+    import mujoco
 
     free_joints = [j for j in root.joints if j.type == mujoco.mjtJoint.mjJNT_FREE]
     if root_mode == "mocap":
@@ -473,7 +483,6 @@ def build_scene(
     elif not free_joints:
         root.add_freejoint(name=f"{root_name}_root")
     if root_mode == "weld":
-        weld = root_weld or RootWeld()
         target = spec.worldbody.add_body(name=ROOT_TARGET_BODY)
         target.mocap = True
         eq = spec.add_equality()
@@ -492,7 +501,10 @@ def build_scene(
         eq.solref = list(weld.solref)
         eq.solimp = list(weld.solimp)
 
-    # Hand geoms: collide only with the object (and each other when asked).
+
+def _set_hand_contacts(spec: Any, contact: ContactOptions) -> None:
+    """Hand geoms collide only with the object (and each other when asked), with its contact
+    parameters."""
     mu, mu_t = contact.friction
     for g in spec.geoms:
         if g.contype or g.conaffinity:
@@ -508,7 +520,14 @@ def build_scene(
                 solimp[:3] = contact.hand_solimp
                 g.solimp = solimp
 
-    # The object: convex mesh pieces of uniform density summing to object_mass.
+
+def _add_object(
+    spec: Any, pieces: Sequence[np.ndarray], object_mass: float, object_free: bool, contact: ContactOptions
+) -> None:
+    """The object: convex mesh pieces of uniform density summing to ``object_mass``."""
+    import mujoco
+
+    mu, mu_t = contact.friction
     pieces = [np.asarray(p, dtype=np.float64).reshape(-1, 3) for p in pieces]
     volumes = [_hull_volume(p, k) for k, p in enumerate(pieces)]
     density = object_mass / float(sum(volumes))
@@ -533,6 +552,8 @@ def build_scene(
         geom.margin = contact.margin
         geom.gap = contact.gap
 
+
+def _set_solver(spec: Any, solver: SolverOptions) -> None:
     opt = spec.option
     opt.timestep = solver.timestep
     opt.integrator = _INTEGRATORS[solver.integrator]
@@ -541,7 +562,17 @@ def build_scene(
     opt.noslip_iterations = solver.noslip_iterations
     opt.gravity = list(solver.gravity)
 
-    model = spec.compile()
+
+def _index_scene(
+    model: Any,
+    root_name: str,
+    root_mode: str,
+    object_free: bool,
+    contact: ContactOptions,
+    solver: SolverOptions,
+) -> Scene:
+    """The compiled scene with the addresses of its hand joints, root, object and geoms."""
+    import mujoco
 
     root_id = model.body(root_name).id
     if model.body_parentid[root_id] != 0:
