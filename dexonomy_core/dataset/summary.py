@@ -177,44 +177,8 @@ def summarise_run(
         metric("spd_mm", ok_rows).tolist(),
     )
 
-    # ---- diversity over successes (grasp pose, hand root in the object frame)
-    diversity = None
-    if len(ok_rows) >= 2 and bool(cols["grasp.present"][ok_rows].all()):
-        from dexonomy_core.so3 import pose_inverse, pose_multiply
-
-        T_obj_root = pose_multiply(
-            pose_inverse(cols["T_world_obj"][ok_rows]), cols["grasp.root_pose"][ok_rows]
-        )
-        feats = M.diversity_features(T_obj_root[:, :3], T_obj_root[:, 3:], cols["grasp.qpos"][ok_rows])
-        diversity = _clean(M.diversity(feats))
-
-    # ---- stages
-    stage_counts: dict[str, dict[str, int]] = {}
-    seconds: dict[str, float] = defaultdict(float)
-    rss = [float(s["peak_rss_mb"]) for s in unit_stats if s.get("peak_rss_mb") is not None]
-    have_counts = False
-    for s in unit_stats:
-        for stage, c in (s.get("stage_counts") or {}).items():
-            have_counts = True
-            acc = stage_counts.setdefault(stage, {"in": 0, "out": 0})
-            acc["in"] += int(c.get("in", 0))
-            acc["out"] += int(c.get("out", 0))
-        for stage, sec in (s.get("seconds_by_stage") or {}).items():
-            seconds[stage] += float(sec)
-    if not have_counts:
-        off = cols["verdict.offset"]
-        for i in range(N):
-            for j in range(off[i], off[i + 1]):
-                label = f"{cols['verdict.stage'][j]}:{cols['verdict.name'][j]}"
-                acc = stage_counts.setdefault(label, {"in": 0, "out": 0})
-                acc["in"] += 1
-                acc["out"] += int(bool(cols["verdict.passed"][j]))
-    if meta.get("stage_counts"):
-        stage_counts = {k: dict(v) for k, v in meta["stage_counts"].items()}
-    if meta.get("seconds_by_stage"):
-        seconds = defaultdict(float, {k: float(v) for k, v in meta["seconds_by_stage"].items()})
-    if meta.get("peak_rss_mb") is not None:
-        rss.append(float(meta["peak_rss_mb"]))
+    diversity = _diversity(cols, ok_rows)
+    stage_counts, seconds, rss = _stage_totals(unit_stats, cols, meta)
     synth_s = sum(v for k, v in seconds.items() if k.split(":", 1)[0] != "validate")
     validate_s = sum(v for k, v in seconds.items() if k.split(":", 1)[0] == "validate")
     validated = int(np.count_nonzero(cols["validation.present"]))
@@ -300,6 +264,51 @@ def summarise_run(
         "processes": len((ds.manifest.get("sessions") or []) if ds is not None else []) or None,
     }
     return summary
+
+
+def _diversity(cols: Mapping[str, np.ndarray], ok_rows: np.ndarray) -> float | None:
+    """Diversity of the successes' grasp poses (hand root in the object frame, and joints)."""
+    if len(ok_rows) < 2 or not bool(cols["grasp.present"][ok_rows].all()):
+        return None
+    from dexonomy_core.so3 import pose_inverse, pose_multiply
+
+    T_obj_root = pose_multiply(pose_inverse(cols["T_world_obj"][ok_rows]), cols["grasp.root_pose"][ok_rows])
+    feats = M.diversity_features(T_obj_root[:, :3], T_obj_root[:, 3:], cols["grasp.qpos"][ok_rows])
+    return _clean(M.diversity(feats))
+
+
+def _stage_totals(
+    unit_stats: Sequence[Mapping[str, Any]], cols: Mapping[str, np.ndarray], meta: Mapping[str, Any]
+) -> tuple[dict[str, dict[str, int]], dict[str, float], list[float]]:
+    """Items in / out and seconds per stage, and the peak RSS of each unit: from the units'
+    statistics, else counted from the verdicts; the run meta's values win."""
+    stage_counts: dict[str, dict[str, int]] = {}
+    seconds: dict[str, float] = defaultdict(float)
+    rss = [float(s["peak_rss_mb"]) for s in unit_stats if s.get("peak_rss_mb") is not None]
+    have_counts = False
+    for s in unit_stats:
+        for stage, c in (s.get("stage_counts") or {}).items():
+            have_counts = True
+            acc = stage_counts.setdefault(stage, {"in": 0, "out": 0})
+            acc["in"] += int(c.get("in", 0))
+            acc["out"] += int(c.get("out", 0))
+        for stage, sec in (s.get("seconds_by_stage") or {}).items():
+            seconds[stage] += float(sec)
+    if not have_counts:
+        off = cols["verdict.offset"]
+        for i in range(len(off) - 1):
+            for j in range(off[i], off[i + 1]):
+                label = f"{cols['verdict.stage'][j]}:{cols['verdict.name'][j]}"
+                acc = stage_counts.setdefault(label, {"in": 0, "out": 0})
+                acc["in"] += 1
+                acc["out"] += int(bool(cols["verdict.passed"][j]))
+    if meta.get("stage_counts"):
+        stage_counts = {k: dict(v) for k, v in meta["stage_counts"].items()}
+    if meta.get("seconds_by_stage"):
+        seconds = defaultdict(float, {k: float(v) for k, v in meta["seconds_by_stage"].items()})
+    if meta.get("peak_rss_mb") is not None:
+        rss.append(float(meta["peak_rss_mb"]))
+    return stage_counts, seconds, rss
 
 
 def _seconds_total(ds: Any) -> float | None:

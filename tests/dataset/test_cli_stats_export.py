@@ -92,7 +92,7 @@ def test_export_command(tmp_path: Path) -> None:
     ]
     res = CliRunner().invoke(_app(), args)
     assert res.exit_code == 0, res.output
-    assert "wrote 2 grasp files" in res.output and "1 skipped: 1 not a success" in res.output
+    assert "wrote 2 files" in res.output and "1 skipped: 1 not a success" in res.output
     assert "--all exports every grasp" in res.output
     assert sorted(p.name for p in (tmp_path / "x" / "graspdata" / "box" / "scale008").iterdir()) == [
         "0.npy",
