@@ -21,7 +21,7 @@ RESULTS = REPO / "docs" / "results.md"
 README = REPO / "README.md"
 START, END = "<!-- results:start -->", "<!-- results:end -->"
 
-HEADLINE = "fingertip_full_ycb_cpu_mujoco42_normal.json"
+HEADLINE = "fingertip_full_ycb_cpu_d0008_normal.json"
 """The fingertip run under the current validation protocol."""
 AGREEMENT = {
     "dexgraspbench_allegro_fingertip_v3.json": "",
