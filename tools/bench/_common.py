@@ -20,7 +20,11 @@ def add_override_args(ap: Any) -> None:
 
 def overrides_of(args: Any) -> dict[str, dict[str, Any]]:
     """The SynthConfig ``align``/``refine``/``validate`` values of the parsed ``add_override_args`` options."""
-    return {"align": json.loads(args.align), "refine": json.loads(args.refine), "validate": json.loads(args.validate)}
+    return {
+        "align": json.loads(args.align),
+        "refine": json.loads(args.refine),
+        "validate": json.loads(args.validate),
+    }
 
 
 def machine_info() -> dict[str, Any]:
