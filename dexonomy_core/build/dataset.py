@@ -68,6 +68,11 @@ def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
         {
             "build": True,
             "hand": ",".join(plan.hands),
+            "type": {
+                "id": ",".join(sorted({k.split("/")[1] for k in per})),
+                "slugs": sorted({k.split("/")[1] for k in per}),
+            },
+            "seed": ",".join(str(s) for s in plan.seeds),
             "units_planned": len(expand_units(plan)),
             "units_finished": len(finished_units(root)),
             "units_with_data": n_units,
