@@ -4,9 +4,10 @@
         [--json docs/bench/build_cpu.json]
 
 1. Scaling: the same plan (Allegro fingertip, the objects x 2 scales x 2 seeds, 4 attempts) with
-   ``--executor local --jobs 1``, ``--jobs 2`` and ``--executor ray`` on 2 CPUs, each into a fresh
-   folder: units/s and attempts/s, each as a ratio to ``--jobs 1`` of this run; the grasps of the
-   three builds are checked equal.
+   ``--executor local --jobs 1``, ``--jobs 2`` and ``--executor ray`` on 2 CPUs (Ray started by
+   the build, and started before it as on a cluster), each into a fresh folder: units/s and
+   attempts/s, each as a ratio to ``--jobs 1`` of this run; the grasps of the builds are checked
+   equal.
 2. Scheduling overhead: ``--tiny`` units that do nothing but the bookkeeping (a no-op unit
    function) through the driver's loop (``units.jsonl`` appended per unit) with the local and
    the ray executor: ms per unit, and the driver's peak memory.
@@ -44,11 +45,18 @@ def scaling(objects_dir: str, only: list[str] | None, root: Path) -> list[dict[s
         ("local --jobs 1", "local", 1),
         ("local --jobs 2", "local", 2),
         ("ray, 2 CPUs", "ray", 2),
+        ("ray, 2 CPUs, started before", "ray", 2),
     ):
         out = root / name.replace(" ", "_").replace(",", "")
+        if name.endswith("started before"):
+            import ray
+
+            ray.init(num_cpus=jobs, include_dashboard=False, log_to_driver=False)  # the executor joins it
         t = time.perf_counter()
         summary = build(plan, out, executor=executor, options=ExecutorOptions(jobs=jobs))
         seconds = time.perf_counter() - t
+        if name.endswith("started before"):
+            ray.shutdown()
         grasps[name] = sorted((g.id, g.success) for g in iter_build_grasps(out))
         rows.append({
             "executor": name, "units": summary["units_finished"], "attempts": summary["attempts"],
@@ -101,7 +109,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--objects-dir", default="out/objects/ycb")
     ap.add_argument("--only", default="011_banana,025_mug,055_baseball,061_foam_brick")
-    ap.add_argument("--tiny", type=int, default=100_000)
+    ap.add_argument("--tiny", type=int, default=100_000, help="no-op units of the overhead part (0: skip it)")
     ap.add_argument("--json", default="out/bench/build.json")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench_build_") as tmp:
@@ -110,8 +118,9 @@ def main() -> None:
             str(Path(args.objects_dir).resolve()), args.only.split(",") if args.only else None, root
         )
         _print("scaling (same plan)", scale_rows)
-        tiny_rows = overhead(args.tiny, root)
-        _print(f"scheduling overhead ({args.tiny} no-op units)", tiny_rows)
+        tiny_rows = overhead(args.tiny, root) if args.tiny else []
+        if tiny_rows:
+            _print(f"scheduling overhead ({args.tiny} no-op units)", tiny_rows)
     write_json(args.json, {"bench": "build", "scaling": scale_rows, "overhead": tiny_rows})
 
 
