@@ -5,11 +5,11 @@ from __future__ import annotations
 import json
 import os
 from collections import defaultdict
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from dexonomy_core.build.plan import expand_units, plan_from_dict
+from dexonomy_core.build.plan import BuildPlan, BuildUnit, expand_units, plan_from_dict
 
 
 def is_build(path: str | os.PathLike[str]) -> bool:
@@ -19,23 +19,49 @@ def is_build(path: str | os.PathLike[str]) -> bool:
     return (Path(path) / PLAN_FILE).is_file()
 
 
-def unit_runs(path: str | os.PathLike[str]) -> Iterator[tuple[str, Path]]:
-    """``(unit key, run folder)`` of every unit of the build that has a dataset, in plan order."""
+def read_build_plan(path: str | os.PathLike[str]) -> BuildPlan:
+    """The plan a build folder was made with (its ``plan.json``)."""
     from dexonomy_core.build.run import PLAN_FILE
 
+    file = Path(path) / PLAN_FILE
+    return plan_from_dict(json.loads(file.read_text()), where=str(file))
+
+
+def unit_runs(
+    path: str | os.PathLike[str], units: Sequence[BuildUnit] | None = None
+) -> Iterator[tuple[str, Path]]:
+    """``(unit key, run folder)`` of every unit of the build that has a dataset, in plan order
+    (``units``: the build plan's units, when the caller has them already)."""
     root = Path(path)
-    plan = plan_from_dict(json.loads((root / PLAN_FILE).read_text()), where=str(root / PLAN_FILE))
-    for unit in expand_units(plan):
+    for unit in expand_units(read_build_plan(root)) if units is None else units:
         run = root / unit.folder
         if (run / "dataset" / "manifest.json").is_file():
             yield unit.key, run
 
 
-def iter_build_grasps(path: str | os.PathLike[str]) -> Iterator[Any]:
-    """Every grasp record of the build, one unit run at a time (memory: one unit's grasps)."""
+def run_folders(source: str | os.PathLike[str]) -> list[Path]:
+    """The run folders of ``source``: itself for a run folder, its units' runs for a build.
+
+    Raises:
+        ConfigError: ``source`` is neither.
+    """
+    from dexonomy_core.errors import ConfigError
+
+    source = Path(source)
+    if is_build(source):
+        return [run for _key, run in unit_runs(source)]
+    if (source / "dataset").is_dir():
+        return [source]
+    raise ConfigError(
+        f"{source} is not a run or build folder", "give a `dexonomy synth` or `dexonomy build` --out"
+    )
+
+
+def iter_grasps(source: str | os.PathLike[str]) -> Iterator[Any]:
+    """Every grasp record of a run or a build, one run at a time (memory: one run's grasps)."""
     from dexonomy_core.dataset import load_run
 
-    for _key, run in unit_runs(path):
+    for run in run_folders(source):
         yield from load_run(run).grasps()
 
 
@@ -47,11 +73,13 @@ def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
     from dexonomy_core.dataset import load_run, summarise_run
 
     root = Path(path)
+    plan = read_build_plan(root)
+    units = expand_units(plan)
     grasps: list[Any] = []
     requested = 0
     per: dict[str, dict[str, int]] = defaultdict(lambda: {"attempts": 0, "successes": 0, "units": 0})
     n_units = 0
-    for key, run in unit_runs(root):
+    for key, run in unit_runs(root, units):
         n_units += 1
         records = list(load_run(run).grasps())
         grasps += records
@@ -63,17 +91,14 @@ def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
         per[hand_type]["attempts"] += len(records)
         per[hand_type]["successes"] += sum(g.success for g in records)
     summary = summarise_run(grasps, attempts_requested=requested)
-    plan = plan_from_dict(json.loads((root / "plan.json").read_text()))
+    slugs = sorted({k.split("/")[1] for k in per})
     summary.update(
         {
             "build": True,
             "hand": ",".join(plan.hands),
-            "type": {
-                "id": ",".join(sorted({k.split("/")[1] for k in per})),
-                "slugs": sorted({k.split("/")[1] for k in per}),
-            },
+            "type": {"id": ",".join(slugs), "slugs": slugs},
             "seed": ",".join(str(s) for s in plan.seeds),
-            "units_planned": len(expand_units(plan)),
+            "units_planned": len(units),
             "units_finished": len(finished_units(root)),
             "units_with_data": n_units,
             "per_hand_type": {

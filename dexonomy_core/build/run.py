@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from dexonomy_core.build.executor import ExecutorOptions, UnitOutcome
-from dexonomy_core.build.plan import BuildPlan, BuildUnit, expand_units, plan_from_dict
+from dexonomy_core.build.plan import BuildPlan, BuildUnit, expand_units
 from dexonomy_core.errors import ConfigError
 
 PLAN_FILE = "plan.json"
@@ -81,10 +81,10 @@ def _work_items(plan: BuildPlan, units: list[BuildUnit], device: str) -> list[di
 
 
 def _check_dataset_folder(out: Path, plan: BuildPlan) -> None:
-    recorded = out / PLAN_FILE
-    if recorded.is_file():
-        old = plan_from_dict(json.loads(recorded.read_text()), where=str(recorded))
-        if old.fingerprint() != plan.fingerprint():
+    from dexonomy_core.build.dataset import is_build, read_build_plan
+
+    if is_build(out):
+        if read_build_plan(out).fingerprint() != plan.fingerprint():
             raise ConfigError(
                 f"{out} holds the build of another plan",
                 "give a new --out, or run the plan recorded in its plan.json",

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections import defaultdict
 from dataclasses import dataclass, field
 from datetime import datetime
@@ -37,32 +36,26 @@ class ReportData:
     runs: dict[str, list[Path]] = field(default_factory=lambda: defaultdict(list))
 
 
-def _run_folders(source: Path) -> list[Path]:
-    from dexonomy_core.build import is_build, unit_runs
-
-    if is_build(source):
-        return [run for _key, run in unit_runs(source)]
-    return [source]
-
-
 def collect(source: str | Path) -> ReportData:
-    """Gather the report's data from a run folder or a build folder (one run at a time)."""
-    from dexonomy_core.dataset import load_run
-    from dexonomy_core.errors import ConfigError
+    """Gather the report's data from a run folder or a build folder (one run at a time).
 
-    source = Path(source)
-    if not (source / "dataset").is_dir() and not (source / "plan.json").is_file():
-        raise ConfigError(
-            f"{source} is not a run or build folder", "give a `dexonomy synth` or `dexonomy build` --out"
-        )
+    Raises:
+        ConfigError: ``source`` is neither.
+    """
+    from dexonomy_core.build import run_folders
+    from dexonomy_core.dataset import load_run
+
     data = ReportData()
     frictions: set[str] = set()
     ends: list[tuple[datetime, datetime, int, int]] = []
-    for run in _run_folders(source):
+    for run in run_folders(source):
+        ds = load_run(run)
         attempts = successes = 0
-        for g in load_run(run).grasps():
+        hand = ""
+        for g in ds.grasps():
             attempts += 1
             successes += g.success
+            hand = g.hand
             if g.hand not in data.hands:
                 data.hands.append(g.hand)
             data.by_type[g.grasp_type][0] += 1
@@ -79,9 +72,8 @@ def collect(source: str | Path) -> ReportData:
                 if "pd_mm" in metrics:
                     data.pd_mm.append(metrics["pd_mm"])
         if attempts:
-            data.runs[_hand_of(run)].append(run)
-        manifest = json.loads((run / "dataset" / "manifest.json").read_text())
-        ends.append((_time(manifest["created"]), _time(manifest["updated"]), attempts, successes))
+            data.runs[hand].append(run)
+        ends.append((_time(ds.manifest["created"]), _time(ds.manifest["updated"]), attempts, successes))
     if ends:
         start = min(e[0] for e in ends)
         total_a = total_s = 0
@@ -94,10 +86,3 @@ def collect(source: str | Path) -> ReportData:
 
 def _time(text: str) -> datetime:
     return datetime.fromisoformat(text)
-
-
-def _hand_of(run: Path) -> str:
-    config = run / "config.json"
-    if config.is_file():
-        return str(json.loads(config.read_text()).get("synth", {}).get("hand", ""))
-    return ""

@@ -10,25 +10,15 @@ from __future__ import annotations
 
 import json
 import shutil
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+from dexonomy_core.build import iter_grasps, run_folders
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.export import ExportReport, PathLike
 
 POSES = ("pregrasp", "grasp", "squeeze")
 CONTACT_FIELDS = ("link", "point_link", "normal_link", "point_obj", "distance", "normal_force")
-
-
-def _grasps(source: Path) -> Iterator[Any]:
-    from dexonomy_core.build import is_build, iter_build_grasps
-    from dexonomy_core.dataset import load_run
-
-    if is_build(source):
-        yield from iter_build_grasps(source)
-    else:
-        yield from load_run(source).grasps()
 
 
 def _schema(metric_names: list[str], joint_names: list[str]) -> Any:
@@ -122,17 +112,14 @@ def export_parquet(
         raise ConfigError("the parquet export needs pyarrow", "pip install 'dexonomy[parquet]'") from None
     del objects_dir, hand  # the records carry their object and hand
     source, out = Path(run), Path(out_dir)
-    if not (source / "dataset").is_dir() and not (source / "plan.json").is_file():
-        raise ConfigError(
-            f"{source} is not a run or build folder", "give a `dexonomy synth` or `dexonomy build` --out"
-        )
+    run_folders(source)  # a folder that is neither is an error before ``out_dir`` is touched
     if out.exists() and any(out.iterdir()):
         if not overwrite:
             raise ConfigError(f"{out} is not empty", "give an empty folder, or --overwrite")
         shutil.rmtree(out)
     metric_names: dict[tuple[str, str], set[str]] = {}
     joints: dict[str, list[str]] = {}
-    for g in _grasps(source):  # first pass: the columns of each partition
+    for g in iter_grasps(source):  # first pass: the columns of each partition
         if successes_only and not g.success:
             continue
         metric_names.setdefault((g.hand, g.grasp_type), set()).update(g.metrics or {})
@@ -149,7 +136,7 @@ def export_parquet(
             writers[key].write_table(pa.Table.from_pylist(rows, schema=writers[key].schema))
 
     try:
-        for g in _grasps(source):
+        for g in iter_grasps(source):
             if successes_only and not g.success:
                 report.skipped[g.id] = "not a success"
                 continue

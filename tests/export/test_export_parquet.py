@@ -78,7 +78,7 @@ def test_successes_only_by_default_and_a_used_folder_is_refused(tmp_path: Path) 
 
 
 def test_a_build_exports_as_one_table(tmp_path: Path, demo_objects: Path) -> None:
-    from dexonomy_core.build import BuildPlan, build, iter_build_grasps
+    from dexonomy_core.build import BuildPlan, build, iter_grasps
 
     plan = BuildPlan(
         hands=["allegro"], types=["fingertip"], objects=[str(demo_objects)], scales=[0.04], attempts=3
@@ -86,5 +86,5 @@ def test_a_build_exports_as_one_table(tmp_path: Path, demo_objects: Path) -> Non
     build(plan, tmp_path / "ds")
     export("parquet", tmp_path / "ds", tmp_path / "pq", successes_only=False)
     df = pl.read_parquet(tmp_path / "pq" / "**" / "*.parquet", hive_partitioning=True)
-    assert sorted(df["id"].to_list()) == sorted(g.id for g in iter_build_grasps(tmp_path / "ds"))
+    assert sorted(df["id"].to_list()) == sorted(g.id for g in iter_grasps(tmp_path / "ds"))
     assert set(df["object_id"].to_list()) <= {"sphere", "cylinder"}

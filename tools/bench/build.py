@@ -34,7 +34,7 @@ def noop(unit: dict[str, Any], dataset_dir: str) -> dict[str, Any]:
 
 
 def scaling(objects_dir: str, only: list[str] | None, root: Path) -> list[dict[str, Any]]:
-    from dexonomy_core.build import BuildPlan, ExecutorOptions, build, iter_build_grasps
+    from dexonomy_core.build import BuildPlan, ExecutorOptions, build, iter_grasps
 
     plan = BuildPlan(
         hands=["allegro"], types=["fingertip"], objects=[objects_dir], only=only, scales=[0.05, 0.08],
@@ -57,7 +57,7 @@ def scaling(objects_dir: str, only: list[str] | None, root: Path) -> list[dict[s
         seconds = time.perf_counter() - t
         if name.endswith("started before"):
             ray.shutdown()
-        grasps[name] = sorted((g.id, g.success) for g in iter_build_grasps(out))
+        grasps[name] = sorted((g.id, g.success) for g in iter_grasps(out))
         rows.append({
             "executor": name, "units": summary["units_finished"], "attempts": summary["attempts"],
             "seconds": seconds, "units_per_s": summary["units_finished"] / seconds,
