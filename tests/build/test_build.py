@@ -17,30 +17,37 @@ from dexonomy_core.build import (
     ExecutorOptions,
     build,
     expand_units,
-    iter_build_grasps,
+    iter_grasps,
     load_plan,
     summarise_build,
 )
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.plugins import registries
 
+PLAN = {"hands": ["allegro"], "types": ["fingertip"], "scales": [0.04], "attempts": 3, "seeds": [0, 1]}
+"""A small plan on the demo objects (their folder is added)."""
+
 
 def _plan(objects: Path, **over: object) -> BuildPlan:
-    data = dict(
-        hands=["allegro"],
-        types=["fingertip"],
-        objects=[str(objects)],
-        scales=[0.04],
-        attempts=3,
-        seeds=[0, 1],
-    )
-    return BuildPlan.model_validate({**data, **over})
+    return BuildPlan.model_validate({**PLAN, "objects": [str(objects)], **over})
+
+
+def _plan_file(tmp_path: Path, objects: Path, **over: object) -> tuple[dict, Path]:
+    """The plan of :func:`_plan` as a YAML file for the CLI: (its data, its path)."""
+    data = {**PLAN, "objects": [str(objects)], **over}
+    path = tmp_path / "plan.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return data, path
+
+
+def _build_cli(plan_file: Path, out: Path, *options: str) -> list[str]:
+    return [sys.executable, "-m", "dexonomy_core", "build", str(plan_file), "--out", str(out), *options]
 
 
 def _grasps(dataset: Path) -> list[tuple[str, bool, tuple[float, ...] | None]]:
     return sorted(
         (g.id, g.object_id, g.success, None if g.grasp is None else tuple(np.round(g.grasp.qpos, 9)))
-        for g in iter_build_grasps(dataset)
+        for g in iter_grasps(dataset)
     )
 
 
@@ -63,35 +70,16 @@ def test_a_plan_expands_into_one_unit_per_hand_type_object_scale_friction_seed(d
     ],
 )
 def test_a_bad_plan_is_one_clear_error(tmp_path: Path, demo_objects: Path, change: dict, says: str) -> None:
-    data = dict(hands=["allegro"], types=["fingertip"], objects=[str(demo_objects)], scales=[0.04])
-    path = tmp_path / "plan.yaml"
-    path.write_text(yaml.safe_dump({**data, **change}))
+    _, path = _plan_file(tmp_path, demo_objects, **change)
     with pytest.raises(ConfigError, match=says):
         plan, _ = load_plan(path)
         expand_units(plan)
 
 
 def test_the_cli_builds_resumes_and_refuses_another_plan(tmp_path: Path, demo_objects: Path) -> None:
-    plan = {
-        "hands": ["allegro"],
-        "types": ["fingertip"],
-        "objects": [str(demo_objects)],
-        "scales": [0.04],
-        "attempts": 3,
-    }
-    (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
+    plan, plan_file = _plan_file(tmp_path, demo_objects, seeds=[0])
     out = tmp_path / "ds"
-    cmd = [
-        sys.executable,
-        "-m",
-        "dexonomy_core",
-        "build",
-        str(tmp_path / "plan.yaml"),
-        "--out",
-        str(out),
-        "--jobs",
-        "2",
-    ]
+    cmd = _build_cli(plan_file, out, "--jobs", "2")
     first = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert first.returncode == 0, first.stderr
     summary = json.loads((out / "summary.json").read_text())
@@ -107,7 +95,7 @@ def test_the_cli_builds_resumes_and_refuses_another_plan(tmp_path: Path, demo_ob
         [sys.executable, "-m", "dexonomy_core", "stats", str(out), "--json"], capture_output=True, text=True
     )
     assert json.loads(stats.stdout)["successes"] == summary["successes"]
-    (tmp_path / "plan.yaml").write_text(yaml.safe_dump({**plan, "attempts": 4}))
+    plan_file.write_text(yaml.safe_dump({**plan, "attempts": 4}))
     other = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert other.returncode != 0 and "another plan" in other.stderr and "Traceback" not in other.stderr
 
@@ -195,27 +183,10 @@ def test_a_killed_build_resumes_to_the_grasps_of_an_undisturbed_one(
     import signal
     import time
 
-    plan = {
-        "hands": ["allegro"],
-        "types": ["fingertip"],
-        "objects": [str(demo_objects)],
-        "scales": [0.04, 0.05],
-    }
-    plan |= {"attempts": 3, "seeds": [0, 1]}
-    (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
+    plan, plan_file = _plan_file(tmp_path, demo_objects, scales=[0.04, 0.05])
     reference = build(BuildPlan.model_validate(plan), tmp_path / "reference", options=ExecutorOptions(jobs=2))
     out = tmp_path / "killed"
-    cmd = [
-        sys.executable,
-        "-m",
-        "dexonomy_core",
-        "build",
-        str(tmp_path / "plan.yaml"),
-        "--out",
-        str(out),
-        "--jobs",
-        "2",
-    ]
+    cmd = _build_cli(plan_file, out, "--jobs", "2")
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     log = out / "units.jsonl"
     deadline = time.monotonic() + 300
@@ -281,21 +252,13 @@ def test_a_two_node_ray_cluster_loses_a_node_and_the_build_loses_nothing(
         time.sleep(5)
         nodes.append(_start_ray_node([f"--address=127.0.0.1:{port}"], tmp_path / "node.log"))
         time.sleep(5)
-        plan = {
-            "hands": ["allegro"],
-            "types": ["fingertip"],
-            "objects": [str(demo_objects)],
-            "scales": [0.04, 0.05],
-        }
-        plan |= {"attempts": 3, "seeds": [0, 1]}
-        (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
+        plan, plan_file = _plan_file(tmp_path, demo_objects, scales=[0.04, 0.05])
         reference = build(
             BuildPlan.model_validate(plan), tmp_path / "reference", options=ExecutorOptions(jobs=2)
         )
         out = tmp_path / "cluster"
-        cmd = [sys.executable, "-m", "dexonomy_core", "build", str(tmp_path / "plan.yaml"), "--out", str(out)]
         driver = subprocess.Popen(
-            [*cmd, "--executor", "ray", "--ray-address", f"127.0.0.1:{port}"],
+            _build_cli(plan_file, out, "--executor", "ray", "--ray-address", f"127.0.0.1:{port}"),
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
         )  # fmt: skip
         log = out / "units.jsonl"
