@@ -31,6 +31,11 @@ class MjwarpValidateConfig(MujocoValidateConfig):
             why 100: docs/decisions/0006-validation-on-mujoco-warp.md).
         nconmax: contacts per world to allocate (pooled over the batch).
         njmax: constraint rows per world to allocate.
+        compact_below: while the forces act, the finished worlds are dropped from the batch
+            (the running ones copied into a smaller one) once they are this fraction of it
+            (0: never); it changes no verdict, only the work.
+        cuda_graphs: on a CUDA device, replay each step as a captured CUDA graph instead of
+            launching its kernels one by one; it changes no verdict, only the time.
         Any overflow of ``nconmax`` or ``njmax`` is an error, never a silent truncation.
     """
 
@@ -46,6 +51,8 @@ class MjwarpValidateConfig(MujocoValidateConfig):
     tolerance: float = Field(1e-8, ge=0)
     nconmax: int = Field(96, ge=1)
     njmax: int = Field(512, ge=1)
+    compact_below: float = Field(0.5, ge=0, le=1)
+    cuda_graphs: bool = True
 
     @field_validator("device")
     @classmethod

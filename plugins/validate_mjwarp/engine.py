@@ -25,7 +25,11 @@ only print a warning and drop them); a world whose accelerations blow up (MuJoCo
 from __future__ import annotations
 
 import copy
+import logging
 import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -41,8 +45,11 @@ from dexonomy_plugins.validate_mujoco.engine import (
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.records.grasp import DIRECTIONS
 
+_log = logging.getLogger(__name__)
+
 _CHECK_ACTIVE_EVERY = 25
-"""Steps between two reads of how many worlds still run (a device sync each)."""
+"""Steps between two reads of which worlds still run (a device sync each; the point where
+finished worlds can be compacted away)."""
 
 
 def import_mjwarp() -> tuple[Any, Any]:
@@ -113,6 +120,91 @@ def _set_options(m: Any, config: MjwarpValidateConfig) -> None:
     m.opt.noslip_iterations = 0  # MuJoCo Warp has no no-slip solver
 
 
+@dataclass
+class PreparedBatch:
+    """The host-side part of a batch (numpy and CPU MuJoCo only, so it can be made on another
+    thread while the device simulates the previous batch).
+
+    Attributes:
+        model: the batch's MuJoCo model with the config's solver options.
+        scene: its scene (ids, addresses, object mass).
+        fields: per-grasp values (G rows) of model fields that differ between the worlds of
+            several object-scales (:data:`_PER_WORLD` and ``geom_pos``); empty for one.
+        qpos, mocap_pos, mocap_quat, ctrl: (G, ...) starting state of each grasp.
+        waypoint_of_step: (T,) the waypoint whose targets hold at each trajectory step.
+        pos, quat, targets: (N, G, 3 / 4 / nu) root target position, quaternion (w, x, y, z)
+            and actuator targets of each waypoint and grasp.
+        seconds: wall time it took.
+    """
+
+    model: Any
+    scene: Any
+    fields: dict[str, np.ndarray]
+    qpos: np.ndarray
+    mocap_pos: np.ndarray
+    mocap_quat: np.ndarray
+    ctrl: np.ndarray
+    waypoint_of_step: np.ndarray
+    pos: np.ndarray
+    quat: np.ndarray
+    targets: np.ndarray
+    seconds: float = 0.0
+
+
+@dataclass
+class BatchTimings:
+    """Where a batch's time went (seconds, and the work the device did)."""
+
+    prepare: float = 0.0
+    upload: float = 0.0
+    trajectory: float = 0.0
+    forces: float = 0.0
+    capture: float = 0.0
+    compactions: int = 0
+    world_steps: int = 0
+    """Simulated world-steps, finished worlds included until compacted away."""
+    worlds: list[int] = field(default_factory=list)
+    """Worlds simulated after each compaction (the first: six per grasp)."""
+    graphs: bool = True
+    """Whether its steps could be replayed as CUDA graphs (when asked for on a CUDA device)."""
+
+
+class _StepLoop:
+    """One step's launches, repeated: replayed as a captured CUDA graph on a CUDA device
+    (a step of MuJoCo Warp is hundreds of kernels, the solver's iterations a conditional loop
+    inside the graph), launched one by one on Warp's CPU device or with ``graphs`` off. The
+    first step always runs launched, so that its kernels are compiled before a capture."""
+
+    def __init__(
+        self, wp: Any, device: str, launch: Callable[[], None], timings: BatchTimings, graphs: bool
+    ) -> None:
+        self.wp, self.device, self.launch, self.timings = wp, device, launch, timings
+        self.graphs = graphs and wp.get_device(device).is_cuda
+        self.graph: Any = None
+        self.done = 0
+
+    def _capture(self) -> None:
+        t0 = time.perf_counter()
+        try:
+            with self.wp.ScopedCapture(device=self.device) as capture:
+                self.launch()  # recorded, not run
+            self.graph = capture.graph
+        except Exception as exc:  # a driver without graph support: launch as on the CPU
+            _log.warning("validate:mjwarp: no CUDA graph (%s); launching kernels one by one", exc)
+            self.graphs = self.timings.graphs = False
+        self.timings.capture += time.perf_counter() - t0
+
+    def run(self, n: int) -> None:
+        for _ in range(n):
+            if self.done > 0 and self.graphs and self.graph is None:
+                self._capture()
+            if self.graph is None:
+                self.launch()
+            else:
+                self.wp.capture_launch(self.graph)
+            self.done += 1
+
+
 class WarpBatch:
     """Grasps of one hand and one or more object-scales, as the worlds of one MuJoCo Warp batch.
 
@@ -121,6 +213,10 @@ class WarpBatch:
     the one object body; in each world the pieces of the other object-scales are moved
     :data:`FAR` away, and the object's inertia and the inverse weights derived from it are
     those of the world's own object-scale compiled alone (:data:`_PER_WORLD`).
+
+    :meth:`prepare` is the host's part, :meth:`simulate` the device's; :meth:`run` does both.
+    While the forces act, the worlds whose verdict is known are compacted away once they are
+    at least ``compact_below`` of the batch (their state copied into a smaller batch).
 
     Args:
         hand: the loaded hand (``load_hand(name, variant=config.hand_variant)``).
@@ -135,17 +231,22 @@ class WarpBatch:
         units: list[tuple[GraspValidator, tuple[str, float], list[Item]]],
         config: MjwarpValidateConfig,
     ) -> None:
-        import mujoco
+        self.wp, self.mjw = import_mjwarp()
+        self.hand, self.units, self.config = hand, units, config
+        self.device = config.device
+        self.items: list[Item] = [it for _, _, items in units for it in items]
+        self.cpu = [v for v, _, items in units for _ in items]  # the CPU validator of each grasp
+        self.timings = BatchTimings()
+
+    # ------------------------------------------------------------------ host-side preparation
+
+    def _model(self) -> tuple[Any, Any, dict[str, np.ndarray]]:
+        """The batch's model (options set), its scene and the per-grasp model fields."""
         from dexonomy_plugins.validate_mujoco.engine import scene_for
 
         from dexonomy_core.sim.scene import load_convex_pieces
 
-        self.wp, self.mjw = import_mjwarp()
-        self.config = config
-        self.device = config.device
-        self.items: list[Item] = [it for _, _, items in units for it in items]
-        self.cpu = [v for v, _, items in units for _ in items]  # the CPU validator of each grasp
-        G = len(self.items)
+        units, G = self.units, len(self.items)
         fields: dict[str, np.ndarray] = {}
         if len(units) == 1:
             pack = units[0][0].scene
@@ -156,7 +257,7 @@ class WarpBatch:
                 own = load_convex_pieces(folder, scale)
                 spans.append((len(pieces), len(pieces) + len(own)))
                 pieces += own
-            pack = scene_for(hand, pieces, config)
+            pack = scene_for(self.hand, pieces, self.config)
             obj = pack.object_geom_ids
             geom_pos = np.repeat(pack.model.geom_pos[None], G, axis=0)
             g = 0
@@ -176,62 +277,62 @@ class WarpBatch:
                 g += len(items)
             fields["geom_pos"] = geom_pos
         m = copy.copy(pack.model)  # the CPU validators keep their own options
-        _set_options(m, config)
-        self.mjm, self.scene = m, pack
-        with self.wp.ScopedDevice(self.device):
-            self.model = self.mjw.put_model(m)
-            self.model.opt.warn_overflow = int(self.mjw.OverflowType.BADQACC)  # detect it, print nothing else
-            for name, value in fields.items():  # world w reads row w % G of a batched field
-                dtype = getattr(self.model, name).dtype
-                setattr(self.model, name, self.wp.array(value.astype(np.float32), dtype=dtype))
-        self._state_sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)
-        self._state_size = mujoco.mj_stateSize(m, mujoco.mjtState.mjSTATE_INTEGRATION)
-        self._scratch = mujoco.MjData(units[0][0].model)
+        _set_options(m, self.config)
+        return m, pack, fields
 
-    # ------------------------------------------------------------------ host-side preparation
-
-    def _start(
-        self, cpu: GraspValidator, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]
-    ) -> tuple[Any, ...]:
-        """The CPU validator's starting state of one grasp (qpos, mocap pos, mocap quat, ctrl)
-        and its waypoints."""
+    def prepare(self) -> PreparedBatch:
+        """The model, each grasp's starting state (the CPU validator's: its scene places hand
+        and object) and the trajectory's waypoints (the CPU validator's)."""
         import mujoco
 
-        scene, d = cpu.scene, self._scratch
-        mujoco.mj_resetData(cpu.model, d)
-        targets = scene.actuator_targets(np.stack([q for _, q in poses]))
-        scene.set_hand(d, poses[0][0], poses[0][1])
-        scene.set_object_pose(d, obj_pose)
-        return (
-            d.qpos.copy(),
-            d.mocap_pos.copy(),
-            d.mocap_quat.copy(),
-            targets[0],
-            trajectory_waypoints(poses, targets, self.config),
+        t0 = time.perf_counter()
+        m, pack, fields = self._model()
+        scratch: dict[int, Any] = {}
+        qpos, mpos, mquat, ctrl, waypoints = [], [], [], [], []
+        for cpu, (obj_pose, poses, _) in zip(self.cpu, self.items, strict=True):
+            scene = cpu.scene
+            if id(cpu) not in scratch:
+                scratch[id(cpu)] = mujoco.MjData(cpu.model)
+            data = scratch[id(cpu)]
+            mujoco.mj_resetData(cpu.model, data)
+            targets = scene.actuator_targets(np.stack([q for _, q in poses]))
+            scene.set_hand(data, poses[0][0], poses[0][1])
+            scene.set_object_pose(data, obj_pose)
+            qpos.append(data.qpos.copy())
+            mpos.append(data.mocap_pos.copy())
+            mquat.append(data.mocap_quat.copy())
+            ctrl.append(targets[0])
+            waypoints.append(trajectory_waypoints(poses, targets, self.config))
+        holds = [hold for _, _, _, hold in waypoints[0]]
+        if any([h for _, _, _, h in w] != holds for w in waypoints):
+            raise ConfigError(
+                "validate:mjwarp: the grasps of a batch have trajectories of different lengths",
+                "validate them with one config",
+            )
+        sub, settle = self.config.substeps, self.config.settle_steps
+        steps = np.array(holds) * sub
+        steps[-1] += settle * sub  # the last targets also hold while settling
+        f32 = np.float32
+        return PreparedBatch(
+            model=m,
+            scene=pack,
+            fields=fields,
+            qpos=np.stack(qpos).astype(f32),
+            mocap_pos=np.stack(mpos).astype(f32),
+            mocap_quat=np.stack(mquat).astype(f32),
+            ctrl=np.stack(ctrl).astype(f32),
+            waypoint_of_step=np.repeat(np.arange(len(holds)), steps).astype(np.int32),
+            pos=np.array([[x for x, _, _, _ in w] for w in waypoints], dtype=f32).transpose(1, 0, 2),
+            quat=np.array([[x for _, x, _, _ in w] for w in waypoints], dtype=f32).transpose(1, 0, 2),
+            targets=np.array([[x for _, _, x, _ in w] for w in waypoints], dtype=f32).transpose(1, 0, 2),
+            seconds=time.perf_counter() - t0,
         )
-
-    def _schedule(
-        self, waypoints: list[list[tuple[np.ndarray, np.ndarray, np.ndarray, int]]]
-    ) -> tuple[np.ndarray, ...]:
-        """Per step of the trajectory (settle included) and grasp: root target position
-        (T, G, 3), quaternion (T, G, 4) and actuator targets (T, G, nu)."""
-        sub = self.config.substeps
-        pos, quat, ctrl = [], [], []
-        for wps in waypoints:
-            p = [x for x, _, _, hold in wps for _ in range(hold * sub)]
-            q = [x for _, x, _, hold in wps for _ in range(hold * sub)]
-            c = [x for _, _, x, hold in wps for _ in range(hold * sub)]
-            settle = self.config.settle_steps * sub
-            pos.append(np.array(p + [p[-1]] * settle))
-            quat.append(np.array(q + [q[-1]] * settle))
-            ctrl.append(np.array(c + [c[-1]] * settle))
-        return (np.stack(pos, axis=1), np.stack(quat, axis=1), np.stack(ctrl, axis=1))
 
     # ------------------------------------------------------------------ the batch
 
-    def _data(self, nworld: int) -> Any:
+    def _data(self, mjm: Any, nworld: int) -> Any:
         return self.mjw.make_data(
-            self.mjm, nworld=nworld, naconmax=self.config.nconmax * nworld, njmax=self.config.njmax
+            mjm, nworld=nworld, naconmax=self.config.nconmax * nworld, njmax=self.config.njmax
         )
 
     def _check_overflow(self, d: Any, phase: str) -> None:
@@ -250,48 +351,75 @@ class WarpBatch:
                 )
 
     def run(self) -> None:
+        """Prepare and simulate the batch, completing each grasp's outcome in place."""
+        self.simulate(self.prepare())
+
+    def simulate(self, prep: PreparedBatch) -> None:
         """Simulate every grasp of the batch (worlds: its grasps, then six per grasp, direction
         by direction), completing each outcome in place."""
-        wp, mjw, cfg, scene = self.wp, self.mjw, self.config, self.scene
-        items = self.items
+        wp, mjw, cfg, scene = self.wp, self.mjw, self.config, prep.scene
+        import mujoco
         from dexonomy_plugins.validate_mjwarp import kernels as kern
 
-        G = len(items)
-        starts = [self._start(c, obj, poses) for c, (obj, poses, _) in zip(self.cpu, items, strict=True)]
-        pos, quat, ctrl = self._schedule([s[4] for s in starts])
-        T = pos.shape[0]
+        tm = self.timings
+        tm.prepare = prep.seconds
+        items, mjm = self.items, prep.model
+        G, T = len(items), len(prep.waypoint_of_step)
         a, v = scene.object_qpos_adr, scene.object_dof_adr
+        sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)
+        state_size = mujoco.mj_stateSize(mjm, sig)
         with wp.ScopedDevice(self.device):
-            m = self.model
-            d = self._data(G)
-            d.qpos.assign(np.stack([s[0] for s in starts]).astype(np.float32))
-            d.mocap_pos.assign(np.stack([s[1] for s in starts]).astype(np.float32))
-            d.mocap_quat.assign(np.stack([s[2] for s in starts]).astype(np.float32))
-            d.ctrl.assign(np.stack([s[3] for s in starts]).astype(np.float32))
-            sched = [wp.array(x.astype(np.float32), dtype=float) for x in (pos, quat, ctrl)]
-            for t in range(T):
+            t0 = time.perf_counter()
+            m = self.mjw.put_model(mjm)
+            m.opt.warn_overflow = int(mjw.OverflowType.BADQACC)  # detect it, print nothing else
+
+            def per_world(rows: np.ndarray) -> None:  # simulated world s reads row s % len(rows)
+                for name, value in prep.fields.items():
+                    dtype = getattr(m, name).dtype
+                    setattr(m, name, wp.array(value[rows].astype(np.float32), dtype=dtype))
+
+            per_world(np.arange(G))
+            d = self._data(mjm, G)
+            d.qpos.assign(prep.qpos)
+            d.mocap_pos.assign(prep.mocap_pos)
+            d.mocap_quat.assign(prep.mocap_quat)
+            d.ctrl.assign(prep.ctrl)
+            sched = [wp.array(x, dtype=float) for x in (prep.pos, prep.quat, prep.targets)]
+            of_step = wp.array(prep.waypoint_of_step, dtype=int)
+            tick = wp.zeros(1, dtype=int)
+            tm.upload = time.perf_counter() - t0
+
+            t0 = time.perf_counter()
+
+            def trajectory_step() -> None:
                 wp.launch(
                     kern.set_targets,
                     dim=G,
-                    inputs=[t, scene.root_mocap_id, *sched],
+                    inputs=[tick, scene.root_mocap_id, of_step, *sched],
                     outputs=[d.mocap_pos, d.mocap_quat, d.ctrl],
                 )
                 mjw.step(m, d)
+                wp.launch(kern.advance, dim=1, inputs=[tick])
+
+            _StepLoop(wp, self.device, trajectory_step, tm, cfg.cuda_graphs).run(T)
+            tm.world_steps += G * T
             self._check_overflow(d, "trajectory")
-            state = wp.zeros((G, self._state_size), dtype=float)
-            mjw.get_state(m, d, state, self._state_sig)
+            state = wp.zeros((G, state_size), dtype=float)
+            mjw.get_state(m, d, state, sig)
             after = d.qpos.numpy()[:, a : a + 7].astype(np.float64)
             start_pose = np.stack([obj for obj, _, _ in items])
             del d
+            tm.trajectory = time.perf_counter() - t0
 
+            t0 = time.perf_counter()
             W = 6 * G
-            d6 = self._data(W)
-            mjw.set_state(m, d6, wp.array(np.tile(state.numpy(), (6, 1)), dtype=float), self._state_sig)
-            xfrc = np.zeros((W, self.mjm.nbody, 6), dtype=np.float32)
+            d = self._data(mjm, W)
+            mjw.set_state(m, d, wp.array(np.tile(state.numpy(), (6, 1)), dtype=float), sig)
+            xfrc = np.zeros((W, mjm.nbody, 6), dtype=np.float32)
             xfrc[:, scene.object_body_id, :3] = np.repeat(
                 _UNIT * scene.object_mass * cfg.force_per_kg, G, axis=0
             )
-            d6.xfrc_applied.assign(xfrc)
+            d.xfrc_applied.assign(xfrc)
             total = round(cfg.duration_s / cfg.timestep)
             dt = cfg.timestep
             window = max(1, round(cfg.rest_window_s / dt))
@@ -328,23 +456,68 @@ class WarpBatch:
             steps = wp.zeros(W, dtype=int)
             early = wp.zeros(W, dtype=int)
             badqacc = int(mjw.OverflowType.BADQACC)
-            for i in range(1, total + 1):
-                mjw.step(m, d6)
+            tick.zero_()
+            world_np = np.arange(W, dtype=np.int32)
+            world = wp.array(world_np, dtype=int)
+            sim = {"d": d, "world": world}
+
+            def force_step() -> None:
+                dd = sim["d"]
+                mjw.step(m, dd)
+                wp.launch(kern.advance, dim=1, inputs=[tick])
                 wp.launch(
                     kern.check,
-                    dim=W,
-                    inputs=[i, G, d6.qpos, d6.qvel, d6.overflow, badqacc, a, v, start, lim, ints],
+                    dim=dd.nworld,
+                    inputs=[
+                        tick,
+                        G,
+                        sim["world"],
+                        dd.qpos,
+                        dd.qvel,
+                        dd.overflow,
+                        badqacc,
+                        a,
+                        v,
+                        start,
+                        lim,
+                        ints,
+                    ],
                     outputs=[status, worst_d2, worst_dot, last_d2, rest_since, steps, early],
                 )
-                if i % _CHECK_ACTIVE_EVERY == 0 and not (status.numpy() == kern.RUNNING).any():
+
+            loop = _StepLoop(wp, self.device, force_step, tm, cfg.cuda_graphs)
+            tm.worlds.append(W)
+            done = 0
+            while done < total:
+                n = min(_CHECK_ACTIVE_EVERY, total - done)
+                loop.run(n)
+                done += n
+                tm.world_steps += n * len(world_np)
+                running = status.numpy()[world_np] == kern.RUNNING
+                if not running.any():
                     break
-            self._check_overflow(d6, "forces")
+                finished = len(world_np) - int(running.sum())
+                if cfg.compact_below > 0 and finished >= max(1.0, cfg.compact_below * len(world_np)):
+                    self._check_overflow(sim["d"], "forces")
+                    full = wp.zeros((len(world_np), state_size), dtype=float)
+                    mjw.get_state(m, sim["d"], full, sig)
+                    keep = np.flatnonzero(running)
+                    world_np = world_np[keep]
+                    per_world(world_np % G)
+                    small = self._data(mjm, len(world_np))
+                    mjw.set_state(m, small, wp.array(full.numpy()[keep], dtype=float), sig)
+                    sim["d"], sim["world"] = small, wp.array(world_np, dtype=int)
+                    loop = _StepLoop(wp, self.device, force_step, tm, cfg.cuda_graphs)
+                    tm.compactions += 1
+                    tm.worlds.append(len(world_np))
+            self._check_overflow(sim["d"], "forces")
             st = status.numpy().reshape(6, G).T
             wd2 = worst_d2.numpy().astype(np.float64).reshape(6, G).T
             wdot = worst_dot.numpy().astype(np.float64).reshape(6, G).T
             ld2 = last_d2.numpy().astype(np.float64).reshape(6, G).T
             n_steps = steps.numpy().reshape(6, G).T
             ex = early.numpy().reshape(6, G).T.astype(bool)
+            tm.forces = time.perf_counter() - t0
         for g, (_, _, out) in enumerate(items):
             out.approach_displacement = float(np.linalg.norm(after[g, :3] - start_pose[g, :3]))
             out.steps = T

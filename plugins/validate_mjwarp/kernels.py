@@ -25,28 +25,38 @@ STOPPED = wp.constant(4)
 
 
 @wp.kernel
+def advance(tick: wp.array(dtype=int)):
+    """One step done: the step counter the other kernels read (a device value, so that a
+    captured CUDA graph of a step is the same graph at every step)."""
+    tick[0] = tick[0] + 1
+
+
+@wp.kernel
 def set_targets(
-    t: int,
+    tick: wp.array(dtype=int),
     mocap: int,
-    pos: wp.array3d(dtype=float),  # (T, G, 3)
-    quat: wp.array3d(dtype=float),  # (T, G, 4)
-    ctrl: wp.array3d(dtype=float),  # (T, G, nu)
+    waypoint_of_step: wp.array(dtype=int),  # (T,) waypoint whose targets hold at each step
+    pos: wp.array3d(dtype=float),  # (N, G, 3) per waypoint and grasp
+    quat: wp.array3d(dtype=float),  # (N, G, 4)
+    ctrl: wp.array3d(dtype=float),  # (N, G, nu)
     mocap_pos: wp.array2d(dtype=wp.vec3),
     mocap_quat: wp.array2d(dtype=wp.quat),
     ctrl_out: wp.array2d(dtype=float),
 ):
     g = wp.tid()
-    mocap_pos[g, mocap] = wp.vec3(pos[t, g, 0], pos[t, g, 1], pos[t, g, 2])
+    k = waypoint_of_step[wp.min(tick[0], waypoint_of_step.shape[0] - 1)]
+    mocap_pos[g, mocap] = wp.vec3(pos[k, g, 0], pos[k, g, 1], pos[k, g, 2])
     # MuJoCo Warp stores quaternions w, x, y, z in a wp.quat's four slots, as MuJoCo does
-    mocap_quat[g, mocap] = wp.quat(quat[t, g, 0], quat[t, g, 1], quat[t, g, 2], quat[t, g, 3])
+    mocap_quat[g, mocap] = wp.quat(quat[k, g, 0], quat[k, g, 1], quat[k, g, 2], quat[k, g, 3])
     for j in range(ctrl.shape[2]):
-        ctrl_out[g, j] = ctrl[t, g, j]
+        ctrl_out[g, j] = ctrl[k, g, j]
 
 
 @wp.kernel
 def check(
-    i: int,
+    tick: wp.array(dtype=int),
     G: int,
+    world: wp.array(dtype=int),  # (W,) the batch world (direction-major, k * G + grasp) simulated as each
     qpos: wp.array2d(dtype=float),
     qvel: wp.array2d(dtype=float),
     overflow: wp.array(dtype=int),
@@ -64,27 +74,29 @@ def check(
     steps: wp.array(dtype=int),
     early_exit: wp.array(dtype=int),
 ):
-    w = wp.tid()
+    s = wp.tid()  # the simulated world; w: the batch world it is (they differ once compacted)
+    w = world[s]
     if status[w] != RUNNING:
         return
+    i = tick[0]
     total = ints[0]
     every = ints[1]
     steps[w] = i
-    bad = (overflow[w] & badqacc) != 0
-    x = qpos[w, adr]
+    bad = (overflow[s] & badqacc) != 0
+    x = qpos[s, adr]
     if every > 1 and i % every != 0 and i != total:
         if not wp.isfinite(x):
             status[w] = UNSTABLE
         return
     dx = x - start[w, 0]
-    dy = qpos[w, adr + 1] - start[w, 1]
-    dz = qpos[w, adr + 2] - start[w, 2]
+    dy = qpos[s, adr + 1] - start[w, 1]
+    dz = qpos[s, adr + 2] - start[w, 2]
     d2 = dx * dx + dy * dy + dz * dz
     dot = wp.abs(
-        qpos[w, adr + 3] * start[w, 3]
-        + qpos[w, adr + 4] * start[w, 4]
-        + qpos[w, adr + 5] * start[w, 5]
-        + qpos[w, adr + 6] * start[w, 6]
+        qpos[s, adr + 3] * start[w, 3]
+        + qpos[s, adr + 4] * start[w, 4]
+        + qpos[s, adr + 5] * start[w, 5]
+        + qpos[s, adr + 6] * start[w, 6]
     )
     if not (wp.isfinite(d2) and wp.isfinite(dot)):
         status[w] = UNSTABLE
@@ -109,10 +121,10 @@ def check(
             status[w] = HELD
         return
     if ints[5] != 0 and i >= ints[2] and i % ints[3] == 0:
-        vl2 = qvel[w, vadr] * qvel[w, vadr] + qvel[w, vadr + 1] * qvel[w, vadr + 1]
-        vl2 = vl2 + qvel[w, vadr + 2] * qvel[w, vadr + 2]
-        va2 = qvel[w, vadr + 3] * qvel[w, vadr + 3] + qvel[w, vadr + 4] * qvel[w, vadr + 4]
-        va2 = va2 + qvel[w, vadr + 5] * qvel[w, vadr + 5]
+        vl2 = qvel[s, vadr] * qvel[s, vadr] + qvel[s, vadr + 1] * qvel[s, vadr + 1]
+        vl2 = vl2 + qvel[s, vadr + 2] * qvel[s, vadr + 2]
+        va2 = qvel[s, vadr + 3] * qvel[s, vadr + 3] + qvel[s, vadr + 4] * qvel[s, vadr + 4]
+        va2 = va2 + qvel[s, vadr + 5] * qvel[s, vadr + 5]
         if vl2 < lim[2] and va2 < lim[3]:
             if rest_since[w] < 0:
                 rest_since[w] = i

@@ -2,11 +2,19 @@
 
 from __future__ import annotations
 
+import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 from dexonomy_plugins.validate_mjwarp.config import MjwarpValidateConfig
-from dexonomy_plugins.validate_mjwarp.engine import Item, WarpBatch, check_device, import_mjwarp
+from dexonomy_plugins.validate_mjwarp.engine import (
+    BatchTimings,
+    Item,
+    WarpBatch,
+    check_device,
+    import_mjwarp,
+)
 from dexonomy_plugins.validate_mujoco.batch import ValidationJob
 from dexonomy_plugins.validate_mujoco.engine import GraspValidator, ValidationOutcome
 from dexonomy_plugins.validate_mujoco.stage import MujocoValidateStage
@@ -32,6 +40,8 @@ class MjwarpValidateStage(MujocoValidateStage):
         check_device(self.config.device)
         self.batch_worlds: list[int] = []
         """Worlds of each batch of the last call (six per simulated grasp)."""
+        self.batch_timings: list[BatchTimings] = []
+        """Where the time of each batch of the last call went."""
 
     def _workers(self) -> None:
         return None  # one device runs every batch
@@ -50,10 +60,23 @@ class MjwarpValidateStage(MujocoValidateStage):
             out = outcomes[i] = validator.precheck(obj, poses)
             if out.success:
                 units.setdefault(job.scene_key, (validator, []))[1].append((obj, poses, out))
-        self.batch_worlds = []
-        for hand, batch in self._batches(units):
-            WarpBatch(self._cache.hand(hand), batch, self.config).run()
-            self.batch_worlds.append(6 * sum(len(items) for _, _, items in batch))
+        batches = [WarpBatch(self._cache.hand(hand), b, self.config) for hand, b in self._batches(units)]
+        self.batch_worlds = [6 * len(b.items) for b in batches]
+        self.batch_timings = [b.timings for b in batches]
+        switch = sys.getswitchinterval()
+        # the next batch is prepared on the host while the device simulates this one; the
+        # simulating thread needs the interpreter only to launch a step, so it gets it often
+        sys.setswitchinterval(min(switch, 2e-4))
+        try:
+            with ThreadPoolExecutor(1, thread_name_prefix="mjwarp-prepare") as ahead:
+                pending = ahead.submit(batches[0].prepare) if batches else None
+                for k, batch in enumerate(batches):
+                    assert pending is not None
+                    prepared = pending.result()
+                    pending = ahead.submit(batches[k + 1].prepare) if k + 1 < len(batches) else None
+                    batch.simulate(prepared)
+        finally:
+            sys.setswitchinterval(switch)
         wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
         done = [o for o in outcomes if o is not None]
         for o in done:  # the call's time, shared out over its grasps

@@ -131,6 +131,30 @@ def test_object_scales_batched_together_do_not_touch_each_other(judged):
             np.testing.assert_allclose(a.displacement, b.displacement, atol=1e-6)
 
 
+def test_compacting_finished_worlds_changes_no_verdict(judged):
+    """The force phase drops its finished worlds from the batch (their verdicts are known):
+    with and without that compaction the same grasps hold, moved the same."""
+    stage = _stage("mjwarp", friction="normal", compact_below=0.0, **CPU)
+    whole = stage.run(_batch())
+    assert all(t.compactions == 0 and len(t.worlds) == 1 for t in stage.batch_timings)
+    _, compacted = judged["normal"]["mjwarp"]
+    kept = {g.id for g in whole.output}
+    assert kept == {gid for gid, (ok, _) in compacted.items() if ok}
+    for g in whole.output:
+        np.testing.assert_allclose(
+            g.validation.displacement, compacted[g.id][1].validation.displacement, atol=2e-4
+        )
+
+
+def test_the_default_batch_compacts_and_records_where_its_time_went():
+    """Six grasps simulated (the deep one fails its precheck, the ghost has no object)."""
+    stage = _stage("mjwarp", friction="normal", **CPU)
+    stage.run(_batch())
+    (t,) = stage.batch_timings
+    assert t.compactions >= 1 and t.worlds[0] == 6 * 6 and t.worlds == sorted(t.worlds, reverse=True)
+    assert t.world_steps > 0 and t.trajectory > 0 and t.forces > 0 and t.prepare > 0
+
+
 class TestMjwarpValidateConformance(StageConformance):
     config = CPU
 

@@ -85,9 +85,9 @@ def load_grasps(
 
 def judge(
     name: str, config: dict[str, Any], objects_dir: str, records: list[Any]
-) -> tuple[dict[str, Any], float, list[int]]:
-    """Id -> validation record of every grasp, the wall time and the worlds of each batch
-    (MuJoCo Warp), of one stage over ``records``."""
+) -> tuple[dict[str, Any], float, list[int], list[Any]]:
+    """Id -> validation record of every grasp, the wall time, the worlds of each batch and
+    where each batch's time went (MuJoCo Warp), of one stage over ``records``."""
     from dexonomy_core.plugins import registries
 
     stage = registries().stages.get_stage("validate", name)({**config, "objects_dir": objects_dir})
@@ -99,7 +99,19 @@ def judge(
         stage.close()
     out = {g.id: g.validation for g in result.output}
     out.update({d.id: d.record.validation for d in result.drops})
-    return out, wall, list(getattr(stage, "batch_worlds", []))
+    return out, wall, list(getattr(stage, "batch_worlds", [])), list(getattr(stage, "batch_timings", []))
+
+
+def timing_totals(timings: list[Any]) -> dict[str, Any]:
+    """Seconds per part summed over batches, compactions and simulated world-steps."""
+    import dataclasses
+
+    out: dict[str, Any] = {}
+    for t in timings:
+        for k, v in dataclasses.asdict(t).items():
+            if k != "worlds":
+                out[k] = out.get(k, 0) + v
+    return out
 
 
 def gpu_memory(device: str) -> dict[str, float] | None:
@@ -214,7 +226,9 @@ def main() -> None:
             cpu_wall, cpu_jobs = saved["wall_s"], saved["jobs"]
         elif not args.no_cpu:
             for _, objects_dir, records in sources:
-                v, wall, _ = judge("mujoco", {"friction": friction, "jobs": args.jobs}, objects_dir, records)
+                v, wall, _, _ = judge(
+                    "mujoco", {"friction": friction, "jobs": args.jobs}, objects_dir, records
+                )
                 cpu.update(v)
                 cpu_wall += wall
             if args.save_cpu:
@@ -248,9 +262,11 @@ def main() -> None:
             wall_all = 0.0
             per_run: dict[str, Any] = {}
             worlds_seen: list[int] = []
+            timings: list[Any] = []
             for run_name, objects_dir, records in sources:
-                v, wall, batches = judge("mjwarp", cfg, objects_dir, records)
+                v, wall, batches, batch_timings = judge("mjwarp", cfg, objects_dir, records)
                 worlds_seen += batches
+                timings += batch_timings
                 warp.update(v)
                 wall_all += wall
                 per_run[run_name] = {"grasps": len(records), "wall_s": wall}
@@ -264,6 +280,7 @@ def main() -> None:
                 "wall_s": wall_all,
                 "grasps_per_s": n_all / wall_all,
                 "batch_worlds": worlds_seen,
+                "timings": timing_totals(timings),
                 "per_run": per_run,
                 "gpu_memory": gpu_memory(args.device),
             }
@@ -282,7 +299,7 @@ def main() -> None:
             results[friction] = {"cpu": None, "mjwarp": per_variant}  # completed below
             write(args, results, warmup)  # a cut-off call keeps what it measured
             print(f"{friction} {json.dumps(variant)}: agreement {entry.get('agreement')}, {entry.get('table')},"
-                  f" {n_all / wall_all:.1f} grasps/s, batches {worlds_seen} worlds", flush=True)  # fmt: skip
+                  f" {n_all / wall_all:.1f} grasps/s, batches {worlds_seen} worlds, {entry['timings']}", flush=True)  # fmt: skip
             t = entry.get("table", {})
             rows.append([friction, f"MuJoCo Warp {args.device} {json.dumps(variant)}", n_all, entry["successes"],
                          agree, f"{t.get('cpu_only', '')}/{t.get('warp_only', '')}", wall_all, n_all / wall_all])  # fmt: skip
