@@ -18,7 +18,7 @@ PROTOCOL_TIMESTEP = 0.004
 class MjwarpValidateConfig(MujocoValidateConfig):
     """Settings of ``validate:mjwarp``: every field of
     :class:`~dexonomy_plugins.validate_mujoco.config.MujocoValidateConfig` (the same protocol,
-    presets and speed-ups; ``jobs`` is accepted and unused: one device runs the batch), and:
+    presets and speed-ups; ``jobs``: host processes for the prechecks and starting states), and:
 
     Attributes:
         device: Warp device: ``"cuda"``, ``"cuda:N"`` or ``"cpu"`` (Warp's CPU device: slow, for

@@ -34,13 +34,8 @@ from typing import Any
 
 import numpy as np
 from dexonomy_plugins.validate_mjwarp.config import MjwarpValidateConfig
-from dexonomy_plugins.validate_mujoco.engine import (
-    _UNIT,
-    GraspValidator,
-    ValidationOutcome,
-    direction_failure,
-    trajectory_waypoints,
-)
+from dexonomy_plugins.validate_mjwarp.host import PER_WORLD, GraspStart, UnitFacts
+from dexonomy_plugins.validate_mujoco.engine import _UNIT, direction_failure
 
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.records.grasp import DIRECTIONS
@@ -92,20 +87,16 @@ FAR = 100.0
 """Metres along x the pieces of the other object-scales of a batch are moved in each world:
 beyond any contact, so they take no part in it."""
 
-Item = tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]], ValidationOutcome]
-"""One grasp to simulate: object pose, the three hand poses, its precheck outcome (completed)."""
 
-_PER_WORLD = (
-    "body_mass",
-    "body_subtreemass",
-    "body_inertia",
-    "body_ipos",
-    "body_iquat",
-    "body_invweight0",
-    "dof_invweight0",
-)
-"""Model fields that depend on the object's pieces (its inertia), set per world in a batch of
-several object-scales from each one's own compiled scene."""
+@dataclass
+class BatchUnit:
+    """One object-scale's part of a batch: its object folder and scale, the facts of its own
+    scene and its grasps (each passed the prechecks)."""
+
+    folder: str
+    scale: float
+    facts: UnitFacts
+    grasps: list[GraspStart]
 
 
 def _set_options(m: Any, config: MjwarpValidateConfig) -> None:
@@ -129,7 +120,8 @@ class PreparedBatch:
         model: the batch's MuJoCo model with the config's solver options.
         scene: its scene (ids, addresses, object mass).
         fields: per-grasp values (G rows) of model fields that differ between the worlds of
-            several object-scales (:data:`_PER_WORLD` and ``geom_pos``); empty for one.
+            several object-scales (``PER_WORLD`` and ``geom_pos``); empty for one.
+        obj_pose: (G, 7) object pose at the start of each grasp.
         qpos, mocap_pos, mocap_quat, ctrl: (G, ...) starting state of each grasp.
         waypoint_of_step: (T,) the waypoint whose targets hold at each trajectory step.
         pos, quat, targets: (N, G, 3 / 4 / nu) root target position, quaternion (w, x, y, z)
@@ -140,6 +132,7 @@ class PreparedBatch:
     model: Any
     scene: Any
     fields: dict[str, np.ndarray]
+    obj_pose: np.ndarray
     qpos: np.ndarray
     mocap_pos: np.ndarray
     mocap_quat: np.ndarray
@@ -208,11 +201,11 @@ class _StepLoop:
 class WarpBatch:
     """Grasps of one hand and one or more object-scales, as the worlds of one MuJoCo Warp batch.
 
-    With one object-scale the model is the CPU validator's scene. With several, it is the
-    validation scene (:func:`scene_for`) of the hand with the convex pieces of all of them on
-    the one object body; in each world the pieces of the other object-scales are moved
-    :data:`FAR` away, and the object's inertia and the inverse weights derived from it are
-    those of the world's own object-scale compiled alone (:data:`_PER_WORLD`).
+    The model is the validation scene (:func:`scene_for`) of the hand with the convex pieces
+    of every object-scale of the batch on the one object body; with several, in each world the
+    pieces of the other object-scales are moved :data:`FAR` away, and the object's inertia and
+    the inverse weights derived from it are those of the world's own object-scale compiled
+    alone (:data:`~dexonomy_plugins.validate_mjwarp.host.PER_WORLD`).
 
     :meth:`prepare` is the host's part, :meth:`simulate` the device's; :meth:`run` does both.
     While the forces act, the worlds whose verdict is known are compacted away once they are
@@ -220,22 +213,16 @@ class WarpBatch:
 
     Args:
         hand: the loaded hand (``load_hand(name, variant=config.hand_variant)``).
-        units: per object-scale: its CPU validator (scene, prechecks, actuator targets), the
-            folder and scale of its object, and the grasps to simulate.
+        units: per object-scale: its object folder and scale, the facts of its own scene and
+            its grasps that passed the prechecks (:mod:`~dexonomy_plugins.validate_mjwarp.host`).
         config: protocol, solver and batch settings.
     """
 
-    def __init__(
-        self,
-        hand: Any,
-        units: list[tuple[GraspValidator, tuple[str, float], list[Item]]],
-        config: MjwarpValidateConfig,
-    ) -> None:
+    def __init__(self, hand: Any, units: list[BatchUnit], config: MjwarpValidateConfig) -> None:
         self.wp, self.mjw = import_mjwarp()
         self.hand, self.units, self.config = hand, units, config
         self.device = config.device
-        self.items: list[Item] = [it for _, _, items in units for it in items]
-        self.cpu = [v for v, _, items in units for _ in items]  # the CPU validator of each grasp
+        self.starts: list[GraspStart] = [g for u in units for g in u.grasps]
         self.timings = BatchTimings()
 
     # ------------------------------------------------------------------ host-side preparation
@@ -246,65 +233,42 @@ class WarpBatch:
 
         from dexonomy_core.sim.scene import load_convex_pieces
 
-        units, G = self.units, len(self.items)
+        units, G = self.units, len(self.starts)
+        pieces: list[np.ndarray] = []
+        spans = []
+        for u in units:
+            own = load_convex_pieces(u.folder, u.scale)
+            spans.append((len(pieces), len(pieces) + len(own)))
+            pieces += own
+        pack = scene_for(self.hand, pieces, self.config)
         fields: dict[str, np.ndarray] = {}
-        if len(units) == 1:
-            pack = units[0][0].scene
-        else:
-            pieces: list[np.ndarray] = []
-            spans = []
-            for _, (folder, scale), _ in units:
-                own = load_convex_pieces(folder, scale)
-                spans.append((len(pieces), len(pieces) + len(own)))
-                pieces += own
-            pack = scene_for(self.hand, pieces, self.config)
+        if len(units) > 1:
             obj = pack.object_geom_ids
             geom_pos = np.repeat(pack.model.geom_pos[None], G, axis=0)
             g = 0
-            for (v, _, items), (lo, hi) in zip(units, spans, strict=True):
-                own_model = v.model
-                if not np.allclose(
-                    own_model.geom_pos[v.scene.object_geom_ids], pack.model.geom_pos[obj[lo:hi]]
-                ):
+            for u, (lo, hi) in zip(units, spans, strict=True):
+                if not np.allclose(u.facts.object_geom_pos, pack.model.geom_pos[obj[lo:hi]]):
                     raise ConfigError(
                         "validate:mjwarp: an object's pieces compiled differently in a batch of several",
                         "set worlds to 6 x the largest number of grasps of one object-scale",
                     )
-                geom_pos[g : g + len(items), np.concatenate([obj[:lo], obj[hi:]]), 0] += FAR
-                for name in _PER_WORLD:
-                    value = getattr(own_model, name)
-                    fields.setdefault(name, np.empty((G, *value.shape)))[g : g + len(items)] = value
-                g += len(items)
+                n = len(u.grasps)
+                geom_pos[g : g + n, np.concatenate([obj[:lo], obj[hi:]]), 0] += FAR
+                for name in PER_WORLD:
+                    value = u.facts.fields[name]
+                    fields.setdefault(name, np.empty((G, *value.shape)))[g : g + n] = value
+                g += n
             fields["geom_pos"] = geom_pos
-        m = copy.copy(pack.model)  # the CPU validators keep their own options
+        m = copy.copy(pack.model)
         _set_options(m, self.config)
         return m, pack, fields
 
     def prepare(self) -> PreparedBatch:
-        """The model, each grasp's starting state (the CPU validator's: its scene places hand
-        and object) and the trajectory's waypoints (the CPU validator's)."""
-        import mujoco
-
+        """The model and the grasps' starting states and waypoints as (G, ...) arrays."""
         t0 = time.perf_counter()
         m, pack, fields = self._model()
-        scratch: dict[int, Any] = {}
-        qpos, mpos, mquat, ctrl, waypoints = [], [], [], [], []
-        for cpu, (obj_pose, poses, _) in zip(self.cpu, self.items, strict=True):
-            scene = cpu.scene
-            if id(cpu) not in scratch:
-                scratch[id(cpu)] = mujoco.MjData(cpu.model)
-            data = scratch[id(cpu)]
-            mujoco.mj_resetData(cpu.model, data)
-            targets = scene.actuator_targets(np.stack([q for _, q in poses]))
-            scene.set_hand(data, poses[0][0], poses[0][1])
-            scene.set_object_pose(data, obj_pose)
-            qpos.append(data.qpos.copy())
-            mpos.append(data.mocap_pos.copy())
-            mquat.append(data.mocap_quat.copy())
-            ctrl.append(targets[0])
-            waypoints.append(trajectory_waypoints(poses, targets, self.config))
-        holds = [hold for _, _, _, hold in waypoints[0]]
-        if any([h for _, _, _, h in w] != holds for w in waypoints):
+        holds = self.starts[0].holds
+        if any(g.holds != holds for g in self.starts):
             raise ConfigError(
                 "validate:mjwarp: the grasps of a batch have trajectories of different lengths",
                 "validate them with one config",
@@ -312,19 +276,23 @@ class WarpBatch:
         sub, settle = self.config.substeps, self.config.settle_steps
         steps = np.array(holds) * sub
         steps[-1] += settle * sub  # the last targets also hold while settling
-        f32 = np.float32
+
+        def stack(name: str, axis: int = 0) -> np.ndarray:
+            return np.stack([getattr(g, name) for g in self.starts], axis=axis).astype(np.float32)
+
         return PreparedBatch(
             model=m,
             scene=pack,
             fields=fields,
-            qpos=np.stack(qpos).astype(f32),
-            mocap_pos=np.stack(mpos).astype(f32),
-            mocap_quat=np.stack(mquat).astype(f32),
-            ctrl=np.stack(ctrl).astype(f32),
+            obj_pose=np.stack([g.obj_pose for g in self.starts]),
+            qpos=stack("qpos"),
+            mocap_pos=stack("mocap_pos"),
+            mocap_quat=stack("mocap_quat"),
+            ctrl=stack("ctrl"),
             waypoint_of_step=np.repeat(np.arange(len(holds)), steps).astype(np.int32),
-            pos=np.array([[x for x, _, _, _ in w] for w in waypoints], dtype=f32).transpose(1, 0, 2),
-            quat=np.array([[x for _, x, _, _ in w] for w in waypoints], dtype=f32).transpose(1, 0, 2),
-            targets=np.array([[x for _, _, x, _ in w] for w in waypoints], dtype=f32).transpose(1, 0, 2),
+            pos=stack("pos", 1),
+            quat=stack("quat", 1),
+            targets=stack("targets", 1),
             seconds=time.perf_counter() - t0,
         )
 
@@ -363,8 +331,8 @@ class WarpBatch:
 
         tm = self.timings
         tm.prepare = prep.seconds
-        items, mjm = self.items, prep.model
-        G, T = len(items), len(prep.waypoint_of_step)
+        mjm = prep.model
+        G, T = len(self.starts), len(prep.waypoint_of_step)
         a, v = scene.object_qpos_adr, scene.object_dof_adr
         sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)
         state_size = mujoco.mj_stateSize(mjm, sig)
@@ -407,7 +375,7 @@ class WarpBatch:
             state = wp.zeros((G, state_size), dtype=float)
             mjw.get_state(m, d, state, sig)
             after = d.qpos.numpy()[:, a : a + 7].astype(np.float64)
-            start_pose = np.stack([obj for obj, _, _ in items])
+            start_pose = prep.obj_pose
             del d
             tm.trajectory = time.perf_counter() - t0
 
@@ -518,7 +486,8 @@ class WarpBatch:
             n_steps = steps.numpy().reshape(6, G).T
             ex = early.numpy().reshape(6, G).T.astype(bool)
             tm.forces = time.perf_counter() - t0
-        for g, (_, _, out) in enumerate(items):
+        for g, start_of in enumerate(self.starts):
+            out = start_of.outcome
             out.approach_displacement = float(np.linalg.norm(after[g, :3] - start_pose[g, :3]))
             out.steps = T
             for k, name in enumerate(DIRECTIONS):

@@ -139,10 +139,21 @@ class ValidatorCache:
 _WORKER: ValidatorCache | None = None
 
 
-def _init_worker(config_json: str) -> None:
+def _init_worker(config_class: str, config_json: str) -> None:
     global _WORKER
+    import importlib
+
     exit_with_parent()  # a killed run leaves no chunk of validations running on
-    _WORKER = ValidatorCache(MujocoValidateConfig.model_validate_json(config_json))
+    module, _, name = config_class.rpartition(".")
+    config = getattr(importlib.import_module(module), name).model_validate_json(config_json)
+    _WORKER = ValidatorCache(config)
+
+
+def worker_cache() -> ValidatorCache:
+    """The hands and validators of this worker process of a :class:`ValidationPool` (for a
+    function a pool's executor runs in place of :func:`_run_chunk`)."""
+    assert _WORKER is not None, "not in a ValidationPool worker"
+    return _WORKER
 
 
 def _run_chunk(jobs: list[ValidationJob]) -> list[ValidationOutcome]:
@@ -150,7 +161,7 @@ def _run_chunk(jobs: list[ValidationJob]) -> list[ValidationOutcome]:
     return [_WORKER.run(job) for job in jobs]
 
 
-def _chunks(jobs: Sequence[ValidationJob], n_workers: int) -> list[list[int]]:
+def chunks_by_scene(jobs: Sequence[ValidationJob], n_workers: int) -> list[list[int]]:
     """Job indices grouped by scene key, split so every worker gets several chunks."""
     groups: dict[tuple[str, str, float], list[int]] = {}
     for i, job in enumerate(jobs):
@@ -192,7 +203,10 @@ class ValidationPool:
                 max_workers=self.n_workers,
                 mp_context=ctx,
                 initializer=_init_worker,
-                initargs=(self.config.model_dump_json(),),
+                initargs=(
+                    f"{type(self.config).__module__}.{type(self.config).__qualname__}",
+                    self.config.model_dump_json(),
+                ),
             )
         return self._executor
 
@@ -248,7 +262,7 @@ def validate_jobs(
     from concurrent.futures import as_completed
 
     results: list[ValidationOutcome | None] = [None] * len(jobs)
-    chunks = _chunks(jobs, n_workers)
+    chunks = chunks_by_scene(jobs, n_workers)
     own = pool is None
     workers = pool or ValidationPool(config, min(n_workers, len(chunks)))
     try:

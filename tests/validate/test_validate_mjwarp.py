@@ -202,3 +202,23 @@ def test_cuda_gives_the_cpu_validators_verdicts():
         cpu = _stage("mujoco", friction=friction).run(_batch())
         gpu = _stage("mjwarp", friction=friction, device="cuda").run(_batch())
         assert [g.id for g in gpu.output] == [g.id for g in cpu.output]
+
+
+def test_host_processes_prepare_the_grasps_as_this_process_does():
+    """Prechecks, starting states and waypoints from worker processes equal those made here."""
+    from dexonomy_plugins.validate_mjwarp.host import prepare_all
+    from dexonomy_plugins.validate_mujoco.batch import ValidationPool, ValidatorCache
+
+    stage = _stage("mjwarp", jobs=2, **CPU)
+    jobs = [stage._job(r) for r in _batch()]
+    here, facts_here = prepare_all(ValidatorCache(stage.config), jobs, None)
+    with ValidationPool(stage.config, 2) as pool:
+        there, facts_there = prepare_all(ValidatorCache(stage.config), jobs, pool)
+    assert [s.outcome.success for s in here] == [s.outcome.success for s in there]
+    assert [s.outcome.reason for s in here] == [s.outcome.reason for s in there]
+    assert sum(s.outcome.success for s in here) == 6 and set(facts_here) == set(facts_there)
+    for a, b in zip(here, there, strict=True):
+        if a.outcome.success:
+            for name in ("qpos", "mocap_pos", "mocap_quat", "ctrl", "pos", "quat", "targets"):
+                np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+            assert a.holds == b.holds and len(a.holds) == len(a.pos)

@@ -10,8 +10,8 @@ run's ``config.json``). Every attempt that reached the run's validation is a gra
 ``--per-run N`` keeps seeded random object-scales of each run until they hold N grasps
 (0: all), so that batches are as large as in a run. Each friction: the CPU validator
 (``validate:mujoco``, ``--jobs`` processes, its default settings) once, then the MuJoCo Warp
-validator (``validate:mjwarp``) once per variant (a JSON object of its settings over the
-defaults; calibration compares several). The first MuJoCo Warp batch compiles Warp's kernels
+validator (``validate:mjwarp``, ``--jobs`` host processes, one call per hand) once per
+variant (a JSON object of its settings over the defaults; calibration compares several). The first MuJoCo Warp batch compiles Warp's kernels
 (tens of seconds on a CPU, minutes on a fresh GPU machine): a warm-up batch per hand runs
 first and is timed apart. Rates are grasps over wall time, penetration failures (no simulation)
 included, as a run sees them.
@@ -85,9 +85,10 @@ def load_grasps(
 
 def judge(
     name: str, config: dict[str, Any], objects_dir: str, records: list[Any]
-) -> tuple[dict[str, Any], float, list[int], list[Any]]:
-    """Id -> validation record of every grasp, the wall time, the worlds of each batch and
-    where each batch's time went (MuJoCo Warp), of one stage over ``records``."""
+) -> tuple[dict[str, Any], float, list[int], list[Any], float]:
+    """Id -> validation record of every grasp, the wall time, the worlds of each batch,
+    where each batch's time went and the seconds of the host's part before the batches
+    (MuJoCo Warp), of one stage over ``records``."""
     from dexonomy_core.plugins import registries
 
     stage = registries().stages.get_stage("validate", name)({**config, "objects_dir": objects_dir})
@@ -99,14 +100,16 @@ def judge(
         stage.close()
     out = {g.id: g.validation for g in result.output}
     out.update({d.id: d.record.validation for d in result.drops})
-    return out, wall, list(getattr(stage, "batch_worlds", [])), list(getattr(stage, "batch_timings", []))
+    worlds, timings = list(getattr(stage, "batch_worlds", [])), list(getattr(stage, "batch_timings", []))
+    return out, wall, worlds, timings, getattr(stage, "host_seconds", 0.0)
 
 
-def timing_totals(timings: list[Any]) -> dict[str, Any]:
-    """Seconds per part summed over batches, compactions and simulated world-steps."""
+def timing_totals(timings: list[Any], host: float) -> dict[str, Any]:
+    """Seconds per part summed over batches (``host``: before them), compactions and
+    simulated world-steps."""
     import dataclasses
 
-    out: dict[str, Any] = {}
+    out: dict[str, Any] = {"host": host}
     for t in timings:
         for k, v in dataclasses.asdict(t).items():
             if k != "worlds":
@@ -114,7 +117,7 @@ def timing_totals(timings: list[Any]) -> dict[str, Any]:
     return out
 
 
-def gpu_memory(device: str) -> dict[str, float] | None:
+def gpu_memory(device: str) -> dict[str, Any] | None:
     if not device.startswith("cuda"):
         return None
     import warp as wp
@@ -177,6 +180,8 @@ def main() -> None:
     ap.add_argument("--warmup-only", action="store_true", help="compile MuJoCo Warp's kernels and stop")
     ap.add_argument("--cpu-only", action="store_true", help="run the CPU validator alone (with --save-cpu)")
     ap.add_argument("--warmup-grasps", type=int, default=200, help="grasps of each hand's warm-up batch")
+    ap.add_argument("--per-call", choices=["hand", "run"], default="hand",
+                    help="MuJoCo Warp validates all grasps of a hand in one call (as a dataset) or each run apart")  # fmt: skip
     ap.add_argument("--json", default="out/bench/validate_mjwarp.json")
     args = ap.parse_args()
     variants: list[dict[str, Any]] = json.loads(args.variants)
@@ -198,7 +203,7 @@ def main() -> None:
     print(
         f"grasps: {n_all} from {', '.join(f'{n} ({len(r)})' for n, _, r in sources)}, read in {time.perf_counter() - t0:.1f} s"
     )
-    base = {"device": args.device, "worlds": args.worlds}
+    base = {"device": args.device, "worlds": args.worlds, "jobs": args.jobs}
     warmup: dict[str, float] = {}
     if args.cpu_only:
         variants = []
@@ -226,9 +231,7 @@ def main() -> None:
             cpu_wall, cpu_jobs = saved["wall_s"], saved["jobs"]
         elif not args.no_cpu:
             for _, objects_dir, records in sources:
-                v, wall, _, _ = judge(
-                    "mujoco", {"friction": friction, "jobs": args.jobs}, objects_dir, records
-                )
+                v, wall, *_ = judge("mujoco", {"friction": friction, "jobs": args.jobs}, objects_dir, records)
                 cpu.update(v)
                 cpu_wall += wall
             if args.save_cpu:
@@ -263,16 +266,24 @@ def main() -> None:
             per_run: dict[str, Any] = {}
             worlds_seen: list[int] = []
             timings: list[Any] = []
+            host_all = 0.0
+            calls: dict[tuple[str, str], tuple[str, list[Any]]] = {}  # (objects, grasps) per call
             for run_name, objects_dir, records in sources:
-                v, wall, batches, batch_timings = judge("mjwarp", cfg, objects_dir, records)
+                hand = records[0].hand if records else ""
+                key = (objects_dir, hand) if args.per_call == "hand" else (run_name, "")
+                calls.setdefault(key, (objects_dir, []))[1].extend(records)
+            for objects_dir, records in calls.values():
+                v, wall, batches, batch_timings, host = judge("mjwarp", cfg, objects_dir, records)
+                host_all += host
                 worlds_seen += batches
                 timings += batch_timings
                 warp.update(v)
                 wall_all += wall
-                per_run[run_name] = {"grasps": len(records), "wall_s": wall}
+            for run_name, _, records in sources:
+                per_run[run_name] = {"grasps": len(records)}
                 if cpu:
                     sub = {r.id: cpu[r.id] for r in records}
-                    per_run[run_name]["table"] = table(sub, {i: v[i] for i in sub})
+                    per_run[run_name]["table"] = table(sub, {i: warp[i] for i in sub})
             entry: dict[str, Any] = {
                 "settings": MjwarpValidateConfig(**cfg).protocol(),
                 "grasps": n_all,
@@ -280,7 +291,7 @@ def main() -> None:
                 "wall_s": wall_all,
                 "grasps_per_s": n_all / wall_all,
                 "batch_worlds": worlds_seen,
-                "timings": timing_totals(timings),
+                "timings": timing_totals(timings, host_all),
                 "per_run": per_run,
                 "gpu_memory": gpu_memory(args.device),
             }
