@@ -158,8 +158,8 @@ class BatchTimings:
     """Simulated world-steps, finished worlds included until compacted away."""
     worlds: list[int] = field(default_factory=list)
     """Worlds simulated after each compaction (the first: six per grasp)."""
-    graphs: bool = True
-    """Whether its steps could be replayed as CUDA graphs (when asked for on a CUDA device)."""
+    graphs: bool = False
+    """Whether its steps were replayed as CUDA graphs."""
 
 
 class _StepLoop:
@@ -182,9 +182,10 @@ class _StepLoop:
             with self.wp.ScopedCapture(device=self.device) as capture:
                 self.launch()  # recorded, not run
             self.graph = capture.graph
+            self.timings.graphs = True
         except Exception as exc:  # a driver without graph support: launch as on the CPU
             _log.warning("validate:mjwarp: no CUDA graph (%s); launching kernels one by one", exc)
-            self.graphs = self.timings.graphs = False
+            self.graphs = False
         self.timings.capture += time.perf_counter() - t0
 
     def run(self, n: int) -> None:
