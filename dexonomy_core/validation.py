@@ -27,6 +27,8 @@ from dexonomy_core.records.grasp import Grasp, RefinedGrasp
 FILE_CHUNK = 64
 """Records handed to the validate stage per call (progress granularity; the stage's worker
 processes are kept between calls)."""
+GPU_CHUNK = 4096
+"""Records per call for a validator on a GPU, which simulates a call's grasps together."""
 
 
 @dataclass(frozen=True)

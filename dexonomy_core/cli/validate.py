@@ -48,11 +48,11 @@ def validate_command(
     device: str | None = typer.Option(
         None, "--device", help="Device of a validator that runs on one (mjwarp: cuda, cuda:N or cpu)."
     ),
-    chunk: int = typer.Option(
-        64,
+    chunk: int | None = typer.Option(
+        None,
         "--chunk",
         min=1,
-        help="Grasps handed to the validator per call (a GPU validator wants thousands).",
+        help="Grasps handed to the validator per call [default: 4096 with --device cuda, else 64].",
     ),
 ) -> None:
     """Validate grasps under the six-force protocol (docs/protocol.md) and write the verdicts."""
@@ -61,7 +61,7 @@ def validate_command(
     from rich.console import Console
     from rich.progress import Progress
 
-    from dexonomy_core.validation import validate
+    from dexonomy_core.validation import FILE_CHUNK, GPU_CHUNK, validate
 
     console = Console()
     with Progress(console=console, transient=True) as bar:
@@ -77,7 +77,7 @@ def validate_command(
             reader=reader,
             protocol=protocol,
             config={"device": device} if device else None,
-            chunk=chunk,
+            chunk=chunk or (GPU_CHUNK if device and device.startswith("cuda") else FILE_CHUNK),
             progress=lambda done, total: bar.update(task, completed=done, total=total),
         )
     n, ok = len(report.grasps), report.successes

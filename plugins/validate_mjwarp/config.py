@@ -40,7 +40,7 @@ class MjwarpValidateConfig(MujocoValidateConfig):
     """
 
     device: str = "cuda"
-    worlds: int = Field(6144, ge=6)
+    worlds: int = Field(32768, ge=6)
     timestep: float = Field(0.004, gt=0)
     integrator: Literal["implicitfast", "euler", "implicit"] = "implicitfast"
     cone: Literal["elliptic", "pyramidal"] = "elliptic"

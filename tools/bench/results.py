@@ -115,8 +115,13 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
                 dev = (v.get("gpu_memory") or {}).get("name") or d.get("device", "?")
                 solver = (
                     f"impratio {st.get('impratio')}, {st.get('cone')} cones, {st.get('iterations')}/"
-                    f"{st.get('ls_iterations')} iterations, dt {st.get('timestep')}"
+                    f"{st.get('ls_iterations')} iterations, tolerance {st.get('tolerance')}, dt {st.get('timestep')}"
                 )
+                if v.get("timings"):
+                    solver += (
+                        f"; batches of up to {max(v.get('batch_worlds') or [0])} worlds,"
+                        f" {v['timings'].get('compactions')} compactions"
+                    )
                 out.append(
                     f"| `{name}` | validate:mjwarp ({dev}) vs validate:mujoco ({cpu.get('jobs')} processes), {friction}, "
                     f"{solver} | {v['grasps']} grasps: agreement {_pct(v.get('agreement'))} (CPU only "

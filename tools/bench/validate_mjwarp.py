@@ -2,7 +2,7 @@
 agreement (2x2 tables) at both frictions, validated grasps/s of each, worlds per batch, GPU memory.
 
     python tools/bench/validate_mjwarp.py RUN [RUN ...] [--per-run 100] [--seed 0]
-        [--device cuda] [--jobs 16] [--frictions normal hard] [--worlds 6144]
+        [--device cuda] [--jobs 16] [--frictions normal hard] [--worlds 32768]
         [--variants '[{}, {"iterations": 50}]'] [--json docs/bench/validate_mjwarp_<machine>.json]
 
 RUN: run folders of ``dexonomy synth`` (read only; their prepared objects are read from the
@@ -25,12 +25,15 @@ its CPU compiler, xz-compressed, in two ~50 MB parts with the other wheels and t
 
     # here: the grasps of five runs, and one 600-grasp warm-up file per hand
     python tools/bench/validate_mjwarp.py out/dgb_runs*/... --per-run 0 --export-records records.pkl
-    # there, call 1: install, then in parallel: each hand's kernels (setsid, 271 s) and the CPU pool
+    # there, call 1: install, then in parallel: each hand's kernels (setsid, 271-480 s) and the CPU pool
     validate_mjwarp.py allegro_warm.pkl --objects-dir OBJ --device cuda --warmup-only --warmup-grasps 600
     validate_mjwarp.py records.pkl --objects-dir OBJ --cpu-only --jobs 13 --save-cpu cpu.json
     # call 2 (warm machine, kernels cached):
-    validate_mjwarp.py records.pkl --objects-dir OBJ --device cuda --load-cpu cpu.json \
-        --warmup-grasps 600 --worlds 6144 [--variants '[{"impratio": 10}]']
+    validate_mjwarp.py records.pkl --objects-dir OBJ --device cuda --load-cpu cpu.json --jobs 14 \
+        --warmup-grasps 600 --worlds 49152 [--variants '[{"impratio": 10}]']
+
+Warp's kernel cache (``WARP_CACHE_PATH``, 3 MB once xz-compressed) carried to a fresh machine
+of the same kind spares the compile; so do the saved CPU verdicts the CPU pool.
 """
 
 from __future__ import annotations
@@ -170,7 +173,7 @@ def main() -> None:
     ap.add_argument("--device", default="cuda")
     ap.add_argument("--jobs", type=int, default=2, help="processes of the CPU validator")
     ap.add_argument("--frictions", nargs="+", default=["normal", "hard"])
-    ap.add_argument("--worlds", type=int, default=6144, help="most worlds in one MuJoCo Warp batch")
+    ap.add_argument("--worlds", type=int, default=32768, help="most worlds in one MuJoCo Warp batch")
     ap.add_argument("--variants", default="[{}]", help="JSON list of validate:mjwarp settings to compare")
     ap.add_argument("--no-cpu", action="store_true", help="skip the CPU validator (rates only)")
     ap.add_argument("--objects-dir", default=None, help="prepared objects (default: each run's own)")
@@ -285,6 +288,7 @@ def main() -> None:
                     sub = {r.id: cpu[r.id] for r in records}
                     per_run[run_name]["table"] = table(sub, {i: warp[i] for i in sub})
             entry: dict[str, Any] = {
+                "variant": variant,
                 "settings": MjwarpValidateConfig(**cfg).protocol(),
                 "grasps": n_all,
                 "successes": sum(bool(x.success) for x in warp.values()),
