@@ -49,6 +49,9 @@ class SynthConfig(BaseModel):
         jobs: worker processes of the validation.
         device: Warp device of the alignment (``cpu`` or ``cuda``).
         evolve: grow the template library from validated grasps between units.
+        validate_batch: validate the refined grasps of consecutive units of an epoch together,
+            once they are this many attempts (a GPU validator simulates one call's grasps
+            at once); templates then evolve after each such group. 0: each unit alone.
         max_n_evo: only templates with n_evo <= this are sampled and evolved further.
         aligner, refiner, validator, evolver: registered stage names (None: the stage of that
             kind registered as the default on ``device``; the run's config.json records the
@@ -73,6 +76,7 @@ class SynthConfig(BaseModel):
     jobs: int = Field(default_factory=lambda: max(1, os.cpu_count() or 1), ge=1)
     device: str = "cpu"
     evolve: bool = True
+    validate_batch: int = Field(0, ge=0)
     max_n_evo: int = Field(2, ge=0)
     aligner: str | None = None
     refiner: str | None = None
@@ -124,6 +128,8 @@ class SynthConfig(BaseModel):
         data = self.model_dump(by_alias=True)
         for volatile in ("jobs", "sinks"):
             data.pop(volatile, None)
+        if not data["validate_batch"]:  # runs from before the option match their config.json
+            del data["validate_batch"]
         return data
 
     def attempts_in_epoch(self, epoch: int) -> int:
@@ -348,18 +354,22 @@ def synthesize(
     evaluator = GraspMetricsEvaluator(hand)
 
     units = [(e, o, s) for e in range(config.epochs) for o in objects for s in config.scales]
+    done = 0
     try:
         with pipeline:
-            for done, (epoch, obj, scale) in enumerate(units, start=1):
-                key = UnitKey(obj.id, scale, epoch)
-                if writer.is_done(key):
+            for group in unit_groups(units, config):
+                keys = [UnitKey(obj.id, scale, epoch) for epoch, obj, scale in group]
+                done += len(group)
+                if all(writer.is_done(k) for k in keys):
                     continue
                 if progress:
-                    progress(f"epoch {epoch} {obj.id} @ {scale:g} m", done, len(units))
-                grasps, new_templates, stats = _run_unit(
-                    pipeline, config, library, slugs, evaluator, epoch, obj, scale, evolving
-                )
-                writer.add_unit(key, grasps, stats=stats, templates=new_templates)
+                    epoch, obj, scale = group[0]
+                    more = f" + {len(group) - 1} units" if len(group) > 1 else ""
+                    progress(f"epoch {epoch} {obj.id} @ {scale:g} m{more}", done, len(units))
+                results = _run_group(pipeline, config, library, slugs, evaluator, group, evolving)
+                for key, (grasps, new_templates, stats) in zip(keys, results, strict=True):
+                    if not writer.is_done(key):  # a group cut off by a kill is redone whole
+                        writer.add_unit(key, grasps, stats=stats, templates=new_templates)
     finally:
         writer.close()
 
@@ -369,73 +379,124 @@ def synthesize(
     return summary
 
 
-def _run_unit(
+def unit_groups(
+    units: list[tuple[int, Any, float]], config: SynthConfig
+) -> list[list[tuple[int, Any, float]]]:
+    """The units validated together: consecutive units of one epoch until they hold
+    ``config.validate_batch`` attempts (each unit alone when it is 0). The groups depend on
+    the config only, so a resumed run validates (and evolves) as the uninterrupted one."""
+    groups: list[list[tuple[int, Any, float]]] = []
+    attempts = 0
+    for unit in units:
+        epoch = unit[0]
+        if (
+            not groups
+            or not config.validate_batch
+            or groups[-1][0][0] != epoch
+            or attempts >= config.validate_batch
+        ):
+            groups.append([])
+            attempts = 0
+        groups[-1].append(unit)
+        attempts += config.attempts_in_epoch(epoch)
+    return groups
+
+
+def _run_group(
     pipeline: Any,
     config: SynthConfig,
     library: Any,
     slugs: list[str],
     evaluator: Any,
-    epoch: int,
-    obj: Any,
-    scale: float,
+    group: list[tuple[int, Any, float]],
     evolving: bool,
-) -> tuple[list[Any], list[Any], dict[str, Any]]:
-    """One (object, scale, epoch) unit: align → refine → validate through the pipeline, one
-    Grasp record per attempt, then evolve on its successes (new templates join ``library``).
+) -> list[tuple[list[Any], list[Any], dict[str, Any]]]:
+    """Units of one epoch (:func:`unit_groups`): align → refine each, validate all their
+    refined grasps in one call, one Grasp record per attempt, then evolve on their successes
+    (new templates join ``library`` and are stored with the group's last unit).
 
     Returns:
-        the unit's grasps, the templates it evolved, and its stats for the dataset.
+        per unit: its grasps, the templates it evolved, and its stats for the dataset.
     """
     from dexonomy_core.dataset import peak_rss_mb
     from dexonomy_core.pipeline import adapt
     from dexonomy_core.records import AlignmentRequest
     from dexonomy_core.sim.scene import load_convex_pieces
 
+    epoch = group[0][0]
     wanted = config.attempts_in_epoch(epoch)
     if wanted == 0:
-        return [], [], {}
-    request = AlignmentRequest(
-        batch_id=f"e{epoch}:{obj.id}:{scale:g}",
-        hand=library.hand.name,
-        templates=tuple(library.of_types(slugs, max_n_evo=config.max_n_evo)),
-        objects=(obj,),
-        scales=(scale,),
-        samples=config.samples or min(8192, max(1024, 256 * wanted)),
-        seed=_unit_seed(config.seed, obj.id, scale, epoch),
-    )
-    chain = pipeline.run(request, epoch=epoch, kinds=("align", "refine", "validate"), take=wanted)
-    align_result, refine_result, validate_result = chain.results
-    candidates = adapt(align_result.output, "refine", wanted)  # what the refine stage was given
-    cobj = evaluator.object((obj.id, scale), load_convex_pieces(Path(obj.folder), scale))
-    grasps = attempt_records(
-        candidates, align_result, refine_result, validate_result, library, evaluator, cobj
-    )
-    seconds = {r.kind: r.seconds for r in chain.results}
+        return [([], [], {}) for _ in group]
+    chains = []
+    for _, obj, scale in group:
+        request = AlignmentRequest(
+            batch_id=f"e{epoch}:{obj.id}:{scale:g}",
+            hand=library.hand.name,
+            templates=tuple(library.of_types(slugs, max_n_evo=config.max_n_evo)),
+            objects=(obj,),
+            scales=(scale,),
+            samples=config.samples or min(8192, max(1024, 256 * wanted)),
+            seed=_unit_seed(config.seed, obj.id, scale, epoch),
+        )
+        chains.append(pipeline.run(request, epoch=epoch, kinds=("align", "refine"), take=wanted))
+    refined = [g for chain in chains for g in chain.results[1].output]
+    validated = pipeline.run_stage("validate", refined, epoch=epoch)
 
-    new_templates: list[Any] = []
+    out: list[tuple[list[Any], list[Any], dict[str, Any]]] = []
+    for (_, obj, scale), chain in zip(group, chains, strict=True):
+        align_result, refine_result = chain.results
+        validate_result = validated if len(group) == 1 else _part_of(validated, refine_result.output)
+        candidates = adapt(align_result.output, "refine", wanted)  # what the refine stage was given
+        cobj = evaluator.object((obj.id, scale), load_convex_pieces(Path(obj.folder), scale))
+        grasps = attempt_records(
+            candidates, align_result, refine_result, validate_result, library, evaluator, cobj
+        )
+        seconds = {r.kind: r.seconds for r in (align_result, refine_result, validate_result)}
+        stats = {
+            "stage_counts": {
+                "align": {"in": align_result.n_in, "out": len(candidates)},
+                "refine": {"in": refine_result.n_in, "out": len(refine_result.output)},
+                "validate": {"in": validate_result.n_in, "out": len(validate_result.output)},
+            },
+            "seconds_by_stage": seconds,
+            "peak_rss_mb": peak_rss_mb(),
+        }
+        out.append((grasps, [], stats))
+
     parents = {t.name: t for t in library}
     evolve_in = [
         g
+        for grasps, _, _ in out
         for g in grasps
         if g.success and parents.get(g.template) is not None and parents[g.template].n_evo < config.max_n_evo
     ]
     if evolving and evolve_in:
         evolve_result = pipeline.run_stage("evolve", evolve_in, epoch=epoch)
+        new_templates = out[-1][1]
         for t in evolve_result.output:
             if t.name not in library.names():
                 library.add(t)
                 new_templates.append(t)
-        seconds["evolve"] = evolve_result.seconds
-    stats = {
-        "stage_counts": {
-            "align": {"in": align_result.n_in, "out": len(candidates)},
-            "refine": {"in": refine_result.n_in, "out": len(refine_result.output)},
-            "validate": {"in": validate_result.n_in, "out": len(validate_result.output)},
-        },
-        "seconds_by_stage": seconds,
-        "peak_rss_mb": peak_rss_mb(),
-    }
-    return grasps, new_templates, stats
+        out[-1][2]["seconds_by_stage"]["evolve"] = evolve_result.seconds
+    return out
+
+
+def _part_of(result: Any, inputs: Sequence[Any]) -> Any:
+    """The share of a group's validate result that belongs to one unit's refined grasps
+    (its seconds shared out by grasps)."""
+    from dexonomy_core.stages import StageResult
+
+    ids = {g.id for g in inputs}
+    share = len(inputs) / result.n_in if result.n_in else 0.0
+    return StageResult(
+        kind=result.kind,
+        name=result.name,
+        output=[g for g in result.output if g.id in ids],
+        n_in=len(inputs),
+        drops=[d for d in result.drops if d.id in ids],
+        seconds=result.seconds * share,
+        timings={k: v * share for k, v in result.timings.items()},
+    )
 
 
 def attempt_records(

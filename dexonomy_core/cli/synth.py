@@ -144,6 +144,12 @@ def synth_command(
     ),
     only: Optional[str] = typer.Option(None, "--only", help="Comma-separated object ids."),  # noqa: UP045
     no_evolve: bool = typer.Option(False, "--no-evolve", help="Do not grow the template library."),
+    validate_batch: int = typer.Option(
+        0,
+        "--validate-batch",
+        min=0,
+        help="Validate consecutive units together once they hold this many attempts (a GPU validator wants thousands; templates then evolve per group).",
+    ),
     log: str = typer.Option("mcap", "--log", help="Comma-separated sinks ('' for none)."),
     protocol: Optional[str] = typer.Option(  # noqa: UP045
         None,
@@ -195,6 +201,7 @@ def synth_command(
         "hand": hand, "types": grasp_type, "objects_dir": str(objects), "out": str(out),
         "scales": parse_scales(scales), "attempts": attempts, "epochs": epochs, "friction": friction,
         "seed": seed, "device": device, "samples": samples, "evolve": not no_evolve,
+        "validate_batch": validate_batch,
         "objects": [x.strip() for x in only.split(",")] if only else None,
         "sinks": [s for s in log.split(",") if s.strip()],
         "aligner": aligner, "refiner": refiner, "validator": validator, "evolver": evolver,

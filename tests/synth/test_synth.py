@@ -48,14 +48,23 @@ def test_synth_end_to_end(tmp_path: Path, demo_objects: Path) -> None:
     assert list(out.glob("*.mcap")), "the MCAP sink writes one file per run"
 
 
-def test_resume_after_kill_loses_and_duplicates_nothing(tmp_path: Path, demo_objects: Path) -> None:
+@pytest.mark.parametrize("validate_batch", [0, 100])
+def test_resume_after_kill_loses_and_duplicates_nothing(
+    tmp_path: Path, demo_objects: Path, validate_batch: int
+) -> None:
+    """Also when units are validated (and templates evolved) in groups: a group cut off by the
+    kill is redone whole, its finished units not written twice."""
     reference = tmp_path / "reference"
-    synthesize(SynthConfig(**BASE, objects_dir=str(demo_objects), out=str(reference), sinks=[]))
+    synthesize(
+        SynthConfig(
+            **BASE, objects_dir=str(demo_objects), out=str(reference), sinks=[], validate_batch=validate_batch
+        )
+    )
     killed = tmp_path / "killed"
     cmd = [
         sys.executable, "-m", "dexonomy_core", "synth", "--hand", "allegro", "--type", "fingertip",
         "--objects", str(demo_objects), "--scales", "0.04", "--attempts", "4", "--epochs", "2",
-        "--jobs", "1", "--seed", "3", "--log", "", "--out", str(killed),
+        "--jobs", "1", "--seed", "3", "--log", "", "--out", str(killed), "--validate-batch", str(validate_batch),
     ]  # fmt: skip
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=os.environ.copy())
     manifest = killed / "dataset" / "manifest.json"
@@ -75,6 +84,38 @@ def test_resume_after_kill_loses_and_duplicates_nothing(tmp_path: Path, demo_obj
     a = {g.id: g.success for g in load_run(killed).grasps()}
     b = {g.id: g.success for g in load_run(reference).grasps()}
     assert a == b, "a resumed run reproduces the uninterrupted one"
+
+
+def test_units_validated_together_get_the_verdicts_they_get_alone(tmp_path: Path, demo_objects: Path) -> None:
+    """``validate_batch`` hands the refined grasps of an epoch's units to the validator in one
+    call; without evolution nothing else changes, so every attempt's record is the same."""
+    from dexonomy_core.synth import unit_groups
+
+    runs = {}
+    for batch in (0, 1000):
+        out = tmp_path / f"batch{batch}"
+        synthesize(
+            SynthConfig(
+                **BASE,
+                objects_dir=str(demo_objects),
+                out=str(out),
+                sinks=[],
+                evolve=False,
+                validate_batch=batch,
+            )
+        )
+        runs[batch] = {g.id: g for g in load_run(out).grasps()}
+    assert runs[0].keys() == runs[1000].keys() and len(runs[0]) >= 4
+    for gid, alone in runs[0].items():
+        together = runs[1000][gid]
+        assert together.success == alone.success, gid
+        assert together.verdicts == alone.verdicts, gid
+        if alone.validation is not None:
+            np.testing.assert_array_equal(together.validation.displacement, alone.validation.displacement)
+    units = [(e, o, 0.04) for e in range(2) for o in ("a", "b", "c")]
+    grouped = unit_groups(units, SynthConfig(**BASE, objects_dir=".", out=".", validate_batch=4))
+    assert [len(g) for g in grouped] == [2, 1, 2, 1], "2 attempts per unit and epoch: two units make a group"
+    assert all(len({u[0] for u in g}) == 1 for g in grouped), "a group never spans epochs"
 
 
 def test_a_different_configuration_is_refused(tmp_path: Path, demo_objects: Path) -> None:

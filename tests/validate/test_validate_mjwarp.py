@@ -222,3 +222,23 @@ def test_host_processes_prepare_the_grasps_as_this_process_does():
             for name in ("qpos", "mocap_pos", "mocap_quat", "ctrl", "pos", "quat", "targets"):
                 np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
             assert a.holds == b.holds and len(a.holds) == len(a.pos)
+
+
+def test_synth_validates_on_mujoco_warp_in_groups(tmp_path, demo_objects):
+    """`synth --validator mjwarp --validate-batch N` on Warp's CPU device: the units of an
+    epoch are validated together, every attempt that reached validation judged by mjwarp."""
+    from dexonomy_core.dataset import load_run
+    from dexonomy_core.synth import SynthConfig, synthesize
+
+    out = tmp_path / "run"
+    summary = synthesize(
+        SynthConfig(
+            hand="allegro", types="fingertip", objects_dir=str(demo_objects), out=str(out), scales=[0.04],
+            attempts=3, epochs=1, jobs=1, seed=3, sinks=[], validator="mjwarp", validate={"device": "cpu"},
+            validate_batch=100,
+        )
+    )  # fmt: skip
+    grasps = load_run(out).grasps()
+    judged = [v for g in grasps for v in g.verdicts if v.stage == "validate"]
+    assert judged and all(v.name == "mjwarp" for v in judged)
+    assert summary["successes"] >= 1 and summary["units_finished"] == 2

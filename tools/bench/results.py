@@ -29,6 +29,8 @@ AGREEMENT = {
     "dexgraspbench_shadow_7_v3.json": "",
 }
 """DexGraspBench comparisons the README quotes, and what to say of the run each judged."""
+GPU_VALIDATION = "validate_mjwarp_h100_graphs.json"
+"""The GPU validator against the CPU validator on the same grasps and machine."""
 
 
 def _pct(x: Any) -> str:
@@ -71,6 +73,15 @@ def short_table() -> str:
             f"{_pct(default['agreement'])} / {_pct(default['our_successes_accepted'])} | DexGraspBench "
             f"{a['dexgraspbench_commit']} itself | `{name}` |"
         )
+    g = _load(GPU_VALIDATION)
+    normal, hard = (g["results"][f] for f in ("normal", "hard"))
+    w_n, w_h = normal["mjwarp"][0], hard["mjwarp"][0]
+    rows.append(
+        f"| validation on one GPU (`--validator mjwarp`, {w_n['grasps']} grasps), normal / hard: grasps/s, "
+        f"agreement with the CPU validator | {_num(w_n['grasps_per_s'])} / {_num(w_h['grasps_per_s'])}, "
+        f"{_pct(w_n['agreement'])} / {_pct(w_h['agreement'])} | CPU validator, {normal['cpu']['jobs']} cores of "
+        f"the machine: {_num(normal['cpu']['grasps_per_s'])} / {_num(hard['cpu']['grasps_per_s'])} | `{GPU_VALIDATION}` |"
+    )
     return "\n".join(rows)
 
 
