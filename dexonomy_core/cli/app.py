@@ -27,6 +27,7 @@ CORE_COMMAND_MODULES = (
     "templates",
     "align",
     "synth",
+    "grasp_at",
     "build",
     "stats",
     "report",

@@ -12,7 +12,13 @@ Data flow (METHOD.md §0)::
 Quaternions are w, x, y, z everywhere; lengths in metres; angles in radians.
 """
 
-from dexonomy_core.records.alignment import KEPT, AlignmentBatch, AlignmentCandidate, AlignmentRequest
+from dexonomy_core.records.alignment import (
+    KEPT,
+    AlignmentBatch,
+    AlignmentCandidate,
+    AlignmentRequest,
+    SurfaceFocus,
+)
 from dexonomy_core.records.attempt import ATTEMPT_FIELDS, Attempt
 from dexonomy_core.records.base import Record, RecordError, array, record, records
 from dexonomy_core.records.grasp import (
@@ -53,6 +59,7 @@ __all__ = [
     "RecordError",
     "RefinedGrasp",
     "StageVerdict",
+    "SurfaceFocus",
     "ValidationResult",
     "array",
     "record",

@@ -18,13 +18,35 @@ from typing import Any, ClassVar
 import numpy as np
 
 from dexonomy_core.records.attempt import Attempt
-from dexonomy_core.records.base import Record, RecordError, array, records
+from dexonomy_core.records.base import Record, RecordError, array, record, records
 from dexonomy_core.records.objects import PreparedObject
 from dexonomy_core.records.template import GraspTemplate
 from dexonomy_core.so3 import IDENTITY_POSE, pose_multiply
 
 KEPT = -1
 """Value of :attr:`AlignmentBatch.rejected_by` for a sample that passed every filter."""
+
+
+@dataclass(frozen=True, eq=False)
+class SurfaceFocus(Record):
+    """A region of an object's surface the alignment samples its contact points from.
+
+    Attributes:
+        point: (3,) the region's centre in the prepared object's normalised frame (that of
+            ``mesh/simplified.obj``: metres divided by the object's scale).
+        radius: the region's radius in the same units.
+    """
+
+    point: np.ndarray = array(np.float64, (3,), doc="normalised object frame")
+    radius: float = 0.1
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not (np.isfinite(self.point).all() and np.isfinite(self.radius) and self.radius > 0):
+            raise RecordError(
+                f"surface focus at {self.point.tolist()} with radius {self.radius} is not a region",
+                "give a finite point and a positive radius",
+            )
 
 
 @dataclass(frozen=True, eq=False)
@@ -41,6 +63,8 @@ class AlignmentRequest(Record):
         samples: initial samples per object-scale.
         seed: seed of the request's random draws (a run derives one per unit; the stage's own
             ``config.seed`` is added to it).
+        focus: sample the object's surface only within this region (one object only), or
+            everywhere (None).
     """
 
     batch_id: str
@@ -50,10 +74,16 @@ class AlignmentRequest(Record):
     scales: tuple[float, ...] = (0.1,)
     samples: int = 1024
     seed: int = 0
+    focus: SurfaceFocus | None = record(SurfaceFocus, optional=True)
 
     def __post_init__(self) -> None:
         super().__post_init__()
         object.__setattr__(self, "scales", tuple(float(s) for s in self.scales))
+        if self.focus is not None and len(self.objects) != 1:
+            raise RecordError(
+                f"a surface focus needs one object, the request has {len(self.objects)}",
+                "ask for one object per focused request",
+            )
         wrong = sorted({t.name for t in self.templates if t.hand != self.hand})
         if wrong:
             raise RecordError(

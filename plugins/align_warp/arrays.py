@@ -125,6 +125,8 @@ class AlignmentInputs:
             ``--samples``), else the total number with object and scale drawn at random.
         seed: seed of every random draw.
         stratified: see ``samples``.
+        focus: (centre (3,), radius) in the normalised object frame: surface points are drawn
+            only within it (one object only); None: anywhere.
     """
 
     templates: Sequence[TemplateArrays]
@@ -133,6 +135,7 @@ class AlignmentInputs:
     samples: int
     seed: int = 0
     stratified: bool = True
+    focus: tuple[np.ndarray, float] | None = None
 
     def __post_init__(self) -> None:
         if not self.templates:

@@ -60,6 +60,7 @@ def inputs_from_request(
         scales=list(request.scales),
         samples=request.samples,
         seed=seed,
+        focus=None if request.focus is None else (request.focus.point, request.focus.radius),
     )
 
 

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from dexonomy_plugins.align_warp.arrays import AlignmentInputs, ObjectArrays
 
+from dexonomy_core.errors import StageError
 from dexonomy_core.so3 import quat_between, quat_from_axis_angle, quat_multiply, quat_to_matrix
 
 
@@ -72,6 +73,34 @@ def sample_surface(
     return pts, normals[face]
 
 
+def sample_surface_near(
+    obj: ObjectArrays, n: int, rng: np.random.Generator, centre: np.ndarray, radius: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Area-uniform random points of the surface within ``radius`` of ``centre`` and their
+    outward face normals, (n, 3) each; a StageError when no surface lies there."""
+    v = obj.vertices[obj.faces]
+    reach = np.linalg.norm(v - centre, axis=2).min(axis=1) <= radius + np.linalg.norm(
+        v - v.mean(axis=1, keepdims=True), axis=2
+    ).max(axis=1)
+    if not reach.any():
+        raise StageError(
+            f"no surface of {obj.name} within {radius:g} of {np.round(centre, 4).tolist()} (normalised frame)",
+            "pick a point on the object's surface (mesh/simplified.obj) or a larger radius",
+        )
+    near = ObjectArrays(name=obj.name, vertices=obj.vertices, faces=obj.faces[reach])
+    pts, normals = np.empty((0, 3)), np.empty((0, 3))
+    for _ in range(64):  # rejection: keep the points of the faces in reach that lie in the region
+        p, nrm = sample_surface(near, max(4 * n, 64), rng)
+        inside = np.linalg.norm(p - centre, axis=1) <= radius
+        pts, normals = np.vstack([pts, p[inside]]), np.vstack([normals, nrm[inside]])
+        if len(pts) >= n:
+            return pts[:n], normals[:n]
+    raise StageError(
+        f"too little surface of {obj.name} within {radius:g} of {np.round(centre, 4).tolist()}",
+        "pick a point on the object's surface or a larger radius",
+    )
+
+
 def sample_initial_poses(inputs: AlignmentInputs) -> InitialSamples:
     """Draw ``inputs.total_samples`` initial poses with ``inputs.seed``."""
     rng = np.random.default_rng(inputs.seed)
@@ -100,7 +129,10 @@ def sample_initial_poses(inputs: AlignmentInputs) -> InitialSamples:
     cache: dict = {}
     for o, obj in enumerate(inputs.objects):
         sel = np.flatnonzero(obj_idx == o)
-        x_obj[sel], n_out[sel] = sample_surface(obj, len(sel), rng, cache)
+        if inputs.focus is None:
+            x_obj[sel], n_out[sel] = sample_surface(obj, len(sel), rng, cache)
+        else:
+            x_obj[sel], n_out[sel] = sample_surface_near(obj, len(sel), rng, *inputs.focus)
 
     q_align = quat_between(n_out, -n_hand)  # R n_out = −n_h
     q = quat_multiply(quat_from_axis_angle(n_hand, angle), q_align)

@@ -161,6 +161,19 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
             for c in d["cases"]
         )
         return [f"| `{name}` | a full disk under --out, then space | {what} | {_when(d)} |"]
+    if bench == "grasp_at":
+        order = (
+            "template contacts nearest the click first" if d.get("nearest_first", True) else "aligner's order"
+        )
+        return [
+            f"| `{name}` | grasp-at {r['hand']} {r['type']}: {r['clicks']} random clicks on the objects at scales "
+            f"{', '.join(f'{x:g}' for x in d['scales'])} m, budget {d['budget_s']:g} s, radius "
+            f"{1000 * d['radius_m']:g} mm, {order} | validated grasp found for {_pct(r['found_share'])}; first "
+            f"after {_num(r['first_median_s'])} s median, {_num(r['first_p90_s'])} s p90; nearest contact "
+            f"{_num(None if r['distance_median_m'] is None else 1000 * r['distance_median_m'])} mm median, within "
+            f"1.5 cm for {_pct(r['within_1_5cm_share'])} of clicks | {_when(d)} |"
+            for r in d["results"]
+        ]
     return [f"| `{name}` | {bench}: {proto[:140]} | see the JSON | {_when(d)} |"]
 
 
