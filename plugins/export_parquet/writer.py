@@ -13,6 +13,8 @@ import shutil
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from dexonomy_core.build import iter_grasps, run_folders
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.export import ExportReport, PathLike
@@ -89,6 +91,26 @@ def _plain(value: Any) -> Any:
     return value.tolist() if hasattr(value, "tolist") else value
 
 
+def _partition_columns(
+    source: Path, successes_only: bool
+) -> tuple[dict[tuple[str, str], set[str]], dict[str, list[str]]]:
+    """The metric names of each (hand, type) partition and the joint names of each hand, from
+    the datasets' columns (no records built: the rows are read once, by the export itself)."""
+    from dexonomy_core.dataset import load_run
+
+    metric_names: dict[tuple[str, str], set[str]] = {}
+    joints: dict[str, list[str]] = {}
+    for folder in run_folders(source):
+        c = load_run(folder).columns
+        names = np.asarray(c["metric_names"])
+        for i in np.flatnonzero(c["success"] if successes_only else np.ones(len(c["id"]), bool)):
+            key = (str(c["hand"][i]), str(c["grasp_type"][i]))
+            metric_names.setdefault(key, set()).update(names[np.asarray(c["metrics_present"][i], bool)])
+            if c["has_joint_names"][i]:
+                joints.setdefault(key[0], [str(j) for j in c["joint_names"]])
+    return metric_names, joints
+
+
 def export_parquet(
     run: PathLike,
     out_dir: PathLike,
@@ -117,14 +139,7 @@ def export_parquet(
         if not overwrite:
             raise ConfigError(f"{out} is not empty", "give an empty folder, or --overwrite")
         shutil.rmtree(out)
-    metric_names: dict[tuple[str, str], set[str]] = {}
-    joints: dict[str, list[str]] = {}
-    for g in iter_grasps(source):  # first pass: the columns of each partition
-        if successes_only and not g.success:
-            continue
-        metric_names.setdefault((g.hand, g.grasp_type), set()).update(g.metrics or {})
-        if g.joint_names:
-            joints.setdefault(g.hand, list(g.joint_names))
+    metric_names, joints = _partition_columns(source, successes_only)
     report = ExportReport(out_dir=out, rows=0)
     writers: dict[tuple[str, str], Any] = {}
     pending: dict[tuple[str, str], list[dict[str, Any]]] = {}
