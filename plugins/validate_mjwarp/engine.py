@@ -326,184 +326,237 @@ class WarpBatch:
     def simulate(self, prep: PreparedBatch) -> None:
         """Simulate every grasp of the batch (worlds: its grasps, then six per grasp, direction
         by direction), completing each outcome in place."""
-        wp, mjw, cfg, scene = self.wp, self.mjw, self.config, prep.scene
-        import mujoco
+        self.timings.prepare = prep.seconds
+        with self.wp.ScopedDevice(self.device):
+            t0 = time.perf_counter()
+            device = _OnDevice(self, prep)
+            self.timings.upload = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            state, after = device.trajectory()
+            self.timings.trajectory = time.perf_counter() - t0
+            t0 = time.perf_counter()
+            pushes = device.forces(state)
+            self.timings.forces = time.perf_counter() - t0
+        self._record(prep, after, pushes)
+
+    def _record(self, prep: PreparedBatch, after: np.ndarray, pushes: _Pushes) -> None:
+        """Each grasp's outcome from the trajectory's end and its six pushes, as on the CPU."""
         from dexonomy_plugins.validate_mjwarp import kernels as kern
 
-        tm = self.timings
-        tm.prepare = prep.seconds
-        mjm = prep.model
-        G, T = len(self.starts), len(prep.waypoint_of_step)
-        a, v = scene.object_qpos_adr, scene.object_dof_adr
-        sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)
-        state_size = mujoco.mj_stateSize(mjm, sig)
-        with wp.ScopedDevice(self.device):
-            t0 = time.perf_counter()
-            m = self.mjw.put_model(mjm)
-            m.opt.warn_overflow = int(mjw.OverflowType.BADQACC)  # detect it, print nothing else
-
-            def per_world(rows: np.ndarray) -> None:  # simulated world s reads row s % len(rows)
-                for name, value in prep.fields.items():
-                    dtype = getattr(m, name).dtype
-                    setattr(m, name, wp.array(value[rows].astype(np.float32), dtype=dtype))
-
-            per_world(np.arange(G))
-            d = self._data(mjm, G)
-            d.qpos.assign(prep.qpos)
-            d.mocap_pos.assign(prep.mocap_pos)
-            d.mocap_quat.assign(prep.mocap_quat)
-            d.ctrl.assign(prep.ctrl)
-            sched = [wp.array(x, dtype=float) for x in (prep.pos, prep.quat, prep.targets)]
-            of_step = wp.array(prep.waypoint_of_step, dtype=int)
-            tick = wp.zeros(1, dtype=int)
-            tm.upload = time.perf_counter() - t0
-
-            t0 = time.perf_counter()
-
-            def trajectory_step() -> None:
-                wp.launch(
-                    kern.set_targets,
-                    dim=G,
-                    inputs=[tick, scene.root_mocap_id, of_step, *sched],
-                    outputs=[d.mocap_pos, d.mocap_quat, d.ctrl],
-                )
-                mjw.step(m, d)
-                wp.launch(kern.advance, dim=1, inputs=[tick])
-
-            _StepLoop(wp, self.device, trajectory_step, tm, cfg.cuda_graphs).run(T)
-            tm.world_steps += G * T
-            self._check_overflow(d, "trajectory")
-            state = wp.zeros((G, state_size), dtype=float)
-            mjw.get_state(m, d, state, sig)
-            after = d.qpos.numpy()[:, a : a + 7].astype(np.float64)
-            start_pose = prep.obj_pose
-            del d
-            tm.trajectory = time.perf_counter() - t0
-
-            t0 = time.perf_counter()
-            W = 6 * G
-            d = self._data(mjm, W)
-            mjw.set_state(m, d, wp.array(np.tile(state.numpy(), (6, 1)), dtype=float), sig)
-            xfrc = np.zeros((W, mjm.nbody, 6), dtype=np.float32)
-            xfrc[:, scene.object_body_id, :3] = np.repeat(
-                _UNIT * scene.object_mass * cfg.force_per_kg, G, axis=0
-            )
-            d.xfrc_applied.assign(xfrc)
-            total = round(cfg.duration_s / cfg.timestep)
-            dt = cfg.timestep
-            window = max(1, round(cfg.rest_window_s / dt))
-            lim = wp.array(
-                [
-                    cfg.max_displacement_m**2,
-                    math.cos(cfg.max_rotation_rad / 2),
-                    cfg.rest_linear_speed**2,
-                    cfg.rest_angular_speed**2,
-                    cfg.rest_safety * cfg.max_displacement_m,
-                    cfg.rest_safety * cfg.max_rotation_rad,
-                    dt,
-                ],
-                dtype=float,
-            )
-            ints = wp.array(
-                [
-                    total,
-                    cfg.check_every * cfg.substeps,
-                    round(cfg.rest_min_s / dt),
-                    max(1, window // 4),
-                    window,
-                    int(cfg.early_exit),
-                    int(cfg.stop_on_failure),
-                ],
-                dtype=int,
-            )
-            start = wp.array(np.tile(start_pose, (6, 1)).astype(np.float32), dtype=float)
-            status = wp.zeros(W, dtype=int)
-            worst_d2 = wp.zeros(W, dtype=float)
-            worst_dot = wp.ones(W, dtype=float)
-            last_d2 = wp.zeros(W, dtype=float)
-            rest_since = wp.full(W, -1, dtype=int)
-            steps = wp.zeros(W, dtype=int)
-            early = wp.zeros(W, dtype=int)
-            badqacc = int(mjw.OverflowType.BADQACC)
-            tick.zero_()
-            world_np = np.arange(W, dtype=np.int32)
-            world = wp.array(world_np, dtype=int)
-            sim = {"d": d, "world": world}
-
-            def force_step() -> None:
-                dd = sim["d"]
-                mjw.step(m, dd)
-                wp.launch(kern.advance, dim=1, inputs=[tick])
-                wp.launch(
-                    kern.check,
-                    dim=dd.nworld,
-                    inputs=[
-                        tick,
-                        G,
-                        sim["world"],
-                        dd.qpos,
-                        dd.qvel,
-                        dd.overflow,
-                        badqacc,
-                        a,
-                        v,
-                        start,
-                        lim,
-                        ints,
-                    ],
-                    outputs=[status, worst_d2, worst_dot, last_d2, rest_since, steps, early],
-                )
-
-            loop = _StepLoop(wp, self.device, force_step, tm, cfg.cuda_graphs)
-            tm.worlds.append(W)
-            done = 0
-            while done < total:
-                n = min(_CHECK_ACTIVE_EVERY, total - done)
-                loop.run(n)
-                done += n
-                tm.world_steps += n * len(world_np)
-                running = status.numpy()[world_np] == kern.RUNNING
-                if not running.any():
-                    break
-                finished = len(world_np) - int(running.sum())
-                if cfg.compact_below > 0 and finished >= max(1.0, cfg.compact_below * len(world_np)):
-                    self._check_overflow(sim["d"], "forces")
-                    full = wp.zeros((len(world_np), state_size), dtype=float)
-                    mjw.get_state(m, sim["d"], full, sig)
-                    keep = np.flatnonzero(running)
-                    world_np = world_np[keep]
-                    per_world(world_np % G)
-                    small = self._data(mjm, len(world_np))
-                    mjw.set_state(m, small, wp.array(full.numpy()[keep], dtype=float), sig)
-                    sim["d"], sim["world"] = small, wp.array(world_np, dtype=int)
-                    loop = _StepLoop(wp, self.device, force_step, tm, cfg.cuda_graphs)
-                    tm.compactions += 1
-                    tm.worlds.append(len(world_np))
-            self._check_overflow(sim["d"], "forces")
-            st = status.numpy().reshape(6, G).T
-            wd2 = worst_d2.numpy().astype(np.float64).reshape(6, G).T
-            wdot = worst_dot.numpy().astype(np.float64).reshape(6, G).T
-            ld2 = last_d2.numpy().astype(np.float64).reshape(6, G).T
-            n_steps = steps.numpy().reshape(6, G).T
-            ex = early.numpy().reshape(6, G).T.astype(bool)
-            tm.forces = time.perf_counter() - t0
-        for g, start_of in enumerate(self.starts):
-            out = start_of.outcome
-            out.approach_displacement = float(np.linalg.norm(after[g, :3] - start_pose[g, :3]))
-            out.steps = T
+        cfg = self.config
+        for g, start in enumerate(self.starts):
+            out = start.outcome
+            out.approach_displacement = float(np.linalg.norm(after[g, :3] - prep.obj_pose[g, :3]))
+            out.steps = len(prep.waypoint_of_step)
             for k, name in enumerate(DIRECTIONS):
-                if st[g, k] == kern.STOPPED:
+                if pushes.status[g, k] == kern.STOPPED:
                     break
-                stable = st[g, k] in (kern.HELD, kern.EXCEEDED)
+                stable = pushes.status[g, k] in (kern.HELD, kern.EXCEEDED)
                 if stable:
-                    disp, rot = math.sqrt(wd2[g, k]), 2.0 * math.acos(min(1.0, wdot[g, k]))
+                    disp = math.sqrt(pushes.worst_d2[g, k])
+                    rot = 2.0 * math.acos(min(1.0, pushes.worst_dot[g, k]))
                     out.displacement[k], out.rotation[k] = disp, rot
-                    out.final_displacement[k], out.early_exit[k] = math.sqrt(ld2[g, k]), ex[g, k]
+                    out.final_displacement[k] = math.sqrt(pushes.last_d2[g, k])
+                    out.early_exit[k] = pushes.early[g, k]
                 else:
                     disp = rot = math.nan
-                out.steps += int(n_steps[g, k])
+                out.steps += int(pushes.steps[g, k])
                 failure, text = direction_failure(cfg, name, disp, rot, stable)
                 if failure and out.success:
                     out.success, out.filter, out.failed_direction, out.reason = False, failure, name, text
                 if failure and cfg.stop_on_failure:
                     break
+
+
+@dataclass
+class _Pushes:
+    """Per grasp and direction (G, 6): world status, largest squared displacement, smallest
+    quaternion dot (rotation), last squared displacement, steps, early exit."""
+
+    status: np.ndarray
+    worst_d2: np.ndarray
+    worst_dot: np.ndarray
+    last_d2: np.ndarray
+    steps: np.ndarray
+    early: np.ndarray
+
+
+class _OnDevice:
+    """One batch's model and data on the Warp device (inside its ``ScopedDevice``), and the two
+    phases of the protocol on them."""
+
+    def __init__(self, batch: WarpBatch, prep: PreparedBatch) -> None:
+        import mujoco
+
+        self.wp, self.mjw, self.cfg, self.tm = batch.wp, batch.mjw, batch.config, batch.timings
+        self.batch, self.prep, self.scene, self.mjm = batch, prep, prep.scene, prep.model
+        self.G = len(batch.starts)
+        self.sig = int(mujoco.mjtState.mjSTATE_INTEGRATION)
+        self.state_size = mujoco.mj_stateSize(self.mjm, self.sig)
+        self.m = self.mjw.put_model(self.mjm)
+        self.m.opt.warn_overflow = int(self.mjw.OverflowType.BADQACC)  # detect it, print nothing else
+        self.per_world(np.arange(self.G))
+        self.tick = self.wp.zeros(1, dtype=int)
+
+    def per_world(self, rows: np.ndarray) -> None:
+        """Set the per-world model fields: simulated world s reads ``fields[rows[s]]``."""
+        for name, value in self.prep.fields.items():
+            dtype = getattr(self.m, name).dtype
+            setattr(self.m, name, self.wp.array(value[rows].astype(np.float32), dtype=dtype))
+
+    def _loop(self, step: Callable[[], None]) -> _StepLoop:
+        return _StepLoop(self.wp, self.batch.device, step, self.tm, self.cfg.cuda_graphs)
+
+    def trajectory(self) -> tuple[Any, np.ndarray]:
+        """Pre-grasp → grasp → squeeze in G worlds; the end state (G, S) on the device and the
+        object poses (G, 7) there."""
+        from dexonomy_plugins.validate_mjwarp import kernels as kern
+
+        wp, mjw, m, prep, G = self.wp, self.mjw, self.m, self.prep, self.G
+        d = self.batch._data(self.mjm, G)
+        d.qpos.assign(prep.qpos)
+        d.mocap_pos.assign(prep.mocap_pos)
+        d.mocap_quat.assign(prep.mocap_quat)
+        d.ctrl.assign(prep.ctrl)
+        sched = [wp.array(x, dtype=float) for x in (prep.pos, prep.quat, prep.targets)]
+        of_step = wp.array(prep.waypoint_of_step, dtype=int)
+
+        def step() -> None:
+            wp.launch(
+                kern.set_targets,
+                dim=G,
+                inputs=[self.tick, self.scene.root_mocap_id, of_step, *sched],
+                outputs=[d.mocap_pos, d.mocap_quat, d.ctrl],
+            )
+            mjw.step(m, d)
+            wp.launch(kern.advance, dim=1, inputs=[self.tick])
+
+        T = len(prep.waypoint_of_step)
+        self._loop(step).run(T)
+        self.tm.world_steps += G * T
+        self.batch._check_overflow(d, "trajectory")
+        state = wp.zeros((G, self.state_size), dtype=float)
+        mjw.get_state(m, d, state, self.sig)
+        a = self.scene.object_qpos_adr
+        return state, d.qpos.numpy()[:, a : a + 7].astype(np.float64)
+
+    def _limits(self) -> tuple[Any, Any]:
+        """The check kernel's float and int settings."""
+        cfg, dt = self.cfg, self.cfg.timestep
+        window = max(1, round(cfg.rest_window_s / dt))
+        floats = [
+            cfg.max_displacement_m**2,
+            math.cos(cfg.max_rotation_rad / 2),
+            cfg.rest_linear_speed**2,
+            cfg.rest_angular_speed**2,
+            cfg.rest_safety * cfg.max_displacement_m,
+            cfg.rest_safety * cfg.max_rotation_rad,
+            dt,
+        ]
+        ints = [
+            round(cfg.duration_s / dt),
+            cfg.check_every * cfg.substeps,
+            round(cfg.rest_min_s / dt),
+            max(1, window // 4),
+            window,
+            int(cfg.early_exit),
+            int(cfg.stop_on_failure),
+        ]
+        return self.wp.array(floats, dtype=float), self.wp.array(ints, dtype=int)
+
+    def forces(self, state: Any) -> _Pushes:
+        """The six pushes of every grasp from its trajectory's end state, 6 G worlds; finished
+        worlds compacted away once they are ``compact_below`` of those still simulated."""
+        from dexonomy_plugins.validate_mjwarp import kernels as kern
+
+        wp, mjw, m, cfg, scene, G = self.wp, self.mjw, self.m, self.cfg, self.scene, self.G
+        W = 6 * G
+        d = self.batch._data(self.mjm, W)
+        mjw.set_state(m, d, wp.array(np.tile(state.numpy(), (6, 1)), dtype=float), self.sig)
+        xfrc = np.zeros((W, self.mjm.nbody, 6), dtype=np.float32)
+        xfrc[:, scene.object_body_id, :3] = np.repeat(_UNIT * scene.object_mass * cfg.force_per_kg, G, axis=0)
+        d.xfrc_applied.assign(xfrc)
+        lim, ints = self._limits()
+        total = round(cfg.duration_s / cfg.timestep)
+        start = wp.array(np.tile(self.prep.obj_pose, (6, 1)).astype(np.float32), dtype=float)
+        status, steps, early = (wp.zeros(W, dtype=int) for _ in range(3))
+        worst_d2, last_d2, worst_dot = (
+            wp.zeros(W, dtype=float),
+            wp.zeros(W, dtype=float),
+            wp.ones(W, dtype=float),
+        )
+        rest_since = wp.full(W, -1, dtype=int)
+        badqacc = int(mjw.OverflowType.BADQACC)
+        a, v = scene.object_qpos_adr, scene.object_dof_adr
+        self.tick.zero_()
+        world_np = np.arange(W, dtype=np.int32)
+        sim = {"d": d, "world": wp.array(world_np, dtype=int)}
+
+        def step() -> None:
+            dd = sim["d"]
+            mjw.step(m, dd)
+            wp.launch(kern.advance, dim=1, inputs=[self.tick])
+            wp.launch(
+                kern.check,
+                dim=dd.nworld,
+                inputs=[
+                    self.tick,
+                    G,
+                    sim["world"],
+                    dd.qpos,
+                    dd.qvel,
+                    dd.overflow,
+                    badqacc,
+                    a,
+                    v,
+                    start,
+                    lim,
+                    ints,
+                ],
+                outputs=[status, worst_d2, worst_dot, last_d2, rest_since, steps, early],
+            )
+
+        loop = self._loop(step)
+        self.tm.worlds.append(W)
+        done = 0
+        while done < total:
+            n = min(_CHECK_ACTIVE_EVERY, total - done)
+            loop.run(n)
+            done += n
+            self.tm.world_steps += n * len(world_np)
+            running = status.numpy()[world_np] == kern.RUNNING
+            if not running.any():
+                break
+            finished = len(world_np) - int(running.sum())
+            if cfg.compact_below > 0 and finished >= max(1.0, cfg.compact_below * len(world_np)):
+                world_np = self._compact(sim, world_np, np.flatnonzero(running))
+                loop = self._loop(step)
+        self.batch._check_overflow(sim["d"], "forces")
+
+        def per_grasp(x: Any, dtype: Any = np.float64) -> np.ndarray:
+            return x.numpy().astype(dtype).reshape(6, G).T
+
+        return _Pushes(
+            status=per_grasp(status, np.int64),
+            worst_d2=per_grasp(worst_d2),
+            worst_dot=per_grasp(worst_dot),
+            last_d2=per_grasp(last_d2),
+            steps=per_grasp(steps, np.int64),
+            early=per_grasp(early, bool),
+        )
+
+    def _compact(self, sim: dict[str, Any], world_np: np.ndarray, keep: np.ndarray) -> np.ndarray:
+        """Move the simulated worlds ``keep`` into a smaller batch (``sim`` updated); returns
+        the batch worlds they are."""
+        wp, mjw, m = self.wp, self.mjw, self.m
+        self.batch._check_overflow(sim["d"], "forces")
+        full = wp.zeros((len(world_np), self.state_size), dtype=float)
+        mjw.get_state(m, sim["d"], full, self.sig)
+        world_np = world_np[keep]
+        self.per_world(world_np % self.G)
+        small = self.batch._data(self.mjm, len(world_np))
+        mjw.set_state(m, small, wp.array(full.numpy()[keep], dtype=float), self.sig)
+        sim["d"], sim["world"] = small, wp.array(world_np, dtype=int)
+        self.tm.compactions += 1
+        self.tm.worlds.append(len(world_np))
+        return world_np
