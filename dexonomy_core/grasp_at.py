@@ -147,9 +147,9 @@ class GraspAtSession:
         in_obj = (self._template_points[name] - pose[:3]) @ quat_to_matrix(pose[3:])  # R^T (p - t)
         return float(np.linalg.norm(in_obj - point_m, axis=1).min())
 
-    def types(self) -> list[Any]:
-        """The grasp types this hand has templates for."""
-        return [t for t in self.taxonomy.types if self.library.of_types([t.slug])]
+    def types(self) -> list[str]:
+        """The grasp-type slugs this hand has templates for (``fingertip`` included)."""
+        return sorted({t.grasp_type for t in self.library})
 
     def grasp_at(
         self,
@@ -190,7 +190,7 @@ class GraspAtSession:
         if not templates:
             raise ConfigError(
                 f"hand {self.hand.name} has no template of {grasp_type}",
-                f"pick a type it has: {', '.join(t.slug for t in self.types())}",
+                f"pick a type it has: {', '.join(self.types())}",
             )
         point = np.asarray(point, dtype=np.float64).reshape(3)
         if not (np.isfinite(point).all() and scale > 0 and radius_m > 0):
