@@ -200,44 +200,24 @@ def shape_changes(repairs: list[Repair], quality: dict[str, float], vertices_in:
     return out
 
 
-def prepare_object(
-    source: str | Path,
-    objects_dir: str | Path,
-    object_id: str,
-    params: PrepareParams | None = None,
-    source_sha256: str | None = None,
-    accept_repairs: bool = False,
-) -> dict[str, Any]:
-    """Run the whole pipeline on one source file and publish ``objects_dir/<object_id>/``.
+@dataclass
+class _Normalised:
+    """A source mesh repaired and normalised (AABB centre at the origin, diagonal 2)."""
 
-    Args:
-        source: a mesh file.
-        objects_dir: the objects folder (created if needed).
-        object_id: the folder name to publish under.
-        params: preparation parameters (defaults if None).
-        source_sha256: the source's hash if already known.
-        accept_repairs: keep an object whose repairs change its shape past the thresholds
-            (:func:`shape_changes`); by default it is refused, naming them.
+    vertices: np.ndarray
+    faces: np.ndarray
+    repairs: list[Repair]
+    source_stats: dict[str, Any]
+    centre: np.ndarray
+    scale: float
+    diagonal: float
+    units: str
 
-    Returns:
-        A summary: ``id``, ``status`` ("ok"), ``pieces``, ``faces``, ``volume``, ``seconds``,
-        ``peak_rss_mb``, ``quality``.
 
-    Raises:
-        ObjectError: the source was refused; the message says why.
-    """
-    from dexonomy_core.objects.cache import file_sha256, params_hash
-    from dexonomy_core.objects.decompose import convex_decomposition
-    from dexonomy_core.objects.mesh_io import load_source_mesh, write_obj
+def _load_and_normalise(source: Path, params: PrepareParams, timings: dict[str, float]) -> _Normalised:
+    """Load, repair (decimating a huge source first), normalise; guess the file's units."""
+    from dexonomy_core.objects.mesh_io import load_source_mesh
     from dexonomy_core.objects.repair import repair_mesh
-    from dexonomy_core.objects.surface import build_query_surface, surface_stats
-
-    params = params or PrepareParams()
-    source = Path(source)
-    objects_dir = Path(objects_dir)
-    started = time.perf_counter()
-    timings: dict[str, float] = {}
-    sha = source_sha256 or file_sha256(source)
 
     t0 = time.perf_counter()
     raw_vertices, raw_faces = load_source_mesh(source)
@@ -273,18 +253,176 @@ def prepare_object(
                 f"({diagonal / 1000:.4g} m); the prepared object is normalised, so only the record changes",
             )
         )
-    normalised = (vertices - centre) * scale
     timings["repair"] = time.perf_counter() - t0
+    return _Normalised(
+        (vertices - centre) * scale, faces, repairs, repaired.stats, centre, scale, diagonal, units
+    )
+
+
+def _write_meshes(
+    tmp: Path,
+    object_id: str,
+    mesh: _Normalised,
+    surface: Any,
+    pieces: list[Any],
+    props: dict[str, Any],
+    obb: Any,
+) -> None:
+    """The object folder's meshes, URDF, MJCF and DexGraspBench info, into ``tmp``."""
+    from dexonomy_core.objects.mesh_io import write_obj
+
+    for sub in ("info", "mesh", layout.PIECES_DIR, "mjcf"):
+        (tmp / sub).mkdir(parents=True, exist_ok=True)
+    write_obj(
+        tmp / layout.MESH_NORMALIZED,
+        mesh.vertices,
+        mesh.faces,
+        header=f"{object_id}: cleaned source, normalised frame",
+    )
+    write_obj(
+        tmp / layout.MESH_SIMPLIFIED,
+        surface.vertices,
+        surface.faces,
+        header=f"{object_id}: query surface",
+    )
+    piece_names = []
+    all_v, all_f, offset = [], [], 0
+    for k, (pv, pf) in enumerate(pieces):
+        write_obj(tmp / layout.piece_path(k), pv, pf, header=f"{object_id}: convex piece {k}")
+        piece_names.append(layout.PIECE_PATTERN.format(k=k))
+        all_v.append(pv)
+        all_f.append(pf + offset)
+        offset += len(pv)
+    write_obj(
+        tmp / layout.MESH_COACD,
+        np.concatenate(all_v),
+        np.concatenate(all_f),
+        header=f"{object_id}: convex pieces",
+    )
+    (tmp / layout.URDF).write_text(layout.urdf_xml(object_id, [f"meshes/{n}" for n in piece_names], props))
+    (tmp / layout.MJCF).write_text(layout.mjcf_xml(object_id, piece_names, props, meshdir="../urdf/meshes"))
+    layout.write_json(
+        tmp / layout.INFO_SIMPLIFIED,
+        {
+            "mass": props["mass"],
+            "density": 1.0,
+            "scale": 1.0,
+            "gravity_center": props["center_of_mass"],
+            "obb": obb["corners"],
+        },
+    )
+
+
+def _prepared_info(
+    object_id: str,
+    source: Path,
+    sha: str,
+    mesh: _Normalised,
+    changes: list[str],
+    stats: dict[str, Any],
+    surface: Any,
+    n_pieces: int,
+    props: dict[str, Any],
+    obb: Any,
+    params: PrepareParams,
+    timings: dict[str, float],
+) -> dict[str, Any]:
+    """``info/prepared.json``: where the object came from, what was done to it, its quality."""
+    from dexonomy_core.objects.cache import params_hash
+
+    src = mesh.source_stats
+    return {
+        "schema_version": layout.SCHEMA_VERSION,
+        "id": object_id,
+        "source": {
+            "path": str(source.resolve()),
+            "sha256": sha,
+            "bytes": source.stat().st_size,
+            "vertices": src["vertices_in"],
+            "faces": src["faces_in"],
+            "shells": src["shells"],
+            "boundary_edges": src["boundary_edges"],
+            "nonmanifold_edges": src["nonmanifold_edges"],
+        },
+        "normalisation": {
+            "rule": "p_normalised = (p_source - center) * scale",
+            "center": mesh.centre.tolist(),
+            "scale": mesh.scale,
+            "source_diagonal": mesh.diagonal,
+            "units_guess": mesh.units,
+        },
+        "repairs": [r.to_json() for r in mesh.repairs],
+        "accepted_shape_changes": changes,
+        "query_surface": {
+            **stats,
+            "genus": surface.genus,
+            "grid_h": surface.grid_h,
+            "target_vertices": surface.target_vertices,
+            "dropped_volume_fraction": surface.dropped_volume_fraction,
+        },
+        "decomposition": {"pieces": n_pieces, "tool": "coacd"},
+        "mass_properties": props,
+        "obb": obb,
+        "quality": {
+            **surface.quality,
+            "volume_winding": surface.volume_winding,
+            "volume_winding_se": surface.volume_winding_se,
+        },
+        "tools": tool_versions(),
+        "params": params.to_json(),
+        "params_hash": params_hash(params.to_json()),
+        "timings_s": {k: round(v, 4) for k, v in timings.items()},
+    }
+
+
+def prepare_object(
+    source: str | Path,
+    objects_dir: str | Path,
+    object_id: str,
+    params: PrepareParams | None = None,
+    source_sha256: str | None = None,
+    accept_repairs: bool = False,
+) -> dict[str, Any]:
+    """Run the whole pipeline on one source file and publish ``objects_dir/<object_id>/``.
+
+    Args:
+        source: a mesh file.
+        objects_dir: the objects folder (created if needed).
+        object_id: the folder name to publish under.
+        params: preparation parameters (defaults if None).
+        source_sha256: the source's hash if already known.
+        accept_repairs: keep an object whose repairs change its shape past the thresholds
+            (:func:`shape_changes`); by default it is refused, naming them.
+
+    Returns:
+        A summary: ``id``, ``status`` ("ok"), ``pieces``, ``faces``, ``volume``, ``seconds``,
+        ``peak_rss_mb``, ``quality``.
+
+    Raises:
+        ObjectError: the source was refused; the message says why.
+    """
+    from dexonomy_core.objects.cache import file_sha256
+    from dexonomy_core.objects.decompose import convex_decomposition
+    from dexonomy_core.objects.surface import build_query_surface, surface_stats
+
+    params = params or PrepareParams()
+    source = Path(source)
+    objects_dir = Path(objects_dir)
+    started = time.perf_counter()
+    timings: dict[str, float] = {}
+    sha = source_sha256 or file_sha256(source)
+    mesh = _load_and_normalise(source, params, timings)
+    repairs = mesh.repairs
 
     try:
-        surface = build_query_surface(normalised, faces, params, name=str(source))
+        surface = build_query_surface(mesh.vertices, mesh.faces, params, name=str(source))
     except ObjectError as exc:
         nonfinite = [r for r in repairs if r.kind == "nonfinite_vertices"]
         if nonfinite:  # the refusal may be the NaN drop's doing: say so
             raise ObjectError(f"{exc.what} (after: {nonfinite[0].detail})", exc.fix) from None
         raise
     repairs.extend(surface.repairs)
-    changes = shape_changes(repairs, surface.quality, repaired.stats["vertices_in"])
+    changes = shape_changes(repairs, surface.quality, mesh.source_stats["vertices_in"])
     if changes and not accept_repairs:
         raise ObjectError(
             f"{source}: the repairs change the shape: {'; '.join(changes)}",
@@ -308,97 +446,14 @@ def prepare_object(
     objects_dir.mkdir(parents=True, exist_ok=True)
     tmp = layout.new_tmp_dir(objects_dir, object_id)
     try:
-        for sub in ("info", "mesh", layout.PIECES_DIR, "mjcf"):
-            (tmp / sub).mkdir(parents=True, exist_ok=True)
-        write_obj(
-            tmp / layout.MESH_NORMALIZED,
-            normalised,
-            faces,
-            header=f"{object_id}: cleaned source, normalised frame",
-        )
-        write_obj(
-            tmp / layout.MESH_SIMPLIFIED,
-            surface.vertices,
-            surface.faces,
-            header=f"{object_id}: query surface",
-        )
-        piece_names = []
-        all_v, all_f, offset = [], [], 0
-        for k, (pv, pf) in enumerate(pieces):
-            write_obj(tmp / layout.piece_path(k), pv, pf, header=f"{object_id}: convex piece {k}")
-            piece_names.append(layout.PIECE_PATTERN.format(k=k))
-            all_v.append(pv)
-            all_f.append(pf + offset)
-            offset += len(pv)
-        write_obj(
-            tmp / layout.MESH_COACD,
-            np.concatenate(all_v),
-            np.concatenate(all_f),
-            header=f"{object_id}: convex pieces",
-        )
-        (tmp / layout.URDF).write_text(
-            layout.urdf_xml(object_id, [f"meshes/{n}" for n in piece_names], props)
-        )
-        (tmp / layout.MJCF).write_text(
-            layout.mjcf_xml(object_id, piece_names, props, meshdir="../urdf/meshes")
-        )
-        layout.write_json(
-            tmp / layout.INFO_SIMPLIFIED,
-            {
-                "mass": props["mass"],
-                "density": 1.0,
-                "scale": 1.0,
-                "gravity_center": props["center_of_mass"],
-                "obb": obb["corners"],
-            },
-        )
+        _write_meshes(tmp, object_id, mesh, surface, pieces, props, obb)
         timings["write"] = time.perf_counter() - t0
         seconds = time.perf_counter() - started
         peak_rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-        info = {
-            "schema_version": layout.SCHEMA_VERSION,
-            "id": object_id,
-            "source": {
-                "path": str(source.resolve()),
-                "sha256": sha,
-                "bytes": source.stat().st_size,
-                "vertices": repaired.stats["vertices_in"],
-                "faces": repaired.stats["faces_in"],
-                "shells": repaired.stats["shells"],
-                "boundary_edges": repaired.stats["boundary_edges"],
-                "nonmanifold_edges": repaired.stats["nonmanifold_edges"],
-            },
-            "normalisation": {
-                "rule": "p_normalised = (p_source - center) * scale",
-                "center": centre.tolist(),
-                "scale": scale,
-                "source_diagonal": diagonal,
-                "units_guess": units,
-            },
-            "repairs": [r.to_json() for r in repairs],
-            "accepted_shape_changes": changes,
-            "query_surface": {
-                **stats,
-                "genus": surface.genus,
-                "grid_h": surface.grid_h,
-                "target_vertices": surface.target_vertices,
-                "dropped_volume_fraction": surface.dropped_volume_fraction,
-            },
-            "decomposition": {"pieces": len(pieces), "tool": "coacd"},
-            "mass_properties": props,
-            "obb": obb,
-            "quality": {
-                **surface.quality,
-                "volume_winding": surface.volume_winding,
-                "volume_winding_se": surface.volume_winding_se,
-            },
-            "tools": tool_versions(),
-            "params": params.to_json(),
-            "params_hash": params_hash(params.to_json()),
-            "timings_s": {k: round(v, 4) for k, v in timings.items()},
-            "seconds": round(seconds, 3),
-            "peak_rss_mb": round(peak_rss_mb, 1),
-        }
+        info = _prepared_info(
+            object_id, source, sha, mesh, changes, stats, surface, len(pieces), props, obb, params, timings
+        )
+        info.update(seconds=round(seconds, 3), peak_rss_mb=round(peak_rss_mb, 1))
         layout.write_json(tmp / layout.INFO_PREPARED, info)
         layout.publish(tmp, objects_dir / object_id)
     except BaseException:
