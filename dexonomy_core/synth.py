@@ -271,7 +271,6 @@ def synthesize(
     from dexonomy_core.objects.folder import prepared_object_records
     from dexonomy_core.pipeline import Pipeline
     from dexonomy_core.stages import RunContext
-    from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_types
     from dexonomy_core.templates import TemplateLibrary
     from dexonomy_core.versions import versions
 
@@ -286,37 +285,14 @@ def synthesize(
 
     hand = load_hand(config.hand, hands=regs.hands)
     _check_scales_fit(config.scales, hand)
-    types = resolve_grasp_types(config.types, taxonomy=default_taxonomy(regs.taxonomy))
-    slugs = [t.slug for t in types]
     library = TemplateLibrary(hand, taxonomy=regs.taxonomy)
-    annotated = library.of_types(slugs)
-    if not annotated:
-        raise ConfigError(
-            f"hand {hand.name} has no template of {', '.join(slugs)}",
-            "author one with `dexonomy templates new`, or pick a type `dexonomy templates list` shows",
-        )
-    # a group (all, power, ...) or a list means the types of it this hand has templates for
-    skipped_types = [s for s in slugs if not library.of_types([s])]
-    slugs = [s for s in slugs if s not in skipped_types]
+    slugs, skipped_types = _types_with_templates(config, regs, library)
     objects = prepared_object_records(
         Path(config.objects_dir), ",".join(config.objects) if config.objects else None
     )
     objects_dir = Path(config.objects_dir).resolve()
-
-    per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))
-    names = config.stage_names()
-    stages = [
-        regs.stages.get_stage("align", names["align"])(  # the device now: a missing GPU fails first
-            {"device": config.device, "dedup_max_per_group": per_epoch, **config.align}
-        ),
-        regs.stages.get_stage("refine", names["refine"])(dict(config.refine)),
-        regs.stages.get_stage("validate", names["validate"])(
-            {"friction": config.friction, "jobs": config.jobs, **config.validate_}
-        ),
-    ]
+    stages = _build_stages(config, regs)
     evolving = config.evolve
-    if evolving:  # an unknown evolver is an error, not a run that silently never evolves
-        stages.append(regs.stages.get_stage("evolve", names["evolve"])(dict(config.evolve_config)))
     run = RunInfo(run_id=out.name, run_dir=out, seed=config.seed, config=record)
     context = RunContext(
         hand=hand,
@@ -400,6 +376,41 @@ def unit_groups(
         groups[-1].append(unit)
         attempts += config.attempts_in_epoch(epoch)
     return groups
+
+
+def _types_with_templates(config: SynthConfig, regs: Any, library: Any) -> tuple[list[str], list[str]]:
+    """The run's type slugs this hand has templates for, and those it has none for (a group
+    such as ``power`` or a list means the types of it the hand has); an error if none."""
+    from dexonomy_core.taxonomy import default_taxonomy, resolve_grasp_types
+
+    slugs = [t.slug for t in resolve_grasp_types(config.types, taxonomy=default_taxonomy(regs.taxonomy))]
+    if not library.of_types(slugs):
+        raise ConfigError(
+            f"hand {library.hand.name} has no template of {', '.join(slugs)}",
+            "author one with `dexonomy templates new`, or pick a type `dexonomy templates list` shows",
+        )
+    skipped = [s for s in slugs if not library.of_types([s])]
+    return [s for s in slugs if s not in skipped], skipped
+
+
+def _build_stages(config: SynthConfig, regs: Any) -> list[Any]:
+    """The run's align, refine, validate (and evolve) stages, built from the config; the
+    aligner first, so that a missing GPU is the first error."""
+    per_epoch = max(config.attempts_in_epoch(e) for e in range(config.epochs))
+    names = config.stage_names()
+    get = regs.stages.get_stage
+    stages = [
+        get("align", names["align"])(
+            {"device": config.device, "dedup_max_per_group": per_epoch, **config.align}
+        ),
+        get("refine", names["refine"])(dict(config.refine)),
+        get("validate", names["validate"])(
+            {"friction": config.friction, "jobs": config.jobs, **config.validate_}
+        ),
+    ]
+    if config.evolve:  # an unknown evolver is an error, not a run that silently never evolves
+        stages.append(get("evolve", names["evolve"])(dict(config.evolve_config)))
+    return stages
 
 
 def _run_group(
