@@ -262,16 +262,18 @@ def write_result(
     point: Any,
     grasp_type: str,
     scale: float,
+    objects_dir: str | Path | None = None,
 ) -> Path:
     """Write a call's attempts as a dataset folder of ``synth``'s schema (one unit), the click
-    and the ranked grasp ids in its manifest's meta; returns the folder."""
+    and the ranked grasp ids in its manifest's meta (``objects_dir``: where the object lies,
+    for the exports); returns the folder."""
     from dexonomy_core.dataset import DatasetWriter
     from dexonomy_core.dataset.schema import UnitKey
 
     out = Path(out)
     if out.exists() and any(out.iterdir()):
         raise ConfigError(f"{out} is not empty", "give a new folder for the grasps")
-    meta = {
+    meta: dict[str, Any] = {
         "hand": hand,
         "type": {"given": grasp_type},
         "grasp_at": {
@@ -286,6 +288,8 @@ def write_result(
             "rounds": result.rounds,
         },
     }
+    if objects_dir is not None:
+        meta["objects_dir"] = str(Path(objects_dir).resolve())
     with DatasetWriter(out, meta=meta, flush_units=1) as writer:
         writer.add_unit(UnitKey(object_id, scale, 0), result.attempts, stats={})
     return out

@@ -49,7 +49,16 @@ def grasp_at_command(
         found = session.grasp_at(
             obj.name, xyz, grasp_type, scale=scale, radius_m=radius, budget_s=budget_s, count=count, seed=seed
         )
-    write_result(out, found, hand=hand, object_id=obj.name, point=xyz, grasp_type=grasp_type, scale=scale)
+    write_result(
+        out,
+        found,
+        hand=hand,
+        object_id=obj.name,
+        point=xyz,
+        grasp_type=grasp_type,
+        scale=scale,
+        objects_dir=obj.parent,
+    )
     first = f"{found.seconds_to_first:.2f} s" if found.seconds_to_first is not None else "none"
     near = ", ".join(f"{d * 1000:.1f}" for d in found.distances_m) or "-"
     typer.echo(

@@ -84,7 +84,9 @@ def test_the_command_writes_a_dataset_of_synths_schema(tmp_path: Path, demo_obje
     assert done.returncode == 0, done.stderr
     assert "validated grasp(s)" in done.stdout
     run = load_run(out)
-    meta = json.loads((out / "dataset" / "manifest.json").read_text())["meta"]["grasp_at"]
+    run_meta = json.loads((out / "dataset" / "manifest.json").read_text())["meta"]
+    assert run_meta["objects_dir"] == str(demo_objects.resolve())
+    meta = run_meta["grasp_at"]
     assert meta["object_id"] == "cylinder" and np.allclose(meta["point"], point)
     ids = {g.id for g in run.grasps()}
     assert meta["best"] and set(meta["best"]) <= ids
