@@ -87,13 +87,35 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
     Raises:
         ObjectError: nothing usable is left, or the mesh is flat (it encloses no volume).
     """
-    import trimesh
-
     vertices = np.asarray(vertices, dtype=np.float64)
     faces = np.asarray(faces, dtype=np.int64)
     repairs: list[Repair] = []
     stats: dict[str, Any] = {"vertices_in": len(vertices), "faces_in": len(faces)}
+    faces = _drop_nonfinite(vertices, faces, repairs, name)
+    after_nan = (
+        f" once the {repairs[0].count} NaN/inf vertices and their triangles are dropped" if repairs else ""
+    )
+    lo, diagonal = _solid_extent(vertices, faces, name, after_nan)
+    vertices, faces = _merge_vertices(vertices, faces, lo, diagonal, repairs)
+    faces = _drop_degenerate(vertices, faces, diagonal, repairs)
+    if len(faces) == 0:
+        raise ObjectError(
+            f"{name}: every triangle is degenerate (zero area){after_nan}", "re-export the mesh"
+        )
+    faces = _drop_duplicates(faces, repairs)
+    used, remap = np.unique(faces, return_inverse=True)  # unreferenced vertices
+    if len(used) < len(vertices):
+        vertices = vertices[used]
+        faces = remap.reshape(-1, 3)
+    faces = _orient_outward(vertices, faces, repairs, stats)
+    stats["vertices_clean"] = len(vertices)
+    stats["faces_clean"] = len(faces)
+    stats["diagonal"] = diagonal
+    return RepairedMesh(vertices=vertices, faces=faces, repairs=repairs, stats=stats)
 
+
+def _drop_nonfinite(vertices: np.ndarray, faces: np.ndarray, repairs: list[Repair], name: str) -> np.ndarray:
+    """The triangles whose vertices are all finite."""
     finite_vertex = np.isfinite(vertices).all(axis=1)
     if not finite_vertex.all():
         bad_faces = ~finite_vertex[faces].all(axis=1)
@@ -107,10 +129,13 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
         )
     if len(faces) == 0:
         raise ObjectError(f"{name}: every triangle uses a NaN/inf vertex", "re-export the mesh")
-    after_nan = (
-        f" once the {repairs[0].count} NaN/inf vertices and their triangles are dropped" if repairs else ""
-    )
+    return faces
 
+
+def _solid_extent(
+    vertices: np.ndarray, faces: np.ndarray, name: str, after_nan: str
+) -> tuple[np.ndarray, float]:
+    """The used vertices' AABB corner and diagonal; an error for a point or a flat mesh."""
     used = np.unique(faces)
     lo, hi = vertices[used].min(axis=0), vertices[used].max(axis=0)
     diagonal = float(np.linalg.norm(hi - lo))
@@ -122,23 +147,32 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
             f"{name}: the mesh is flat (extent {extent.tolist()}): it encloses no volume{after_nan}",
             "re-export the mesh without NaN/inf vertices" if after_nan else "give a solid object",
         )
+    return lo, diagonal
 
-    # Merge coincident vertices (relative tolerance 1e-9 of the diagonal).
+
+def _merge_vertices(
+    vertices: np.ndarray, faces: np.ndarray, lo: np.ndarray, diagonal: float, repairs: list[Repair]
+) -> tuple[np.ndarray, np.ndarray]:
+    """Coincident vertices merged (relative tolerance 1e-9 of the diagonal), unreferenced and
+    non-finite ones dropped."""
     quantum = 1e-9 * diagonal
-    used, remap = np.unique(faces, return_inverse=True)  # drop unreferenced (and non-finite) vertices
+    used, remap = np.unique(faces, return_inverse=True)
     vertices, faces = vertices[used], remap.reshape(-1, 3)
     keys = np.round((vertices - lo) / quantum).astype(np.int64)
     _, first, inverse = np.unique(keys, axis=0, return_index=True, return_inverse=True)
     inverse = inverse.reshape(-1)
     n_merged = len(vertices) - len(first)
-    vertices = vertices[first]
-    faces = inverse[faces]
     if n_merged:
         repairs.append(
             Repair("merged_vertices", int(n_merged), f"merged {n_merged} coincident vertices (texture seams)")
         )
+    return vertices[first], inverse[faces]
 
-    # Degenerate triangles: repeated index or zero area.
+
+def _drop_degenerate(
+    vertices: np.ndarray, faces: np.ndarray, diagonal: float, repairs: list[Repair]
+) -> np.ndarray:
+    """The triangles with three distinct vertices and a non-zero area."""
     repeated = (faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2]) | (faces[:, 0] == faces[:, 2])
     tri = vertices[faces]
     area2 = np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]), axis=1)
@@ -152,46 +186,45 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
                 f"dropped {int(degenerate.sum())} zero-area triangles",
             )
         )
-    if len(faces) == 0:
-        raise ObjectError(
-            f"{name}: every triangle is degenerate (zero area){after_nan}", "re-export the mesh"
-        )
+    return faces
 
-    # Duplicated triangles: same vertex set. Same orientation -> keep one; opposite -> they cancel.
+
+def _drop_duplicates(faces: np.ndarray, repairs: list[Repair]) -> np.ndarray:
+    """One triangle per vertex set: copies of one orientation become one, opposite ones cancel."""
     sorted_faces = np.sort(faces, axis=1)
     _, group, counts = np.unique(sorted_faces, axis=0, return_inverse=True, return_counts=True)
     group = group.reshape(-1)
-    if (counts > 1).any():
-        parity = _orientation_parity(faces)
-        keep = np.ones(len(faces), dtype=bool)
-        order = np.argsort(group, kind="stable")
-        starts = np.concatenate([[0], np.cumsum(counts)])
-        n_dup = 0
-        for g in np.nonzero(counts > 1)[0]:
-            members = order[starts[g] : starts[g + 1]]
-            net = int(parity[members].sum())  # +1 / -1 per copy
-            keep[members] = False
-            n_dup += len(members)
-            if net != 0:  # keep one copy in the dominant orientation
-                dominant = members[parity[members] == np.sign(net)]
-                keep[dominant[0]] = True
-                n_dup -= 1
-        faces = faces[keep]
-        repairs.append(
-            Repair(
-                "duplicate_faces", int(n_dup), f"dropped {n_dup} duplicated triangles (opposite pairs cancel)"
-            )
-        )
+    if not (counts > 1).any():
+        return faces
+    parity = _orientation_parity(faces)
+    keep = np.ones(len(faces), dtype=bool)
+    order = np.argsort(group, kind="stable")
+    starts = np.concatenate([[0], np.cumsum(counts)])
+    n_dup = 0
+    for g in np.nonzero(counts > 1)[0]:
+        members = order[starts[g] : starts[g + 1]]
+        net = int(parity[members].sum())  # +1 / -1 per copy
+        keep[members] = False
+        n_dup += len(members)
+        if net != 0:  # keep one copy in the dominant orientation
+            dominant = members[parity[members] == np.sign(net)]
+            keep[dominant[0]] = True
+            n_dup -= 1
+    repairs.append(
+        Repair("duplicate_faces", int(n_dup), f"dropped {n_dup} duplicated triangles (opposite pairs cancel)")
+    )
+    return faces[keep]
 
-    # Unreferenced vertices.
-    used, remap = np.unique(faces, return_inverse=True)
-    if len(used) < len(vertices):
-        vertices = vertices[used]
-        faces = remap.reshape(-1, 3)
+
+def _orient_outward(
+    vertices: np.ndarray, faces: np.ndarray, repairs: list[Repair], stats: dict[str, Any]
+) -> np.ndarray:
+    """Edges and shells counted (left to the remesh), the winding made consistent and every
+    shell turned to enclose a positive volume."""
+    import trimesh
 
     mesh = trimesh.Trimesh(vertices, faces, process=False, validate=False)
-    edges = mesh.edges_sorted
-    _, edge_counts = np.unique(edges, axis=0, return_counts=True)
+    _, edge_counts = np.unique(mesh.edges_sorted, axis=0, return_counts=True)
     stats["boundary_edges"] = int((edge_counts == 1).sum())
     stats["nonmanifold_edges"] = int((edge_counts > 2).sum())
     shells = trimesh.graph.connected_components(mesh.face_adjacency, nodes=np.arange(len(faces)), min_len=1)
@@ -250,11 +283,7 @@ def repair_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> 
                 f"{flipped_shells} shell(s) were inside-out ({flipped_faces} triangles flipped)",
             )
         )
-
-    stats["vertices_clean"] = len(vertices)
-    stats["faces_clean"] = len(faces)
-    stats["diagonal"] = diagonal
-    return RepairedMesh(vertices=vertices, faces=faces, repairs=repairs, stats=stats)
+    return faces
 
 
 def _orientation_parity(faces: np.ndarray) -> np.ndarray:
