@@ -99,10 +99,7 @@ def prepare_jobs(
             )
             scratch[key] = mujoco.MjData(model)
         d = scratch[key]
-        mujoco.mj_resetData(model, d)
-        targets = scene.actuator_targets(np.stack([q for _, q in poses]))
-        scene.set_hand(d, poses[0][0], poses[0][1])
-        scene.set_object_pose(d, obj)
+        targets = validator.start(d, obj, poses)
         waypoints = trajectory_waypoints(poses, targets, validator.config)
         out.append(
             GraspStart(

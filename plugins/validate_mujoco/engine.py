@@ -218,15 +218,23 @@ class GraspValidator:
 
     # ------------------------------------------------------------------ simulation pieces
 
+    def start(self, d: Any, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+        """Reset ``d`` (this scene's data) to the test's start: the hand at the pre-grasp, the
+        object at ``obj_pose``; returns the (3, nu) actuator targets of the three poses."""
+        import mujoco
+
+        mujoco.mj_resetData(self.model, d)
+        targets = self.scene.actuator_targets(np.stack([q for _, q in poses]))
+        self.scene.set_hand(d, poses[0][0], poses[0][1])
+        self.scene.set_object_pose(d, obj_pose)
+        return targets
+
     def _trajectory(self, obj_pose: np.ndarray, poses: list[tuple[np.ndarray, np.ndarray]]) -> int:
         """Reset, then pre-grasp → grasp → squeeze (+ settle) without external force; returns steps."""
         import mujoco
 
         m, d, scene = self.model, self.data, self.scene
-        mujoco.mj_resetData(m, d)
-        targets = scene.actuator_targets(np.stack([q for _, q in poses]))
-        scene.set_hand(d, poses[0][0], poses[0][1])
-        scene.set_object_pose(d, obj_pose)
+        targets = self.start(d, obj_pose, poses)
         d.ctrl[:] = targets[0]
         mujoco.mj_forward(m, d)
         mocap = scene.root_mocap_id
