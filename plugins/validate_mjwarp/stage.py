@@ -31,8 +31,8 @@ class MjwarpValidateStage(MujocoValidateStage):
     record assembly and worker processes it inherits); the prechecks and starting states are
     computed on the host (over ``jobs`` processes), then the grasps of a call are simulated
     together as the worlds of batches of up to ``worlds // 6`` grasps of one hand
-    (:class:`WarpBatch`). Building the
-    stage fails with one line when mujoco-warp is missing or the device is not there.
+    (:class:`WarpBatch`). Building the stage fails with one line when mujoco-warp is missing or
+    the device is not there.
     """
 
     name = "mjwarp"

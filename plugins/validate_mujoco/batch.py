@@ -139,14 +139,10 @@ class ValidatorCache:
 _WORKER: ValidatorCache | None = None
 
 
-def _init_worker(config_class: str, config_json: str) -> None:
+def _init_worker(config_class: type[MujocoValidateConfig], config_json: str) -> None:
     global _WORKER
-    import importlib
-
     exit_with_parent()  # a killed run leaves no chunk of validations running on
-    module, _, name = config_class.rpartition(".")
-    config = getattr(importlib.import_module(module), name).model_validate_json(config_json)
-    _WORKER = ValidatorCache(config)
+    _WORKER = ValidatorCache(config_class.model_validate_json(config_json))
 
 
 def worker_cache() -> ValidatorCache:
@@ -203,10 +199,7 @@ class ValidationPool:
                 max_workers=self.n_workers,
                 mp_context=ctx,
                 initializer=_init_worker,
-                initargs=(
-                    f"{type(self.config).__module__}.{type(self.config).__qualname__}",
-                    self.config.model_dump_json(),
-                ),
+                initargs=(type(self.config), self.config.model_dump_json()),
             )
         return self._executor
 
