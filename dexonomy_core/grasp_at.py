@@ -134,15 +134,11 @@ class GraspAtSession:
         """Distance (m) from the click to the nearest template contact of an alignment
         candidate, its hand at the template's joints, in the object frame."""
         from dexonomy_core.so3 import quat_to_matrix
-        from dexonomy_core.templates.geometry import link_frames_root
+        from dexonomy_core.templates import template_geometry
 
         name = candidate.template
         if name not in self._template_points:
-            t = next(t for t in self.library if t.name == name)
-            frames = link_frames_root(self.hand, t.joints)
-            self._template_points[name] = np.array(
-                [frames[c.link][0] @ c.point + frames[c.link][1] for c in t.contacts]
-            )
+            self._template_points[name] = template_geometry(self.hand, self.library.get(name)).contact_points
         pose = np.asarray(candidate.T_hand_obj)
         in_obj = (self._template_points[name] - pose[:3]) @ quat_to_matrix(pose[3:])  # R^T (p - t)
         return float(np.linalg.norm(in_obj - point_m, axis=1).min())
