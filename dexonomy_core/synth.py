@@ -456,7 +456,7 @@ def _run_group(
     out: list[tuple[list[Any], list[Any], dict[str, Any]]] = []
     for (_, obj, scale), chain in zip(group, chains, strict=True):
         align_result, refine_result = chain.results
-        validate_result = validated if len(group) == 1 else _part_of(validated, refine_result.output)
+        validate_result = _part_of(validated, refine_result.output)
         candidates = adapt(align_result.output, "refine", wanted)  # what the refine stage was given
         cobj = evaluator.object((obj.id, scale), load_convex_pieces(Path(obj.folder), scale))
         grasps = attempt_records(

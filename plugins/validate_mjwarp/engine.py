@@ -440,8 +440,8 @@ class _OnDevice:
         a = self.scene.object_qpos_adr
         return state, d.qpos.numpy()[:, a : a + 7].astype(np.float64)
 
-    def _limits(self) -> tuple[Any, Any]:
-        """The check kernel's float and int settings."""
+    def _limits(self) -> tuple[Any, Any, int]:
+        """The check kernel's float and int settings, and the steps of a push."""
         cfg, dt = self.cfg, self.cfg.timestep
         window = max(1, round(cfg.rest_window_s / dt))
         floats = [
@@ -453,8 +453,9 @@ class _OnDevice:
             cfg.rest_safety * cfg.max_rotation_rad,
             dt,
         ]
+        total = round(cfg.duration_s / dt)
         ints = [
-            round(cfg.duration_s / dt),
+            total,
             cfg.check_every * cfg.substeps,
             round(cfg.rest_min_s / dt),
             max(1, window // 4),
@@ -462,7 +463,7 @@ class _OnDevice:
             int(cfg.early_exit),
             int(cfg.stop_on_failure),
         ]
-        return self.wp.array(floats, dtype=float), self.wp.array(ints, dtype=int)
+        return self.wp.array(floats, dtype=float), self.wp.array(ints, dtype=int), total
 
     def forces(self, state: Any) -> _Pushes:
         """The six pushes of every grasp from its trajectory's end state, 6 G worlds; finished
@@ -476,8 +477,7 @@ class _OnDevice:
         xfrc = np.zeros((W, self.mjm.nbody, 6), dtype=np.float32)
         xfrc[:, scene.object_body_id, :3] = np.repeat(_UNIT * scene.object_mass * cfg.force_per_kg, G, axis=0)
         d.xfrc_applied.assign(xfrc)
-        lim, ints = self._limits()
-        total = round(cfg.duration_s / cfg.timestep)
+        lim, ints, total = self._limits()
         start = wp.array(np.tile(self.prep.obj_pose, (6, 1)).astype(np.float32), dtype=float)
         status, steps, early = (wp.zeros(W, dtype=int) for _ in range(3))
         worst_d2, last_d2, worst_dot = (
