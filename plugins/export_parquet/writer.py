@@ -92,7 +92,7 @@ def _plain(value: Any) -> Any:
 
 
 def _partition_columns(
-    source: Path, successes_only: bool
+    folders: list[Path], successes_only: bool
 ) -> tuple[dict[tuple[str, str], set[str]], dict[str, list[str]]]:
     """The metric names of each (hand, type) partition and the joint names of each hand, from
     the datasets' columns (no records built: the rows are read once, by the export itself)."""
@@ -100,14 +100,18 @@ def _partition_columns(
 
     metric_names: dict[tuple[str, str], set[str]] = {}
     joints: dict[str, list[str]] = {}
-    for folder in run_folders(source):
+    for folder in folders:
         c = load_run(folder).columns
-        names = np.asarray(c["metric_names"])
-        for i in np.flatnonzero(c["success"] if successes_only else np.ones(len(c["id"]), bool)):
-            key = (str(c["hand"][i]), str(c["grasp_type"][i]))
-            metric_names.setdefault(key, set()).update(names[np.asarray(c["metrics_present"][i], bool)])
-            if c["has_joint_names"][i]:
-                joints.setdefault(key[0], [str(j) for j in c["joint_names"]])
+        rows = np.asarray(c["success"], bool) if successes_only else np.ones(len(c["id"]), bool)
+        hands, types = np.asarray(c["hand"])[rows], np.asarray(c["grasp_type"])[rows]
+        present = np.asarray(c["metrics_present"], bool)[rows]
+        named = np.asarray(c["has_joint_names"], bool)[rows]
+        for hand, gtype in {(str(h), str(t)) for h, t in zip(hands, types, strict=True)}:
+            mine = (hands == hand) & (types == gtype)
+            names = np.asarray(c["metric_names"])[present[mine].any(axis=0)]
+            metric_names.setdefault((hand, gtype), set()).update(str(n) for n in names)
+            if named[mine].any():
+                joints.setdefault(hand, [str(j) for j in c["joint_names"]])
     return metric_names, joints
 
 
@@ -134,12 +138,12 @@ def export_parquet(
         raise ConfigError("the parquet export needs pyarrow", "pip install 'dexonomy[parquet]'") from None
     del objects_dir, hand  # the records carry their object and hand
     source, out = Path(run), Path(out_dir)
-    run_folders(source)  # a folder that is neither is an error before ``out_dir`` is touched
+    folders = run_folders(source)  # a folder that is neither is an error before ``out_dir`` is touched
     if out.exists() and any(out.iterdir()):
         if not overwrite:
             raise ConfigError(f"{out} is not empty", "give an empty folder, or --overwrite")
         shutil.rmtree(out)
-    metric_names, joints = _partition_columns(source, successes_only)
+    metric_names, joints = _partition_columns(folders, successes_only)
     report = ExportReport(out_dir=out, rows=0)
     writers: dict[tuple[str, str], Any] = {}
     pending: dict[tuple[str, str], list[dict[str, Any]]] = {}
