@@ -33,12 +33,14 @@ def clicks(objects_dir: Path, n: int, scales: list[float], seed: int) -> list[tu
     from dexonomy_core.objects.folder import prepared_object_records
 
     ids = sorted(o.id for o in prepared_object_records(objects_dir))
+    meshes: dict[str, Any] = {}
     rng = np.random.default_rng(seed)
     out = []
     for _ in range(n):
         oid = ids[int(rng.integers(len(ids)))]
-        mesh = trimesh.load(objects_dir / oid / "mesh" / "simplified.obj", force="mesh")
-        point, _ = trimesh.sample.sample_surface(mesh, 1, seed=int(rng.integers(2**31)))
+        if oid not in meshes:
+            meshes[oid] = trimesh.load(objects_dir / oid / "mesh" / "simplified.obj", force="mesh")
+        point, _ = trimesh.sample.sample_surface(meshes[oid], 1, seed=int(rng.integers(2**31)))
         out.append(
             (oid, np.asarray(point[0], dtype=np.float64), float(scales[int(rng.integers(len(scales)))]))
         )
