@@ -19,6 +19,7 @@ records are in metres.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -158,10 +159,13 @@ class GraspAtSession:
         budget_s: float = 5.0,
         count: int = 1,
         seed: int = 0,
+        on_round: Callable[[GraspAtResult], None] | None = None,
     ) -> GraspAtResult:
         """Validated grasps of ``grasp_type`` on ``object_id`` at ``scale`` with a contact near
         ``point``: alignment rounds (contact points drawn within ``radius_m`` of the click),
         each refined and validated, until ``count`` hold or ``budget_s`` is spent.
+        ``on_round`` is called after each round with the result so far (its ``grasps`` not yet
+        ranked), for a progress display.
 
         Raises:
             ConfigError: an unknown object or type, a type without templates for this hand, or
@@ -232,6 +236,10 @@ class GraspAtSession:
             held += [(nearest_contact_m(g, point_m), g) for g in grasps if g.success]
             if held and out.seconds_to_first is None:
                 out.seconds_to_first = time.perf_counter() - start
+            if on_round is not None:
+                out.grasps = [g for _, g in held]
+                out.seconds = time.perf_counter() - start
+                on_round(out)
         held.sort(key=lambda dg: dg[0])
         out.grasps = [g for _, g in held[:count]]
         out.distances_m = [d for d, _ in held[:count]]

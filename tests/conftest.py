@@ -164,3 +164,36 @@ def small_disk(tmp_path: Path):
         yield mnt, grow
     finally:
         subprocess.run(["umount", "-l", str(mnt)], check=False)
+
+
+@pytest.fixture
+def chrome():
+    """A headless Chromium (Debian's chromium + chromedriver) driven by selenium, with software
+    WebGL; skipped with one reason where either is missing. Call it with a window size."""
+    import shutil
+
+    browser = shutil.which("chromium") or shutil.which("chromium-browser")
+    driver = shutil.which("chromedriver")
+    if not browser or not driver:
+        pytest.skip(
+            "no chromium + chromedriver on this machine (Debian: apt-get install chromium chromium-driver)"
+        )
+    webdriver = pytest.importorskip("selenium.webdriver")
+    started = []
+
+    def start(width: int = 1280, height: int = 800):
+        options = webdriver.ChromeOptions()
+        options.binary_location = browser
+        for flag in (
+            "--headless=new", "--no-sandbox", "--disable-dev-shm-usage", f"--window-size={width},{height}",
+            "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+        ):  # fmt: skip
+            options.add_argument(flag)
+        started.append(
+            webdriver.Chrome(options=options, service=webdriver.ChromeService(executable_path=driver))
+        )
+        return started[-1]
+
+    yield start
+    for c in started:
+        c.quit()

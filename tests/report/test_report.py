@@ -2,23 +2,12 @@
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
-
-
-def _chromium() -> tuple[str, str]:
-    browser = shutil.which("chromium") or shutil.which("chromium-browser")
-    driver = shutil.which("chromedriver")
-    if not browser or not driver:
-        pytest.skip(
-            "no chromium + chromedriver on this machine (Debian: apt-get install chromium chromium-driver)"
-        )
-    return browser, driver
 
 
 @pytest.fixture(scope="module")
@@ -33,9 +22,9 @@ def build_dir(tmp_path_factory: pytest.TempPathFactory, demo_objects: Path) -> P
     return out
 
 
-def test_every_figure_of_the_page_loads_and_is_not_blank_in_chromium(build_dir: Path, tmp_path: Path) -> None:
-    browser, driver = _chromium()
-    webdriver = pytest.importorskip("selenium.webdriver")
+def test_every_figure_of_the_page_loads_and_is_not_blank_in_chromium(
+    build_dir: Path, tmp_path: Path, chrome
+) -> None:
     from PIL import Image
 
     out = tmp_path / "report"
@@ -44,25 +33,18 @@ def test_every_figure_of_the_page_loads_and_is_not_blank_in_chromium(build_dir: 
         capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
-    options = webdriver.ChromeOptions()
-    options.binary_location = browser
-    for flag in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", "--window-size=1200,3000"):
-        options.add_argument(flag)
-    chrome = webdriver.Chrome(options=options, service=webdriver.ChromeService(executable_path=driver))
-    try:
-        chrome.get((out / "index.html").as_uri())
-        images = chrome.find_elements("tag name", "img")
-        assert len(images) == 4
-        for img in images:
-            loaded = chrome.execute_script("return arguments[0].complete && arguments[0].naturalWidth", img)
-            assert loaded and loaded > 100, img.get_attribute("src")
-            shot = tmp_path / "shot.png"
-            img.screenshot(str(shot))
-            pixels = np.asarray(Image.open(shot).convert("L"), dtype=float)
-            assert pixels.std() > 5, f"{img.get_attribute('alt')} looks blank"
-        assert "successes" in chrome.find_element("tag name", "table").text
-    finally:
-        chrome.quit()
+    browser = chrome(1200, 3000)
+    browser.get((out / "index.html").as_uri())
+    images = browser.find_elements("tag name", "img")
+    assert len(images) == 4
+    for img in images:
+        loaded = browser.execute_script("return arguments[0].complete && arguments[0].naturalWidth", img)
+        assert loaded and loaded > 100, img.get_attribute("src")
+        shot = tmp_path / "shot.png"
+        img.screenshot(str(shot))
+        pixels = np.asarray(Image.open(shot).convert("L"), dtype=float)
+        assert pixels.std() > 5, f"{img.get_attribute('alt')} looks blank"
+    assert "successes" in browser.find_element("tag name", "table").text
 
 
 def test_a_folder_that_is_not_a_run_is_one_clear_error(tmp_path: Path) -> None:

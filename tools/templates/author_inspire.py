@@ -37,25 +37,18 @@ ACTUATED = [
 
 def couplings(hand) -> list[tuple[str, str, np.ndarray]]:  # type: ignore[no-untyped-def]
     """The joint equality constraints of the model: (coupled joint, driving joint, polycoef (5,))."""
-    import mujoco
+    from dexonomy_core.hand.coupling import joint_couplings
 
-    m = hand.model
-    out = []
-    for e in range(m.neq):
-        if m.eq_type[e] == mujoco.mjtEq.mjEQ_JOINT:
-            out.append(
-                (m.joint(m.eq_obj1id[e]).name, m.joint(m.eq_obj2id[e]).name, np.array(m.eq_data[e][:5]))
-            )
-    return out
+    return [
+        (c.follower, c.driver, np.array(c.polycoef)) for c in joint_couplings(hand) if c.kind == "equality"
+    ]
 
 
 def coupled_joints(hand, actuated: dict[str, float]) -> dict[str, float]:  # type: ignore[no-untyped-def]
     """Every joint from the actuated ones: q1 = Σ c_i q2^i for each equality constraint."""
-    q = dict(actuated)
-    for j1, j2, c in couplings(hand):
-        x = q[j2]
-        q[j1] = float(sum(c[i] * x**i for i in range(5)))
-    return q
+    from dexonomy_core.hand.coupling import coupled
+
+    return coupled(hand, actuated)
 
 
 def actuated_shaping(hand, start: dict[str, float]) -> Shaping:  # type: ignore[no-untyped-def]

@@ -334,23 +334,10 @@ def _site_root(hand: Any, q: Mapping[str, float], name: str) -> np.ndarray:
 
 def tendon_coupled_joints(hand: Any) -> list[tuple[str, str]]:
     """Joint pairs that one actuator drives through a fixed tendon (Shadow's J1 + J2 of each
-    finger). The hand holds only their sum; its split is left to the dynamics, so templates keep
-    the two equal, as the hand's own coupling and BODex's Shadow data do."""
-    import mujoco
+    finger), driver first (:mod:`dexonomy_core.hand.coupling`)."""
+    from dexonomy_core.hand.coupling import joint_couplings
 
-    m = hand.model
-    pairs = []
-    for a in range(m.nu):
-        if m.actuator_trntype[a] != mujoco.mjtTrn.mjTRN_TENDON:
-            continue
-        t = m.actuator_trnid[a, 0]
-        adr, num = m.tendon_adr[t], m.tendon_num[t]
-        joints = [
-            m.wrap_objid[adr + k] for k in range(num) if m.wrap_type[adr + k] == mujoco.mjtWrap.mjWRAP_JOINT
-        ]
-        if len(joints) == 2:
-            pairs.append((m.joint(joints[0]).name, m.joint(joints[1]).name))
-    return pairs
+    return [(c.driver, c.follower) for c in joint_couplings(hand) if c.kind == "tendon"]
 
 
 def solve_sites_ik(
