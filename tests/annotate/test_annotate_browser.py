@@ -254,3 +254,28 @@ def test_a_template_authored_with_clicks_in_the_browser_passes_templates_check(
 
     saved = load_template(out)
     assert [c.link for c in saved.contacts] == [c.link for c in original]
+
+
+def test_dragging_a_fingertip_target_moves_that_tip_there_by_ik(app) -> None:
+    app.set_mode("Template")
+    tp = app.template
+    tp.template_dd.value = "fingertip_large"
+    _wait(
+        lambda: len(tp.state.contacts) == len(app.session.library.get("fingertip_large").contacts),
+        10,
+        "the template",
+    )
+    tp.ik_cb.value = True
+    _wait(lambda: len(tp._targets) == 4, 10, "the fingertip targets")
+    tips = {link: tp.drawing.link_to_world(link, np.zeros(3)) for link in tp._targets}
+    goal = tips["ff_tip"] + np.array([0.0, 0.0, -0.01])
+    before = dict(tp.state.joints)
+    tp._targets["ff_tip"].position = tuple(goal)  # what a drag in the page does to the control
+    tp._target_moved("ff_tip")
+    _wait(lambda: tp.state.joints != before and "IK" in tp.state.message, 30, "the IK")
+    tp.worker.submit(lambda: None).result()
+    assert np.linalg.norm(tp.drawing.link_to_world("ff_tip", np.zeros(3)) - goal) < 0.002, tp.state.message
+    for link in ("mf_tip", "rf_tip", "th_tip"):  # the others hold their targets
+        assert np.linalg.norm(tp.drawing.link_to_world(link, np.zeros(3)) - tips[link]) < 0.002
+    tp.ik_cb.value = False
+    app.set_mode("Grasp")
