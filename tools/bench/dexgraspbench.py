@@ -124,6 +124,12 @@ def main() -> None:
     ap.add_argument("--dgb-wall-s", type=float, default=None, help="wall seconds of DexGraspBench's eval")
     ap.add_argument("--dgb-workers", type=int, default=None, help="its n_worker")
     ap.add_argument("--dgb-command", default="", help="the DexGraspBench command line, for the record")
+    ap.add_argument(
+        "--dgb-alt-eval",
+        default=None,
+        help="a second DexGraspBench eval of the same export (e.g. on another MuJoCo), compared with both",
+    )
+    ap.add_argument("--dgb-alt-label", default="", help="what differs in that second eval, for the record")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument(
         "--ablate",
@@ -166,6 +172,16 @@ def main() -> None:
         "default_vs_dexgraspbench": table(default, dgb),
         "dexgraspbench_protocol_vs_dexgraspbench": table([mode[i] for i in ids], dgb),
     }
+    if args.dgb_alt_eval:
+        alt_of = dgb_verdicts(Path(args.dgb_alt_eval), [file_of[i] for i in ids])
+        both = [k for k, i in enumerate(ids) if file_of[i] in alt_of]
+        alt = [alt_of[file_of[ids[k]]]["success"] for k in both]
+        results["dexgraspbench_alt"] = {
+            "label": args.dgb_alt_label,
+            "dexgraspbench_vs_dexgraspbench_alt": table([dgb[k] for k in both], alt),
+            "dexgraspbench_protocol_vs_dexgraspbench_alt": table([mode[ids[k]] for k in both], alt),
+            "default_vs_dexgraspbench_alt": table([default[k] for k in both], alt),
+        }
     if args.ablate:
         pick = np.arange(len(ids))
         if 0 < args.ablate_sample < len(ids):
@@ -186,7 +202,16 @@ def main() -> None:
         if mode[i] != t:
             failed = ours[i].failed_stage
             why = failed.reason.split(" under ")[0] if failed is not None else "success"
-            reasons[f"ours: {why.split(' (')[0]} / dexgraspbench: {'success' if t else 'fail'}"] += 1
+            th = theirs[file_of[i]]
+            if t:
+                theirs_why = "success"
+            elif th["delta_pos_m"] >= 100:  # what it writes for a pre-grasp penetration
+                theirs_why = "penetration at the pre-grasp"
+            elif th["delta_pos_m"] >= 0.05:
+                theirs_why = f"moved {th['delta_pos_m'] * 100:.1f} cm"
+            else:
+                theirs_why = f"rotated {th['delta_angle_deg']:.1f}°"
+            reasons[f"ours: {why.split(' (')[0]} / dexgraspbench: {theirs_why}"] += 1
     seconds = {
         "dexonomy_dexgraspbench_protocol_s_per_grasp": our_dgb_s / len(ids) if ids else None,
         "dexonomy_jobs": args.jobs,
@@ -194,7 +219,11 @@ def main() -> None:
         "dexgraspbench_workers": args.dgb_workers,
     }
     rows = []
-    for name, t in [*results.items(), *results.get("ablation", {}).items()]:
+    alt_rows = {
+        f"{k} ({results['dexgraspbench_alt']['label']})": v
+        for k, v in results.get("dexgraspbench_alt", {}).items()
+    }
+    for name, t in [*results.items(), *results.get("ablation", {}).items(), *alt_rows.items()]:
         if not isinstance(t, dict) or "agreement" not in t:
             continue
         rows.append(

@@ -25,8 +25,8 @@ HEADLINE = "fingertip_full_ycb_cpu_d0008_normal.json"
 """The fingertip run under the current validation protocol."""
 AGREEMENT = {
     "dexgraspbench_allegro_fingertip_v3.json": "",
-    "dexgraspbench_shadow_24_v3.json": "",
-    "dexgraspbench_shadow_7_v3.json": "",
+    "dexgraspbench_shadow_24_v4.json": "",
+    "dexgraspbench_shadow_7_v4.json": "",
 }
 """DexGraspBench comparisons the README quotes, and what to say of the run each judged."""
 GPU_VALIDATION = "validate_mjwarp_h100_graphs.json"
@@ -99,6 +99,14 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
                 f"agreement {_pct(t['agreement'])}, our successes accepted {_pct(t['our_successes_accepted'])}, "
                 f"our failures rejected {_pct(t['our_failures_rejected'])} | {_when(d)} |"
             )
+        alt = results.get("dexgraspbench_alt") or {}
+        for key, t in alt.items():
+            if isinstance(t, dict):
+                out.append(
+                    f"| `{name}` | {d['hand']} {', '.join(d['types'])}: {key.replace('_', ' ')} ({alt['label']}) | "
+                    f"{t['n']} grasps: agreement {_pct(t['agreement'])}, first one's successes accepted "
+                    f"{_pct(t['our_successes_accepted'])} | {_when(d)} |"
+                )
         return out
     if bench in ("fingertip", "taxonomy") and isinstance(results, dict):
         for friction, r in results.items():
