@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections import defaultdict
+from collections import Counter
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -75,22 +75,21 @@ def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
     root = Path(path)
     plan = read_build_plan(root)
     units = expand_units(plan)
-    grasps: list[Any] = []
     requested = 0
-    per: dict[str, dict[str, int]] = defaultdict(lambda: {"attempts": 0, "successes": 0, "units": 0})
-    n_units = 0
+    unit_count: Counter[str] = Counter()
+    runs = []
     for key, run in unit_runs(root, units):
-        n_units += 1
-        records = list(load_run(run).grasps())
-        grasps += records
+        runs.append(load_run(run))
         summary_file = run / "summary.json"
         if summary_file.is_file():
             requested += int(json.loads(summary_file.read_text()).get("attempts_requested") or 0)
-        hand_type = "/".join(key.split("/")[:2])
-        per[hand_type]["units"] += 1
-        per[hand_type]["attempts"] += len(records)
-        per[hand_type]["successes"] += sum(g.success for g in records)
-    summary = summarise_run(grasps, attempts_requested=requested)
+        unit_count["/".join(key.split("/")[:2])] += 1
+    n_units = len(runs)
+    summary = summarise_run(runs, attempts_requested=requested)  # one run's columns at a time
+    per = {
+        k: {**summary["per_hand_type"].get(k, {"attempts": 0, "successes": 0}), "units": n}
+        for k, n in unit_count.items()
+    }
     slugs = sorted({k.split("/")[1] for k in per})
     summary.update(
         {

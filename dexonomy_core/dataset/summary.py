@@ -25,6 +25,7 @@ import math
 import os
 from collections import Counter, defaultdict
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -87,26 +88,138 @@ def _clean(x: float | None) -> float | None:
     return x if math.isfinite(x) else None
 
 
+@dataclass
+class SummaryRows:
+    """What a summary needs of a dataset: each attempt's outcome, type and object-scale, and
+    the metrics and pose features of the successes only — a build is summarised one run at a
+    time and holds no record.
+
+    Attributes:
+        success, grasp_type, object_id, object_scale, hand, failed_stage: (N,) per attempt.
+        validated: attempts that reached validation.
+        frictions: validation friction names seen.
+        ok_metrics: metric name -> (successes,) values, NaN where a success lacks it.
+        ok_features: (successes, d) diversity features; None if one lacks a grasp pose or the
+            successes' hands differ in joints.
+        verdicts: per ``stage:name`` label, attempts in and passed (for runs without unit stats).
+    """
+
+    success: np.ndarray
+    grasp_type: np.ndarray
+    object_id: np.ndarray
+    object_scale: np.ndarray
+    hand: np.ndarray
+    failed_stage: np.ndarray
+    validated: int
+    frictions: set[str]
+    ok_metrics: dict[str, np.ndarray]
+    ok_features: np.ndarray | None
+    verdicts: dict[str, dict[str, int]]
+
+
+def summary_rows(cols: Mapping[str, np.ndarray]) -> SummaryRows:
+    """The rows a summary needs, from a dataset's columns (:attr:`RunDataset.columns`)."""
+    success = np.asarray(cols["success"], dtype=bool)
+    ok = np.flatnonzero(success)
+    names = [str(m) for m in cols["metric_names"]]
+    ok_metrics = {}
+    for j, name in enumerate(names):
+        v = np.asarray(cols["metrics"][ok, j], dtype=float)
+        ok_metrics[name] = np.where(cols["metrics_present"][ok, j], v, np.nan)
+    features = None
+    if len(ok) and bool(cols["grasp.present"][ok].all()):
+        from dexonomy_core.so3 import pose_inverse, pose_multiply
+
+        T = pose_multiply(pose_inverse(cols["T_world_obj"][ok]), cols["grasp.root_pose"][ok])
+        features = M.diversity_features(T[:, :3], T[:, 3:], cols["grasp.qpos"][ok])
+    elif not len(ok):
+        features = np.zeros((0, 0))
+    verdicts: dict[str, dict[str, int]] = {}
+    labels = np.char.add(
+        np.char.add(np.asarray(cols["verdict.stage"]).astype(str), ":"),
+        np.asarray(cols["verdict.name"]).astype(str),
+    )
+    passed = np.asarray(cols["verdict.passed"], dtype=bool)
+    for label in np.unique(labels):
+        rows = labels == label
+        verdicts[str(label)] = {"in": int(rows.sum()), "out": int(passed[rows].sum())}
+    return SummaryRows(
+        success=success,
+        grasp_type=np.asarray(cols["grasp_type"]).astype(str),
+        object_id=np.asarray(cols["object_id"]).astype(str),
+        object_scale=np.round(np.asarray(cols["object_scale"], dtype=float), 6),
+        hand=np.asarray(cols["hand"]).astype(str),
+        failed_stage=np.asarray(cols["failed_stage"]).astype(str),
+        validated=int(np.count_nonzero(cols["validation.present"])),
+        frictions={str(f) for f in np.asarray(cols["validation.friction"]).astype(str) if f},
+        ok_metrics=ok_metrics,
+        ok_features=features,
+        verdicts=verdicts,
+    )
+
+
+def _concat(parts: Sequence[SummaryRows]) -> SummaryRows:
+    """The rows of several datasets, as one."""
+    if len(parts) == 1:
+        return parts[0]
+    names = sorted({n for p in parts for n in p.ok_metrics})
+    feats = [p.ok_features for p in parts if p.ok_features is None or len(p.ok_features)]
+    widths = {f.shape[1] for f in feats if f is not None}
+    verdicts: dict[str, dict[str, int]] = {}
+    for p in parts:
+        for label, c in p.verdicts.items():
+            acc = verdicts.setdefault(label, {"in": 0, "out": 0})
+            acc["in"] += c["in"]
+            acc["out"] += c["out"]
+    return SummaryRows(
+        **{k: np.concatenate([getattr(p, k) for p in parts]) for k in ("success", "object_scale")},
+        **{
+            k: np.concatenate([getattr(p, k).astype(object) for p in parts]).astype(str)
+            for k in ("grasp_type", "object_id", "hand", "failed_stage")
+        },
+        validated=sum(p.validated for p in parts),
+        frictions=set().union(*(p.frictions for p in parts)),
+        ok_metrics={
+            n: np.concatenate([p.ok_metrics.get(n, np.full(int(p.success.sum()), np.nan)) for p in parts])
+            for n in names
+        },
+        ok_features=(
+            np.concatenate([f for f in feats if f is not None])
+            if feats and all(f is not None for f in feats) and len(widths) == 1
+            else (np.zeros((0, 0)) if not feats else None)
+        ),
+        verdicts=verdicts,
+    )
+
+
 def _as_dataset(
     run: str | os.PathLike[str] | RunDataset | Sequence[Any],
-) -> tuple[
-    RunDataset | None, dict[str, np.ndarray], list[dict[str, Any]], dict[str, Any], set[tuple[str, float]]
-]:
-    """(dataset or None, columns, unit stats, meta, object-scales tried)."""
+) -> tuple[RunDataset | None, SummaryRows, list[dict[str, Any]], dict[str, Any], set[tuple[str, float]]]:
+    """(the dataset when there is one, its rows, unit stats, meta, object-scales tried); a
+    sequence of :class:`RunDataset` is read one at a time (meta: the first one's)."""
     if isinstance(run, (str, os.PathLike)):
         run = load_run(run)
     if isinstance(run, RunDataset):
         tried = {(o, round(float(s), 6)) for o, s in (u.key.object_scale for u in run.units)}
-        return run, run.columns, [u.stats for u in run.units], run.meta, tried
-    grasps: list[Any] = list(run)  # Grasp records (mypy 2.5 keeps str in Sequence)
-    keyed = [UnitPayload(UnitKey(g.object_id, g.object_scale), (g,)) for g in grasps]
+        return run, summary_rows(run.columns), [u.stats for u in run.units], run.meta, tried
+    items: list[Any] = list(run)
+    if items and all(isinstance(r, RunDataset) for r in items):
+        parts, stats, tried = [], [], set()
+        for ds in items:
+            parts.append(summary_rows(ds.columns))
+            stats += [u.stats for u in ds.units]
+            tried |= {(o, round(float(s), 6)) for o, s in (u.key.object_scale for u in ds.units)}
+            ds.__dict__.pop("columns", None)  # drop the cached columns before the next run
+            ds.__dict__.pop("_shard_columns", None)
+        return None, _concat(parts), stats, {}, tried
+    keyed = [UnitPayload(UnitKey(g.object_id, g.object_scale), (g,)) for g in items]
     cols = encode_units(keyed) if keyed else None
     if cols is None:
         raise DatasetError(
             "no records to summarise", "pass a run folder or a non-empty list of Grasp records"
         )
-    tried = {(g.object_id, round(float(g.object_scale), 6)) for g in grasps}
-    return None, cols, [], {}, tried
+    tried = {(g.object_id, round(float(g.object_scale), 6)) for g in items}
+    return None, summary_rows(cols), [], {}, tried
 
 
 def _taxonomy_order(slug: str) -> tuple[float, str]:
@@ -134,14 +247,12 @@ def summarise_run(
     Returns:
         Plain-JSON dict; rates in [0, 1], lengths in mm, ``None`` where undefined.
     """
-    ds, cols, unit_stats, run_meta, tried = _as_dataset(run)
+    ds, rows_, unit_stats, run_meta, tried = _as_dataset(run)
     meta = {**run_meta, **dict(meta or {})}
-    N = len(cols["id"])
-    success = np.asarray(cols["success"], dtype=bool)
-    grasp_type = np.asarray(cols["grasp_type"]).astype(str)
-    objects = list(
-        zip(np.asarray(cols["object_id"]).astype(str), np.round(cols["object_scale"], 6), strict=True)
-    )
+    N = len(rows_.success)
+    success = rows_.success
+    grasp_type = rows_.grasp_type
+    objects = list(zip(rows_.object_id, rows_.object_scale.tolist(), strict=True))
     tried |= {(o, float(s)) for o, s in objects}
 
     # ---- requests
@@ -160,28 +271,25 @@ def summarise_run(
     successes = int(success.sum())
 
     # ---- contact metrics over successes
-    names = [str(m) for m in cols["metric_names"]]
+    ok_types = grasp_type[success]
 
-    def metric(key: str, rows: np.ndarray) -> np.ndarray:
-        if key not in names:
-            return np.zeros(0)
-        j = names.index(key)
-        v = cols["metrics"][rows, j][cols["metrics_present"][rows, j]]
+    def metric(key: str, of_type: str | None = None) -> np.ndarray:
+        """A metric's finite values over the successes (of one type)."""
+        v = rows_.ok_metrics.get(key, np.zeros(len(ok_types)))
+        v = v if of_type is None else v[ok_types == of_type]
         return v[np.isfinite(v)]
 
     ok_rows = np.flatnonzero(success)
     contact = M.summarise_contact_metrics(
-        metric("cln", ok_rows).tolist(),
-        metric("cdc_mm", ok_rows).tolist(),
-        metric("pd_mm", ok_rows).tolist(),
-        metric("spd_mm", ok_rows).tolist(),
+        metric("cln").tolist(), metric("cdc_mm").tolist(), metric("pd_mm").tolist(), metric("spd_mm").tolist()
     )
 
-    diversity = _diversity(cols, ok_rows)
-    stage_counts, seconds, rss = _stage_totals(unit_stats, cols, meta)
+    feats = rows_.ok_features
+    diversity = _clean(M.diversity(feats)) if feats is not None and len(feats) >= 2 else None
+    stage_counts, seconds, rss = _stage_totals(unit_stats, rows_.verdicts, meta)
     synth_s = sum(v for k, v in seconds.items() if k.split(":", 1)[0] != "validate")
     validate_s = sum(v for k, v in seconds.items() if k.split(":", 1)[0] == "validate")
-    validated = int(np.count_nonzero(cols["validation.present"]))
+    validated = rows_.validated
 
     # ---- per type
     slugs_meta: list[str] = []
@@ -215,12 +323,18 @@ def summarise_run(
                 [(f"{o}@{s}", False) for o, s in tried]
                 + [(f"{objects[i][0]}@{objects[i][1]}", True) for i in ok]
             ),
-            "cln_mean": _clean(float(np.mean(metric("cln", ok)))) if len(metric("cln", ok)) else None,
+            "cln_mean": _clean(float(np.mean(metric("cln", slug)))) if len(metric("cln", slug)) else None,
         }
+
+    keys, which = np.unique(np.char.add(np.char.add(rows_.hand, "/"), grasp_type), return_inverse=True)
+    tries, oks = np.bincount(which, minlength=len(keys)), np.bincount(which, success, minlength=len(keys))
+    per_hand_type = {
+        str(k): {"attempts": int(t), "successes": int(o)} for k, t, o in zip(keys, tries, oks, strict=True)
+    }
 
     friction = meta.get("friction")
     if friction is None:
-        seen = sorted({str(f) for f in np.asarray(cols["validation.friction"]).astype(str) if f})
+        seen = sorted(rows_.frictions)
         friction = seen[0] if len(seen) == 1 else (seen or None)
 
     summary: dict[str, Any] = {
@@ -247,18 +361,19 @@ def summarise_run(
         "validated": validated,
         "validated_per_second": (validated / validate_s) if validate_s > 0 else None,
         "peak_rss_mb": max(rss) if rss else None,
-        "hand": meta.get("hand") or (ds.hand if ds is not None else None) or _only(cols["hand"]),
+        "hand": meta.get("hand") or (ds.hand if ds is not None else None) or _only(rows_.hand),
         "type": type_out,
         "friction": friction,
         "seed": meta.get("seed"),
         "versions": dict(meta.get("versions") or {}),
         "per_type": per_type,
+        "per_hand_type": dict(sorted(per_hand_type.items())),
         "units_finished": len(ds.units) if ds is not None else None,
         "units_planned": meta.get("units_planned", _units_planned_from_config(ds, n_object_scales)),
         "objects_tried": len(tried),
         "objects_succeeded": len({objects[i] for i in ok_rows}),
         "per_object_scale": _per_object_scale(tried, objects, success),
-        "failed_at": dict(Counter(str(s) for s in np.asarray(cols["failed_stage"]).astype(str) if s)),
+        "failed_at": dict(Counter(str(s) for s in rows_.failed_stage if s)),
         "contact_metrics_over": "successes",
         "seconds_total": _seconds_total(ds),
         "processes": len((ds.manifest.get("sessions") or []) if ds is not None else []) or None,
@@ -266,19 +381,10 @@ def summarise_run(
     return summary
 
 
-def _diversity(cols: Mapping[str, np.ndarray], ok_rows: np.ndarray) -> float | None:
-    """Diversity of the successes' grasp poses (hand root in the object frame, and joints)."""
-    if len(ok_rows) < 2 or not bool(cols["grasp.present"][ok_rows].all()):
-        return None
-    from dexonomy_core.so3 import pose_inverse, pose_multiply
-
-    T_obj_root = pose_multiply(pose_inverse(cols["T_world_obj"][ok_rows]), cols["grasp.root_pose"][ok_rows])
-    feats = M.diversity_features(T_obj_root[:, :3], T_obj_root[:, 3:], cols["grasp.qpos"][ok_rows])
-    return _clean(M.diversity(feats))
-
-
 def _stage_totals(
-    unit_stats: Sequence[Mapping[str, Any]], cols: Mapping[str, np.ndarray], meta: Mapping[str, Any]
+    unit_stats: Sequence[Mapping[str, Any]],
+    verdicts: Mapping[str, Mapping[str, int]],
+    meta: Mapping[str, Any],
 ) -> tuple[dict[str, dict[str, int]], dict[str, float], list[float]]:
     """Items in / out and seconds per stage, and the peak RSS of each unit: from the units'
     statistics, else counted from the verdicts; the run meta's values win."""
@@ -295,13 +401,7 @@ def _stage_totals(
         for stage, sec in (s.get("seconds_by_stage") or {}).items():
             seconds[stage] += float(sec)
     if not have_counts:
-        off = cols["verdict.offset"]
-        for i in range(len(off) - 1):
-            for j in range(off[i], off[i + 1]):
-                label = f"{cols['verdict.stage'][j]}:{cols['verdict.name'][j]}"
-                acc = stage_counts.setdefault(label, {"in": 0, "out": 0})
-                acc["in"] += 1
-                acc["out"] += int(bool(cols["verdict.passed"][j]))
+        stage_counts = {label: dict(c) for label, c in verdicts.items()}
     if meta.get("stage_counts"):
         stage_counts = {k: dict(v) for k, v in meta["stage_counts"].items()}
     if meta.get("seconds_by_stage"):

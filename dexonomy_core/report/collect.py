@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 from datetime import datetime
 from pathlib import Path
 
+import numpy as np
+
 
 @dataclass
 class ReportData:
@@ -44,35 +46,31 @@ def collect(source: str | Path) -> ReportData:
     """
     from dexonomy_core.build import run_folders
     from dexonomy_core.dataset import load_run
+    from dexonomy_core.dataset.summary import summary_rows
 
     data = ReportData()
     frictions: set[str] = set()
     ends: list[tuple[datetime, datetime, int, int]] = []
     for run in run_folders(source):
         ds = load_run(run)
-        attempts = successes = 0
-        hand = ""
-        for g in ds.grasps():
-            attempts += 1
-            successes += g.success
-            hand = g.hand
-            if g.hand not in data.hands:
-                data.hands.append(g.hand)
-            data.by_type[g.grasp_type][0] += 1
-            data.by_type[g.grasp_type][1] += g.success
-            cell = data.by_object_scale[(g.object_id, round(g.object_scale, 6))]
+        rows = summary_rows(ds.columns)  # columns, not records: one run in memory at a time
+        attempts, successes = len(rows.success), int(rows.success.sum())
+        for hand in dict.fromkeys(rows.hand.tolist()):
+            if hand not in data.hands:
+                data.hands.append(hand)
+        cells = zip(rows.grasp_type, rows.object_id, rows.object_scale.tolist(), rows.success, strict=True)
+        for slug, object_id, scale, good in cells:
+            data.by_type[slug][0] += 1
+            data.by_type[slug][1] += int(good)
+            cell = data.by_object_scale[(object_id, scale)]
             cell[0] += 1
-            cell[1] += g.success
-            if g.validation is not None:
-                frictions.add(g.validation.friction)
-            if g.success:
-                metrics = g.metrics or {}
-                if "cln" in metrics:
-                    data.cln.append(metrics["cln"])
-                if "pd_mm" in metrics:
-                    data.pd_mm.append(metrics["pd_mm"])
+            cell[1] += int(good)
+        frictions |= rows.frictions
+        for name, out in (("cln", data.cln), ("pd_mm", data.pd_mm)):
+            values = rows.ok_metrics.get(name, np.zeros(0))
+            out.extend(float(v) for v in values[np.isfinite(values)])
         if attempts:
-            data.runs[hand].append(run)
+            data.runs[rows.hand[-1]].append(run)
         ends.append((_time(ds.manifest["created"]), _time(ds.manifest["updated"]), attempts, successes))
     if ends:
         start = min(e[0] for e in ends)

@@ -10,6 +10,10 @@ from typing import Any
 from dexonomy_core.build.executor import ExecutorOptions, UnitOutcome, UnitWork
 from dexonomy_core.errors import ConfigError
 
+MIN_IN_FLIGHT = 64
+IN_FLIGHT_PER_CPU = 4
+"""Tasks in flight at once: this many per CPU of the cluster, at least :data:`MIN_IN_FLIGHT`."""
+
 
 class RayExecutor:
     """One Ray task per unit: one CPU each, and one GPU when the units align on ``cuda``. A task
@@ -53,8 +57,18 @@ class RayExecutor:
         task = ray.remote(num_cpus=1, num_gpus=gpu, max_retries=self.options.retries, retry_exceptions=False)(
             work
         )
-        refs = {task.remote(u, dataset_dir): u for u in units}
-        while refs:
+        # a bounded window of tasks in flight: the driver waits on a few refs, not on every unit
+        # of the build (ray.wait over all pending refs per unit is quadratic in the units)
+        window = max(MIN_IN_FLIGHT, IN_FLIGHT_PER_CPU * int(ray.cluster_resources().get("CPU", 1)))
+        todo = iter(units)
+        refs: dict[Any, dict[str, Any]] = {}
+        while True:
+            for u in todo:
+                refs[task.remote(u, dataset_dir)] = u
+                if len(refs) >= window:
+                    break
+            if not refs:
+                return
             done, _ = ray.wait(list(refs), num_returns=1)
             for ref in done:
                 unit = refs.pop(ref)

@@ -21,6 +21,7 @@ from dexonomy_core.build import (
     load_plan,
     summarise_build,
 )
+from dexonomy_core.dataset import summarise_run
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.plugins import registries
 
@@ -87,6 +88,23 @@ def test_the_cli_builds_resumes_and_refuses_another_plan(tmp_path: Path, demo_ob
     units = [json.loads(line) for line in (out / "units.jsonl").read_text().splitlines()]
     assert summary["attempts"] == sum(u["result"]["attempts"] for u in units)
     assert summary["successes"] == sum(u["result"]["successes"] for u in units) > 0
+    # read one run's columns at a time, the build's summary is that of all its grasp records
+    records = summarise_run(list(iter_grasps(out)))
+    for key in (
+        "attempts",
+        "successes",
+        "gsr",
+        "cln_mean",
+        "cdc_median_mm",
+        "pd_max_mm",
+        "spd_max_mm",
+        "diversity",
+    ):
+        assert summary[key] == pytest.approx(records[key]), key
+    assert {k: (v["attempts"], v["successes"]) for k, v in summary["per_type"].items()} == {
+        k: (v["attempts"], v["successes"]) for k, v in records["per_type"].items()
+    }
+    assert summary["per_hand_type"]["allegro/fingertip"]["attempts"] == summary["attempts"]
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert again.returncode == 0 and len((out / "units.jsonl").read_text().splitlines()) == 2, (
         "nothing re-run"

@@ -1,7 +1,7 @@
 """`dexonomy build` on this machine: scaling of the executors and the driver's cost per unit.
 
     python tools/bench/build.py [--objects-dir out/objects/ycb] [--only ID,...] [--tiny 100000]
-        [--json docs/bench/build_cpu.json]
+        [--no-scaling] [--json docs/bench/build_cpu.json]
 
 1. Scaling: the same plan (Allegro fingertip, the objects x 2 scales x 2 seeds, 4 attempts) with
    ``--executor local --jobs 1``, ``--jobs 2`` and ``--executor ray`` on 2 CPUs (Ray started by
@@ -110,14 +110,17 @@ def main() -> None:
     ap.add_argument("--objects-dir", default="out/objects/ycb")
     ap.add_argument("--only", default="011_banana,025_mug,055_baseball,061_foam_brick")
     ap.add_argument("--tiny", type=int, default=100_000, help="no-op units of the overhead part (0: skip it)")
+    ap.add_argument("--no-scaling", action="store_true", help="skip the scaling part (overhead only)")
     ap.add_argument("--json", default="out/bench/build.json")
     args = ap.parse_args()
     with tempfile.TemporaryDirectory(prefix="bench_build_") as tmp:
         root = Path(tmp)
-        scale_rows = scaling(
-            str(Path(args.objects_dir).resolve()), args.only.split(",") if args.only else None, root
-        )
-        _print("scaling (same plan)", scale_rows)
+        scale_rows = []
+        if not args.no_scaling:
+            scale_rows = scaling(
+                str(Path(args.objects_dir).resolve()), args.only.split(",") if args.only else None, root
+            )
+            _print("scaling (same plan)", scale_rows)
         tiny_rows = overhead(args.tiny, root) if args.tiny else []
         if tiny_rows:
             _print(f"scheduling overhead ({args.tiny} no-op units)", tiny_rows)

@@ -182,6 +182,19 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
             f"1.5 cm for {_pct(r['within_1_5cm_share'])} of clicks | {_when(d)} |"
             for r in d["results"]
         ]
+    if bench == "build":
+        rows = [
+            f"| `{name}` | build scaling, {r['executor']} ({r['units']} units) | "
+            f"{_num(r.get('units_per_s'))} units/s, {_num(r.get('attempts_per_s'))} attempts/s, "
+            f"x{_num(r.get('speedup_vs_jobs1'))} of --jobs 1, same grasps: {r.get('same_grasps_as_jobs1')} | {_when(d)} |"
+            for r in d.get("scaling") or []
+        ]
+        rows += [
+            f"| `{name}` | build bookkeeping, {r['executor']}: {r['units']} no-op units | {_num(r['ms_per_unit'])} ms "
+            f"per unit, driver peak {_num(r['driver_peak_rss_mb'])} MB | {_when(d)} |"
+            for r in d.get("overhead") or []
+        ]
+        return rows
     return [f"| `{name}` | {bench}: {proto[:140]} | see the JSON | {_when(d)} |"]
 
 
