@@ -19,6 +19,12 @@ def export(run: Any, out_dir: Any, **options: Any) -> Any:
     return export_parquet(run, out_dir, **options)
 
 
+def export_flat(run: Any, out_dir: Any, **options: Any) -> Any:
+    """The registered exporter ``parquet-flat``: the ``flat`` layout (Hugging Face datasets)."""
+    return export(run, out_dir, **options, layout="flat")
+
+
 @hookimpl
 def dexonomy_register_exporters(registry: ExporterRegistry) -> None:
     registry.add("parquet", export)
+    registry.add("parquet-flat", export_flat)

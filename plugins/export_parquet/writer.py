@@ -1,8 +1,11 @@
 """Grasp records as Parquet: one row per grasp, one file per hand and grasp type.
 
-Layout: ``OUT/hand=<hand>/grasp_type=<type>/grasps.parquet`` (Hive partitions: pandas, polars
-and Hugging Face ``datasets`` read the folder as one table with ``hand`` and ``grasp_type``
-columns). Each file's schema metadata holds ``joint_names`` (the order of every ``*_qpos``).
+Layouts: ``hive`` (exporter ``parquet``), ``OUT/hand=<hand>/grasp_type=<type>/grasps.parquet``:
+pandas and polars read the folder as one table with ``hand`` and ``grasp_type`` columns from
+the folder names; ``flat`` (exporter ``parquet-flat``), ``OUT/<hand>__<type>.parquet`` with
+``hand`` and ``grasp_type`` columns in the files: Hugging Face ``datasets``
+(``load_dataset("parquet", data_dir=OUT)``), which reads no Hive partitions, and any Parquet
+reader. Each file's schema metadata holds ``joint_names`` (the order of every ``*_qpos``).
 Units: metres, radians, quaternions w, x, y, z; frames as in the records (docs/dataset.md).
 """
 
@@ -23,11 +26,15 @@ POSES = ("pregrasp", "grasp", "squeeze")
 CONTACT_FIELDS = ("link", "point_link", "normal_link", "point_obj", "distance", "normal_force")
 
 
-def _schema(metric_names: list[str], joint_names: list[str]) -> Any:
+LAYOUTS = ("hive", "flat")
+
+
+def _schema(metric_names: list[str], joint_names: list[str], flat: bool = False) -> Any:
     import pyarrow as pa
 
     f64 = pa.float64()
-    fields = [
+    fields = [pa.field("hand", pa.string()), pa.field("grasp_type", pa.string())] if flat else []
+    fields += [
         pa.field("id", pa.string()),
         pa.field("object_id", pa.string()),
         pa.field("object_scale", f64),
@@ -60,10 +67,11 @@ def _schema(metric_names: list[str], joint_names: list[str]) -> Any:
     return pa.schema(fields, metadata={"joint_names": json.dumps(joint_names), "units": "m, rad, quat wxyz"})
 
 
-def _row(g: Any, metric_names: list[str]) -> dict[str, Any]:
+def _row(g: Any, metric_names: list[str], flat: bool = False) -> dict[str, Any]:
     failed = g.failed_stage
     v = g.validation
-    row: dict[str, Any] = {
+    row: dict[str, Any] = {"hand": g.hand, "grasp_type": g.grasp_type} if flat else {}
+    row |= {
         "id": g.id,
         "object_id": g.object_id,
         "object_scale": g.object_scale,
@@ -124,8 +132,10 @@ def export_parquet(
     overwrite: bool = False,
     hand: str | None = None,
     rows_per_group: int = 65536,
+    layout: str = "hive",
 ) -> ExportReport:
-    """Write the grasps of a run or build folder as Parquet (streamed: memory is one row group).
+    """Write the grasps of a run or build folder as Parquet (streamed: memory is one row group),
+    in one of :data:`LAYOUTS` (module docstring).
 
     Raises:
         ConfigError: pyarrow is missing, the source is not a run or build, or ``out_dir`` is
@@ -137,6 +147,9 @@ def export_parquet(
     except ImportError:
         raise ConfigError("the parquet export needs pyarrow", "pip install 'dexonomy[parquet]'") from None
     del objects_dir, hand  # the records carry their object and hand
+    if layout not in LAYOUTS:
+        raise ConfigError(f"no Parquet layout {layout!r}", f"use one of: {', '.join(LAYOUTS)}")
+    flat = layout == "flat"
     source, out = Path(run), Path(out_dir)
     folders = run_folders(source)  # a folder that is neither is an error before ``out_dir`` is touched
     if out.exists() and any(out.iterdir()):
@@ -161,12 +174,16 @@ def export_parquet(
                 continue
             key = (g.hand, g.grasp_type)
             if key not in writers:
-                path = out / f"hand={key[0]}" / f"grasp_type={key[1]}" / "grasps.parquet"
+                path = (
+                    out / f"{key[0]}__{key[1]}.parquet"
+                    if flat
+                    else out / f"hand={key[0]}" / f"grasp_type={key[1]}" / "grasps.parquet"
+                )
                 path.parent.mkdir(parents=True, exist_ok=True)
-                writers[key] = pq.ParquetWriter(path, _schema(names[key], joints.get(key[0], [])))
+                writers[key] = pq.ParquetWriter(path, _schema(names[key], joints.get(key[0], []), flat))
                 report.files.append(path)
                 report.ids.append(f"{key[0]}/{key[1]}")
-            pending.setdefault(key, []).append(_row(g, names[key]))
+            pending.setdefault(key, []).append(_row(g, names[key], flat))
             report.rows = (report.rows or 0) + 1
             if len(pending[key]) >= rows_per_group:
                 flush(key)

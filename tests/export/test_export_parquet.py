@@ -88,3 +88,27 @@ def test_a_build_exports_as_one_table(tmp_path: Path, demo_objects: Path) -> Non
     df = pl.read_parquet(tmp_path / "pq" / "**" / "*.parquet", hive_partitioning=True)
     assert sorted(df["id"].to_list()) == sorted(g.id for g in iter_grasps(tmp_path / "ds"))
     assert set(df["object_id"].to_list()) <= {"sphere", "cylinder"}
+
+
+def test_hugging_face_datasets_loads_the_flat_export_whole(tmp_path: Path, monkeypatch) -> None:
+    datasets = pytest.importorskip("datasets")
+    monkeypatch.setenv("HF_DATASETS_OFFLINE", "1")
+    monkeypatch.setenv("HF_HOME", str(tmp_path / "hf"))
+    run = _run(tmp_path)
+    report = export("parquet-flat", run, tmp_path / "pq", successes_only=False)
+    assert sorted(p.name for p in report.files) == [
+        "allegro__17_index_finger_extension.parquet",
+        "allegro__fingertip.parquet",
+    ]
+    records = {g.id: g for g in load_run(run).grasps()}
+    ds = datasets.load_dataset(
+        "parquet", data_dir=str(tmp_path / "pq"), split="train", cache_dir=str(tmp_path / "c")
+    )
+    assert sorted(ds["id"]) == sorted(records) and ds.num_rows == 5
+    assert {(r["id"], r["hand"], r["grasp_type"]) for r in ds} == {
+        (g.id, g.hand, g.grasp_type) for g in records.values()
+    }
+    row = next(r for r in ds if r["id"] == "a0")
+    np.testing.assert_allclose(np.asarray(row["grasp_qpos"]), records["a0"].grasp.qpos)
+    assert [c["link"] for c in row["contacts"]] == [c.link for c in records["a0"].contacts]
+    assert sorted(pd.read_parquet(tmp_path / "pq")["id"]) == sorted(records)  # plain readers too
