@@ -255,19 +255,7 @@ def summarise_run(
     objects = list(zip(rows_.object_id, rows_.object_scale.tolist(), strict=True))
     tried |= {(o, float(s)) for o, s in objects}
 
-    # ---- requests
-    object_scales = meta.get("object_scales")
-    n_object_scales = (
-        int(object_scales)
-        if isinstance(object_scales, (int, float))
-        else len(object_scales)
-        if isinstance(object_scales, (list, tuple))
-        else len(tried)
-    )
-    if attempts_requested is None:
-        attempts_requested = meta.get("attempts_requested")
-    if attempts_requested is None and meta.get("attempts_per_object_scale") is not None:
-        attempts_requested = n_object_scales * int(meta["attempts_per_object_scale"])
+    n_object_scales, attempts_requested = _requests(meta, tried, attempts_requested)
     successes = int(success.sum())
 
     # ---- contact metrics over successes
@@ -292,45 +280,15 @@ def summarise_run(
     validated = rows_.validated
 
     # ---- per type
-    slugs_meta: list[str] = []
-    type_meta = meta.get("type")
-    if isinstance(type_meta, Mapping):
-        slugs_meta = [str(s) for s in type_meta.get("slugs", [])]
-    type_out: dict[str, Any] = (
-        {
-            "id": type_meta.get("id", type_meta.get("given")),
-            "slugs": slugs_meta,
-            "skipped_without_templates": list(type_meta.get("skipped_without_templates", [])),
-        }
-        if isinstance(type_meta, Mapping)
-        else {"id": type_meta, "slugs": sorted(set(grasp_type.tolist()))}
-    )
-    slugs = sorted(set(slugs_meta) | set(grasp_type.tolist()), key=_taxonomy_order)
+    type_out, slugs = _type_field(meta.get("type"), grasp_type)
     by_type_req = meta.get("attempts_requested_by_type") or {}
     per_type: dict[str, dict[str, Any]] = {}
     for slug in slugs:
-        rows = np.flatnonzero(grasp_type == slug)
-        ok = rows[success[rows]]
         req = by_type_req.get(slug)
         if req is None and attempts_requested is not None and slugs:
             req = attempts_requested / len(slugs)
-        per_type[slug] = {
-            "attempts": len(rows),
-            "successes": len(ok),
-            "gsr": M.grasp_success_rate(len(ok), len(rows)),
-            "gsr_requested": (len(ok) / req) if req else None,
-            "osr": M.object_success_rate(
-                [(f"{o}@{s}", False) for o, s in tried]
-                + [(f"{objects[i][0]}@{objects[i][1]}", True) for i in ok]
-            ),
-            "cln_mean": _clean(float(np.mean(metric("cln", slug)))) if len(metric("cln", slug)) else None,
-        }
-
-    keys, which = np.unique(np.char.add(np.char.add(rows_.hand, "/"), grasp_type), return_inverse=True)
-    tries, oks = np.bincount(which, minlength=len(keys)), np.bincount(which, success, minlength=len(keys))
-    per_hand_type = {
-        str(k): {"attempts": int(t), "successes": int(o)} for k, t, o in zip(keys, tries, oks, strict=True)
-    }
+        cln = metric("cln", slug)
+        per_type[slug] = _type_counts(grasp_type == slug, success, objects, tried, req, cln)
 
     friction = meta.get("friction")
     if friction is None:
@@ -367,7 +325,7 @@ def summarise_run(
         "seed": meta.get("seed"),
         "versions": dict(meta.get("versions") or {}),
         "per_type": per_type,
-        "per_hand_type": dict(sorted(per_hand_type.items())),
+        "per_hand_type": _per_hand_type(rows_),
         "units_finished": len(ds.units) if ds is not None else None,
         "units_planned": meta.get("units_planned", _units_planned_from_config(ds, n_object_scales)),
         "objects_tried": len(tried),
@@ -379,6 +337,72 @@ def summarise_run(
         "processes": len((ds.manifest.get("sessions") or []) if ds is not None else []) or None,
     }
     return summary
+
+
+def _requests(
+    meta: Mapping[str, Any], tried: set[tuple[str, float]], attempts_requested: int | None
+) -> tuple[int, int | None]:
+    """(object-scales planned, attempts requested) from the run meta (module docstring)."""
+    object_scales = meta.get("object_scales")
+    n_object_scales = (
+        int(object_scales)
+        if isinstance(object_scales, (int, float))
+        else len(object_scales)
+        if isinstance(object_scales, (list, tuple))
+        else len(tried)
+    )
+    if attempts_requested is None:
+        attempts_requested = meta.get("attempts_requested")
+    if attempts_requested is None and meta.get("attempts_per_object_scale") is not None:
+        attempts_requested = n_object_scales * int(meta["attempts_per_object_scale"])
+    return n_object_scales, attempts_requested
+
+
+def _type_field(type_meta: Any, grasp_type: np.ndarray) -> tuple[dict[str, Any], list[str]]:
+    """The summary's ``type`` (what was asked, from the run meta) and every slug to report."""
+    if not isinstance(type_meta, Mapping):
+        seen = sorted(set(grasp_type.tolist()))
+        return {"id": type_meta, "slugs": seen}, sorted(seen, key=_taxonomy_order)
+    slugs_meta = [str(s) for s in type_meta.get("slugs", [])]
+    type_out = {
+        "id": type_meta.get("id", type_meta.get("given")),
+        "slugs": slugs_meta,
+        "skipped_without_templates": list(type_meta.get("skipped_without_templates", [])),
+    }
+    return type_out, sorted(set(slugs_meta) | set(grasp_type.tolist()), key=_taxonomy_order)
+
+
+def _type_counts(
+    of_type: np.ndarray,
+    success: np.ndarray,
+    objects: list[tuple[str, float]],
+    tried: set[tuple[str, float]],
+    requested: float | None,
+    cln: np.ndarray,
+) -> dict[str, Any]:
+    """One type's entry of ``per_type`` (:data:`PER_TYPE_KEYS`)."""
+    rows = np.flatnonzero(of_type)
+    ok = rows[success[rows]]
+    return {
+        "attempts": len(rows),
+        "successes": len(ok),
+        "gsr": M.grasp_success_rate(len(ok), len(rows)),
+        "gsr_requested": (len(ok) / requested) if requested else None,
+        "osr": M.object_success_rate(
+            [(f"{o}@{s}", False) for o, s in tried] + [(f"{objects[i][0]}@{objects[i][1]}", True) for i in ok]
+        ),
+        "cln_mean": _clean(float(np.mean(cln))) if len(cln) else None,
+    }
+
+
+def _per_hand_type(rows: SummaryRows) -> dict[str, dict[str, int]]:
+    """``hand/type`` -> attempts and successes."""
+    keys, which = np.unique(np.char.add(np.char.add(rows.hand, "/"), rows.grasp_type), return_inverse=True)
+    tries = np.bincount(which, minlength=len(keys))
+    oks = np.bincount(which, rows.success, minlength=len(keys))
+    return {
+        str(k): {"attempts": int(t), "successes": int(o)} for k, t, o in zip(keys, tries, oks, strict=True)
+    }
 
 
 def _stage_totals(

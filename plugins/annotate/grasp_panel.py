@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from dexonomy_plugins.annotate.panel import Panel
 from dexonomy_plugins.annotate.scene import CLICK_RGB, OBJECT_RGB, HandDrawing, Markers, ray_hit
 
 from dexonomy_core.errors import DexonomyError
@@ -57,7 +58,7 @@ def type_order(grasp_type: Any) -> tuple[int, str]:
     return (grasp_type.number if grasp_type.number is not None else 10**6, grasp_type.slug)
 
 
-class GraspPanel:
+class GraspPanel(Panel):
     """The grasp mode's controls and scene content.
 
     Args:
@@ -124,28 +125,7 @@ class GraspPanel:
         self._load_object()
         self._type_changed()
 
-    # ----------------------------------------------------------------- helpers
-
-    def _say(self, text: str) -> None:
-        self.state.message = text
-        self.status.content = text
-
-    def _guarded(self, fn: Any) -> None:
-        """Run a button's action; a failure is a message in the page, not a dead server."""
-        try:
-            fn()
-        except DexonomyError as exc:
-            self.state.errors += 1
-            self._say(f"**Error:** {exc}")
-        except Exception as exc:  # the server must survive any bad input
-            self.state.errors += 1
-            self._say(f"**Error:** {type(exc).__name__}: {exc}")
-
-    @property
-    def visible(self) -> bool:
-        return bool(self.folder.visible)
-
-    @visible.setter
+    @Panel.visible.setter
     def visible(self, value: bool) -> None:
         self.folder.visible = value
         if self._object_handle is not None:

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from dexonomy_plugins.annotate.panel import Panel
 from dexonomy_plugins.annotate.scene import HandDrawing, Markers
 
 from dexonomy_core.errors import ConfigError, DexonomyError
@@ -43,7 +44,7 @@ class TemplateState:
     errors: int = 0
 
 
-class TemplatePanel:
+class TemplatePanel(Panel):
     """The template mode's controls and scene content.
 
     Args:
@@ -112,27 +113,7 @@ class TemplatePanel:
         self._type_changed()
         self._redraw()
 
-    # ----------------------------------------------------------------- helpers
-
-    def _say(self, text: str) -> None:
-        self.state.message = text
-        self.status.content = text
-
-    def _guarded(self, fn: Any) -> None:
-        try:
-            fn()
-        except DexonomyError as exc:
-            self.state.errors += 1
-            self._say(f"**Error:** {exc}")
-        except Exception as exc:  # the server must survive any bad input
-            self.state.errors += 1
-            self._say(f"**Error:** {type(exc).__name__}: {exc}")
-
-    @property
-    def visible(self) -> bool:
-        return bool(self.folder.visible)
-
-    @visible.setter
+    @Panel.visible.setter
     def visible(self, value: bool) -> None:
         self.folder.visible = value
         self.drawing.visible = value
