@@ -16,6 +16,7 @@ import json
 import os
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from dexonomy_plugins.dexgraspbench.format import (
@@ -130,17 +131,8 @@ def export_dexgraspbench(
         )
     resolved: dict[str, Path] = {}
     counters: dict[Path, int] = {}
-    # An export killed before its end leaves this marker: the same export again replaces its files.
     marker = out / IN_PROGRESS
-    resuming = marker.exists()  # (whatever it names: that export's files are unfinished too)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        (out / f"{IN_PROGRESS}.tmp").write_text(str(ds.folder.resolve()) + "\n")
-        os.replace(out / f"{IN_PROGRESS}.tmp", marker)
-    except OSError as exc:
-        if is_disk_full(exc):
-            raise disk_full_error(out, int(chosen.sum()) * 2048) from None
-        raise
+    resuming = _mark_in_progress(out, ds, int(chosen.sum()))
     for i in np.flatnonzero(chosen):
         oid = str(cols["object_id"][i])
         if oid not in resolved:
@@ -148,43 +140,14 @@ def export_dexgraspbench(
         scale = float(cols["object_scale"][i])
         folder = out / "graspdata" / oid / config_dirname(scale)
         if folder not in counters:
-            folder.mkdir(parents=True, exist_ok=True)
-            for stale in folder.glob(".tmp-*.npy"):
-                stale.unlink()
-            old = sorted(folder.glob("*.npy"))
-            if old and not (overwrite or resuming):
-                marker.unlink()  # this refused export wrote nothing: it leaves no marker
-                raise DatasetError(
-                    f"{folder} already holds {len(old)} grasp files", "pass --overwrite or another --out"
-                )
-            for p in old:
-                p.unlink()
+            _empty_folder(folder, marker, may_replace=overwrite or resuming)
             counters[folder] = 0
-        data = {
-            "obj_path": str(resolved[oid]),
-            "obj_scale": scale,
-            "obj_pose": IDENTITY_POSE.copy(),
-            **{
-                f"{label}_qpos": convention.to_file(
-                    qpos_in_object_frame(
-                        cols["T_world_obj"][i],
-                        np.concatenate([cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]]),
-                    )
-                )
-                for label in POSE_LABELS
-            },
-        }
+        data = {"obj_path": str(resolved[oid]), "obj_scale": scale, "obj_pose": IDENTITY_POSE.copy()}
+        for label in POSE_LABELS:
+            qpos = np.concatenate([cols[f"{label}.root_pose"][i], cols[f"{label}.qpos"][i]])
+            data[f"{label}_qpos"] = convention.to_file(qpos_in_object_frame(cols["T_world_obj"][i], qpos))
         path = folder / f"{counters[folder]}.npy"
-        tmp = folder / f".tmp-{counters[folder]}.npy"
-        try:
-            np.save(tmp, np.array(data, dtype=object), allow_pickle=True)
-            os.replace(tmp, path)
-        except OSError as exc:
-            tmp.unlink(missing_ok=True)
-            if is_disk_full(exc):
-                left = int(chosen.sum()) - len(report.files)
-                raise disk_full_error(out, left * 2048) from None  # a grasp file is about 1.5 kB
-            raise
+        _save_atomic(path, data, out, left=int(chosen.sum()) - len(report.files))
         counters[folder] += 1
         report.files.append(path)
         report.ids.append(str(ids[i]))
@@ -210,3 +173,49 @@ def export_dexgraspbench(
         raise
     marker.unlink()
     return report
+
+
+def _mark_in_progress(out: Path, ds: RunDataset, files: int) -> bool:
+    """Leave the marker an export killed before its end leaves (the same export again then
+    replaces its files); True if one was there already (whatever it names: that export's files
+    are unfinished too)."""
+    marker = out / IN_PROGRESS
+    resuming = marker.exists()
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / f"{IN_PROGRESS}.tmp").write_text(str(ds.folder.resolve()) + "\n")
+        os.replace(out / f"{IN_PROGRESS}.tmp", marker)
+    except OSError as exc:
+        if is_disk_full(exc):
+            raise disk_full_error(out, files * 2048) from None
+        raise
+    return resuming
+
+
+def _empty_folder(folder: Path, marker: Path, *, may_replace: bool) -> None:
+    """Make a target folder and empty it of grasp files (refused unless ``may_replace``)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    for stale in folder.glob(".tmp-*.npy"):
+        stale.unlink()
+    old = sorted(folder.glob("*.npy"))
+    if old and not may_replace:
+        marker.unlink()  # this refused export wrote nothing: it leaves no marker
+        raise DatasetError(
+            f"{folder} already holds {len(old)} grasp files", "pass --overwrite or another --out"
+        )
+    for p in old:
+        p.unlink()
+
+
+def _save_atomic(path: Path, data: dict[str, Any], out: Path, *, left: int) -> None:
+    """Write one grasp file whole or not at all (``left``: files still to write, for the
+    disk-full message)."""
+    tmp = path.with_name(f".tmp-{path.name}")
+    try:
+        np.save(tmp, np.array(data, dtype=object), allow_pickle=True)
+        os.replace(tmp, path)
+    except OSError as exc:
+        tmp.unlink(missing_ok=True)
+        if is_disk_full(exc):
+            raise disk_full_error(out, left * 2048) from None  # a grasp file is about 1.5 kB
+        raise
