@@ -1,7 +1,14 @@
 """Dataset builds: a plan over hands x types x objects x scales x seeds, run unit by unit by an
 executor (``local`` processes or ``ray``), resumable, summarised as one dataset."""
 
-from dexonomy_core.build.dataset import is_build, iter_grasps, run_folders, summarise_build, unit_runs
+from dexonomy_core.build.dataset import (
+    is_build,
+    iter_grasps,
+    run_folders,
+    summarise_build,
+    unit_runs,
+    write_build_manifest,
+)
 from dexonomy_core.build.executor import Executor, ExecutorOptions, UnitOutcome
 from dexonomy_core.build.plan import BuildPlan, BuildUnit, expand_units, load_plan, plan_from_dict
 from dexonomy_core.build.run import BuildProgress, build, finished_units, run_unit
@@ -24,4 +31,5 @@ __all__ = [
     "run_unit",
     "summarise_build",
     "unit_runs",
+    "write_build_manifest",
 ]

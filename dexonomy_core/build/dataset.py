@@ -65,6 +65,42 @@ def iter_grasps(source: str | os.PathLike[str]) -> Iterator[Any]:
         yield from load_run(run).grasps()
 
 
+MANIFEST = "manifest.json"
+"""The build's merged manifest, beside ``plan.json``."""
+
+
+def write_build_manifest(path: str | os.PathLike[str]) -> Path:
+    """``DATASET/manifest.json``: every unit with data — hand, type, object, scale, friction,
+    seed, rows, its run folder and shard files (relative to the dataset) — and the units of
+    each ``hand/type`` partition, so that a loader streams the build shard by shard without
+    walking its folders. Written atomically; rewritten whenever the build ends."""
+    from dexonomy_core.dataset import load_run
+    from dexonomy_core.dataset.writer import atomic_write_bytes
+
+    root = Path(path)
+    units: list[dict[str, Any]] = []
+    partitions: dict[str, list[int]] = {}
+    for unit in expand_units(read_build_plan(root)):
+        run = root / unit.folder
+        if not (run / "dataset" / "manifest.json").is_file():
+            continue
+        ds = load_run(run)
+        partitions.setdefault(f"{unit.hand}/{unit.grasp_type}", []).append(len(units))
+        units.append(
+            {
+                **{k: v for k, v in unit.to_dict().items() if k != "objects_dir"},
+                "key": unit.key,
+                "run": unit.folder,
+                "rows": sum(u.records for u in ds.units),
+                "shards": [str((ds.folder / name).relative_to(root)) for name in ds.shards],
+            }
+        )
+    data = {"format": "dexonomy build manifest 1", "units": units, "partitions": partitions}
+    file = root / MANIFEST
+    atomic_write_bytes(file, (json.dumps(data, indent=1) + "\n").encode())
+    return file
+
+
 def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
     """The build's summary: the summary keys of a run over every unit's grasps (``attempts``,
     ``successes``, GSR, the contact metrics...), plus ``units_*`` counts and per hand/type

@@ -176,8 +176,9 @@ def build(
                     progress(state)
         finally:
             runner.close()
-    from dexonomy_core.build.dataset import summarise_build
+    from dexonomy_core.build.dataset import summarise_build, write_build_manifest
 
+    write_build_manifest(out)
     summary = summarise_build(out)
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary

@@ -21,7 +21,7 @@ from dexonomy_core.build import (
     load_plan,
     summarise_build,
 )
-from dexonomy_core.dataset import summarise_run
+from dexonomy_core.dataset import load_run, summarise_run
 from dexonomy_core.errors import ConfigError
 from dexonomy_core.plugins import registries
 
@@ -105,6 +105,12 @@ def test_the_cli_builds_resumes_and_refuses_another_plan(tmp_path: Path, demo_ob
         k: (v["attempts"], v["successes"]) for k, v in records["per_type"].items()
     }
     assert summary["per_hand_type"]["allegro/fingertip"]["attempts"] == summary["attempts"]
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["partitions"] == {"allegro/fingertip": list(range(len(manifest["units"])))}
+    assert sum(u["rows"] for u in manifest["units"]) == summary["attempts"]
+    for u in manifest["units"]:
+        assert u["shards"] and all((out / s).is_file() for s in u["shards"])
+        assert len(load_run(out / u["run"]).grasps()) == u["rows"]
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     assert again.returncode == 0 and len((out / "units.jsonl").read_text().splitlines()) == 2, (
         "nothing re-run"
