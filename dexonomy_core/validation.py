@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Protocol
@@ -238,69 +238,35 @@ def validate(
     Raises:
         ConfigError: a missing path, an unknown stage or format, files without ``hand``.
     """
-    from dexonomy_core.pipeline import Pipeline
-    from dexonomy_core.stages import RunContext, StageResult
-
-    paths = _as_paths(grasps)
     from dexonomy_core.plugins import or_installed
 
+    paths = _as_paths(grasps)
     regs = or_installed(registries)
-    stage_config: dict[str, Any] = {}
-    groups: list[tuple[Path, list[RefinedGrasp]]] = []
-    order: list[str] = []
-    failed: dict[str, Grasp] = {}
-    file_of: dict[str, str] = {}
-    rejected = 0
-    if len(paths) == 1 and is_run_folder(paths[0]):
-        source = "run"
-        records, synth, rejected = _run_records(paths[0], include_rejected)
-        validator = validator or synth.get("validator")
-        stage_config.update({k: v for k, v in (synth.get("validate") or {}).items() if k != "friction"})
-        groups.append((Path(synth["objects_dir"]), records))
-        order = [r.id for r in records]
-    else:
-        if not hand:
-            raise ConfigError("grasp files do not say which hand they are for", "pass the hand (--hand NAME)")
-        source, fmt = _pick_reader(paths, reader, regs.grasp_readers)
-        stage_config["force_frame"] = fmt.force_frame
-        by_dir: dict[Path, list[RefinedGrasp]] = {}
-        for item in fmt.read(paths, hand):
-            order.append(item.id)
-            file_of[item.id] = str(item.path)
-            if item.record is None or item.objects_dir is None:
-                failed[item.id] = _input_failure(item, hand)
-            else:
-                by_dir.setdefault(item.objects_dir, []).append(item.record)
-        groups = list(by_dir.items())
+    given = _gather(paths, hand, reader, include_rejected, regs)
+    stage_config = given.stage_config
     stage_config.update(config or {})
     stage_config.update(friction=friction, jobs=jobs)
     if protocol is not None:
         stage_config["preset"] = protocol
-
-    judged: dict[str, Grasp] = {}
-    total = sum(len(records) for _, records in groups)
-    done = 0
-    validator = validator or regs.stages.default_name("validate", str(stage_config.get("device", "cpu")))
-    factory = regs.stages.get_stage("validate", validator)
-    friction_name = friction
-    loaded = _hand_of(hand, groups, regs.hands) if total else None
-    for objects_dir, records in groups:
-        if not records:
-            continue
-        stage = factory(dict(stage_config))
-        friction_name = getattr(stage.config, "friction_name", friction)
-        assert loaded is not None
-        context = RunContext(hand=loaded, objects_dir=Path(objects_dir).resolve(), registries=regs)
-        with Pipeline([stage], registries=regs, context=context) as pipeline:
-            for i in range(0, len(records), chunk):
-                result: StageResult[list[Grasp]] = pipeline.run_stage(stage, records[i : i + chunk])
-                for g in result.output:
-                    judged[g.id] = g
-                for d in result.drops:
-                    judged[d.id] = d.record
-                done += result.n_in
-                if progress is not None:
-                    progress(done, total)
+    validator = (
+        validator
+        or given.validator
+        or regs.stages.default_name("validate", str(stage_config.get("device", "cpu")))
+    )
+    total = sum(len(records) for _, records in given.groups)
+    loaded = _hand_of(hand, given.groups, regs.hands) if total else None
+    judged, friction_name = _judge(
+        given.groups,
+        regs.stages.get_stage("validate", validator),
+        stage_config,
+        loaded,
+        regs,
+        chunk,
+        progress,
+    )
+    friction_name = friction_name or friction
+    order, failed, file_of = given.order, given.failed, given.file_of
+    source, rejected = given.source, given.rejected
     report = ValidationReport(
         grasps=[judged.get(i) or failed[i] for i in order],
         source=source,
@@ -312,6 +278,84 @@ def validate(
         report.out = Path(out)
         _write(report, report.out, paths, hand, validator)
     return report
+
+
+@dataclass
+class _Inputs:
+    """What :func:`validate` was given, read: grasps by objects folder, in the order given."""
+
+    source: str
+    groups: list[tuple[Path, list[RefinedGrasp]]]
+    order: list[str]
+    failed: dict[str, Grasp]
+    file_of: dict[str, str]
+    rejected: int
+    stage_config: dict[str, Any]
+    validator: str | None
+
+
+def _gather(
+    paths: list[Path], hand: str | None, reader: str | None, include_rejected: bool, regs: Any
+) -> _Inputs:
+    """A run's attempts that reached validation, or the grasps of files of a registered format."""
+    if len(paths) == 1 and is_run_folder(paths[0]):
+        records, synth, rejected = _run_records(paths[0], include_rejected)
+        config = {k: v for k, v in (synth.get("validate") or {}).items() if k != "friction"}
+        return _Inputs(
+            "run", [(Path(synth["objects_dir"]), records)], [r.id for r in records], {}, {}, rejected, config,
+            synth.get("validator"),
+        )  # fmt: skip
+    if not hand:
+        raise ConfigError("grasp files do not say which hand they are for", "pass the hand (--hand NAME)")
+    source, fmt = _pick_reader(paths, reader, regs.grasp_readers)
+    given = _Inputs(source, [], [], {}, {}, 0, {"force_frame": fmt.force_frame}, None)
+    by_dir: dict[Path, list[RefinedGrasp]] = {}
+    for item in fmt.read(paths, hand):
+        given.order.append(item.id)
+        given.file_of[item.id] = str(item.path)
+        if item.record is None or item.objects_dir is None:
+            given.failed[item.id] = _input_failure(item, hand)
+        else:
+            by_dir.setdefault(item.objects_dir, []).append(item.record)
+    given.groups = list(by_dir.items())
+    return given
+
+
+def _judge(
+    groups: Sequence[tuple[Path, list[RefinedGrasp]]],
+    factory: Any,
+    stage_config: Mapping[str, Any],
+    loaded: Any,
+    regs: Any,
+    chunk: int,
+    progress: Callable[[int, int], None] | None,
+) -> tuple[dict[str, Grasp], str | None]:
+    """Each group's grasps through a stage opened on its objects folder, ``chunk`` at a time:
+    the judged grasps by id, and the stage's friction name."""
+    from dexonomy_core.pipeline import Pipeline
+    from dexonomy_core.stages import RunContext, StageResult
+
+    judged: dict[str, Grasp] = {}
+    total = sum(len(records) for _, records in groups)
+    done = 0
+    friction_name = None
+    for objects_dir, records in groups:
+        if not records:
+            continue
+        stage = factory(dict(stage_config))
+        friction_name = getattr(stage.config, "friction_name", None)
+        context = RunContext(hand=loaded, objects_dir=Path(objects_dir).resolve(), registries=regs)
+        with Pipeline([stage], registries=regs, context=context) as pipeline:
+            for i in range(0, len(records), chunk):
+                result: StageResult[list[Grasp]] = pipeline.run_stage(stage, records[i : i + chunk])
+                for g in result.output:
+                    judged[g.id] = g
+                for d in result.drops:
+                    judged[d.id] = d.record
+                done += result.n_in
+                if progress is not None:
+                    progress(done, total)
+    return judged, friction_name
 
 
 def _hand_of(hand: str | None, groups: Sequence[tuple[Path, list[RefinedGrasp]]], hands: Any) -> Any:
