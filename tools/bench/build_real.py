@@ -54,15 +54,25 @@ def main() -> None:
         acc[0] += r["attempts"]
         acc[1] += r["successes"]
         typed_ok += r["successes"] > 0
-    by_group = {g: {"attempts": a, "successes": s, "gsr": s / a if a else None} for g, (a, s) in groups.items()}
+    by_group = {
+        g: {"attempts": a, "successes": s, "gsr": s / a if a else None} for g, (a, s) in groups.items()
+    }
     rows = [[g, v["attempts"], v["successes"], f"{100 * (v['gsr'] or 0):.1f} %"] for g, v in by_group.items()]
-    print_table(f"build {args.hand} {args.types} ({summary['units_finished']} units)", ["group", "attempts", "successes", "GSR"], rows)
+    print_table(
+        f"build {args.hand} {args.types} ({summary['units_finished']} units)",
+        ["group", "attempts", "successes", "GSR"],
+        rows,
+    )
     report = None
     if args.report:
         from dexonomy_core.report import write_report
 
         written = write_report(args.out, args.report)
-        report = {"page": str(written.page), "figures": {k: str(v) for k, v in written.figures.items()}, "notes": written.notes}
+        report = {
+            "page": str(written.page),
+            "figures": {k: str(v) for k, v in written.figures.items()},
+            "notes": written.notes,
+        }
     write_json(
         args.json,
         {
