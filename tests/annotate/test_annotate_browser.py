@@ -201,6 +201,14 @@ def test_clicks_that_cannot_work_leave_a_message_and_the_server_keeps_answering(
 
     _select(browser, "Object", "sphere")  # the server still synthesises
     _wait(lambda: app.grasp.state.object_id == "sphere", 10, "the object to change back")
+    chosen = app.grasp.state.grasp_type
+    app.grasp.state.grasp_type = "19_distal_type"  # a page older than the hand's library
+    errors = app.grasp.state.errors
+    _click_canvas(browser)
+    _wait(lambda: app.grasp.state.errors > errors, 60, "the missing template's error")
+    _wait(lambda: "no template of 19_distal_type" in _page_text(browser), 10, "the error in the page")
+    app.grasp.state.grasp_type = chosen
+    _wait(lambda: app.grasp.state.object_id == "sphere", 10, "the object to change back")
     assert app.session.grasp_at("sphere", (0.0, 0.0, 0.577), "fingertip", scale=SCALE, budget_s=30).attempts
 
 
