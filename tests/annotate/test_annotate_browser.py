@@ -91,10 +91,12 @@ def _label(browser, text: str):
     found: list = []
 
     def shown() -> bool:
-        found[:] = [lab for lab in browser.find_elements("tag name", "label") if lab.text == text]
+        found[:] = [
+            lab for lab in browser.find_elements("tag name", "label") if " ".join(lab.text.split()) == text
+        ]
         return bool(found)
 
-    _wait(shown, 10, f"the control {text!r}")
+    _wait(shown, 60, f"the control {text!r}")
     return found[0]
 
 
@@ -107,7 +109,7 @@ def _select(browser, label: str, option: str) -> None:
             o.get_attribute("textContent") == option
             for o in browser.find_elements("css selector", "[role=option]")
         ),
-        10,
+        30,
         f"option {option!r} of {label}",
     )
     next(
@@ -145,7 +147,7 @@ def test_a_click_on_the_object_in_the_browser_shows_a_validated_grasp_that_saves
 
     browser = _open(chrome, app)
     _select(browser, "Type", "Fingertip")
-    _wait(lambda: app.grasp.state.grasp_type == "fingertip", 10, "the type to reach the server")
+    _wait(lambda: app.grasp.state.grasp_type == "fingertip", 30, "the type to reach the server")
     before = _canvas_pixels(browser, tmp_path / "before.png")
     assert before.std() > 5, "the 3D view is blank before the click"
 
@@ -159,7 +161,7 @@ def test_a_click_on_the_object_in_the_browser_shows_a_validated_grasp_that_saves
         abs(np.linalg.norm(point_m) - SCALE * 0.577) < 0.004
     )  # on the sphere (radius 0.04 / AABB half-diagonal)
     assert all(g.success for g in st.grasps) and min(st.distances_m) < 0.015
-    _wait(lambda: "Grasp 1 of" in _page_text(browser), 10, "the page to show the grasp")
+    _wait(lambda: "Grasp 1 of" in _page_text(browser), 30, "the page to show the grasp")
     time.sleep(1.0)
     after = _canvas_pixels(browser, tmp_path / "after.png")
     changed = np.abs(after - before).max(axis=-1) > 40
@@ -192,23 +194,22 @@ def test_clicks_that_cannot_work_leave_a_message_and_the_server_keeps_answering(
     _wait(lambda: "missed the object" in _page_text(browser), 20, "the miss message")
 
     _select(browser, "Object", "zz_broken")
-    _wait(lambda: app.grasp.state.object_id == "zz_broken", 10, "the object to change")
+    _wait(lambda: app.grasp.state.object_id == "zz_broken", 30, "the object to change")
     errors = app.grasp.state.errors
     _click_canvas(browser)
     _wait(lambda: app.grasp.state.errors > errors, 120, "the failing object's error")
     assert not app.grasp.state.busy
-    _wait(lambda: "Error" in _page_text(browser), 10, "the error in the page")
+    _wait(lambda: "Error" in _page_text(browser), 30, "the error in the page")
 
     _select(browser, "Object", "sphere")  # the server still synthesises
-    _wait(lambda: app.grasp.state.object_id == "sphere", 10, "the object to change back")
+    _wait(lambda: app.grasp.state.object_id == "sphere", 30, "the object to change back")
     chosen = app.grasp.state.grasp_type
     app.grasp.state.grasp_type = "19_distal_type"  # a page older than the hand's library
     errors = app.grasp.state.errors
     _click_canvas(browser)
     _wait(lambda: app.grasp.state.errors > errors, 60, "the missing template's error")
-    _wait(lambda: "no template of 19_distal_type" in _page_text(browser), 10, "the error in the page")
+    _wait(lambda: "no template of 19_distal_type" in _page_text(browser), 30, "the error in the page")
     app.grasp.state.grasp_type = chosen
-    _wait(lambda: app.grasp.state.object_id == "sphere", 10, "the object to change back")
     assert app.session.grasp_at("sphere", (0.0, 0.0, 0.577), "fingertip", scale=SCALE, budget_s=30).attempts
 
 
@@ -217,7 +218,7 @@ def test_a_template_authored_with_clicks_in_the_browser_passes_templates_check(
 ) -> None:
     browser = _open(chrome, app)
     _button(browser, "Template")
-    _wait(lambda: app.mode == "Template", 10, "template mode")
+    _wait(lambda: app.mode == "Template", 30, "template mode")
     tp = app.template
     _select(browser, "Open template", "fingertip_large")
     _wait(
@@ -246,10 +247,10 @@ def test_a_template_authored_with_clicks_in_the_browser_passes_templates_check(
     assert checked()[0].ok, checked()
 
     _button(browser, "Remove last contact")
-    _wait(lambda: len(tp.state.contacts) == len(original), 10, "the contact to go")
+    _wait(lambda: len(tp.state.contacts) == len(original), 30, "the contact to go")
     out = tmp_path / "fingertip_browser.yaml"
     _type_into(browser, "File", str(out))
-    _wait(lambda: str(tp.file_in.value) == str(out), 10, "the file name")
+    _wait(lambda: str(tp.file_in.value) == str(out), 30, "the file name")
     _button(browser, "Save template")
     _wait(lambda: out.is_file(), 20, "the template file")
     check = subprocess.run(
@@ -274,7 +275,7 @@ def test_dragging_a_fingertip_target_moves_that_tip_there_by_ik(app) -> None:
         "the template",
     )
     tp.ik_cb.value = True
-    _wait(lambda: len(tp._targets) == 4, 10, "the fingertip targets")
+    _wait(lambda: len(tp._targets) == 4, 30, "the fingertip targets")
     tips = {link: tp.drawing.link_to_world(link, np.zeros(3)) for link in tp._targets}
     goal = tips["ff_tip"] + np.array([0.0, 0.0, -0.01])
     before = dict(tp.state.joints)

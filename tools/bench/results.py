@@ -182,6 +182,16 @@ def _rows_of(name: str, d: dict[str, Any]) -> list[str]:
             f"1.5 cm for {_pct(r['within_1_5cm_share'])} of clicks | {_when(d)} |"
             for r in d["results"]
         ]
+    if bench == "build_real":
+        pl = d["plan"]
+        groups = ", ".join(f"{g} {_pct(v['gsr'])}" for g, v in d["by_group"].items())
+        return [
+            f"| `{name}` | dexonomy build: {', '.join(pl['hands'])} {', '.join(pl['types'])} types x "
+            f"{pl['objects']} x scales {', '.join(f'{x:g}' for x in pl['scales'])} x {pl['attempts']} attempts, "
+            f"{pl['jobs']} jobs | {d['units_finished']} of {d['units_planned']} units in {_num(d['seconds'] / 60)} min; "
+            f"{d['successes']} of {d['attempts']} attempts validated (GSR {_pct(d['gsr'])}: {groups}), "
+            f"{d['types_with_a_success']} of {d['types']} types with a success, OSR {_pct(d['osr'])} | {_when(d)} |"
+        ]
     if bench == "build":
         rows = [
             f"| `{name}` | build scaling, {r['executor']} ({r['units']} units) | "
