@@ -106,16 +106,16 @@ def summarise_build(path: str | os.PathLike[str]) -> dict[str, Any]:
     ``successes``, GSR, the contact metrics...), plus ``units_*`` counts and per hand/type
     attempts and successes."""
     from dexonomy_core.build.run import finished_units
-    from dexonomy_core.dataset import load_run, summarise_run
+    from dexonomy_core.dataset import summarise_run
 
     root = Path(path)
     plan = read_build_plan(root)
     units = expand_units(plan)
     requested = 0
     unit_count: Counter[str] = Counter()
-    runs = []
+    runs: list[Path] = []
     for key, run in unit_runs(root, units):
-        runs.append(load_run(run))
+        runs.append(run)
         summary_file = run / "summary.json"
         if summary_file.is_file():
             requested += int(json.loads(summary_file.read_text()).get("attempts_requested") or 0)

@@ -163,8 +163,12 @@ def _concat(parts: Sequence[SummaryRows]) -> SummaryRows:
     if len(parts) == 1:
         return parts[0]
     names = sorted({n for p in parts for n in p.ok_metrics})
-    feats = [p.ok_features for p in parts if p.ok_features is None or len(p.ok_features)]
-    widths = {f.shape[1] for f in feats if f is not None}
+    feats = [p.ok_features for p in parts if p.success.any()]
+    features: np.ndarray | None = None
+    if not feats:
+        features = np.zeros((0, 0))
+    elif all(f is not None for f in feats) and len({f.shape[1] for f in feats if f is not None}) == 1:
+        features = np.concatenate([f for f in feats if f is not None])
     verdicts: dict[str, dict[str, int]] = {}
     for p in parts:
         for label, c in p.verdicts.items():
@@ -183,11 +187,7 @@ def _concat(parts: Sequence[SummaryRows]) -> SummaryRows:
             n: np.concatenate([p.ok_metrics.get(n, np.full(int(p.success.sum()), np.nan)) for p in parts])
             for n in names
         },
-        ok_features=(
-            np.concatenate([f for f in feats if f is not None])
-            if feats and all(f is not None for f in feats) and len(widths) == 1
-            else (np.zeros((0, 0)) if not feats else None)
-        ),
+        ok_features=features,
         verdicts=verdicts,
     )
 
@@ -196,21 +196,20 @@ def _as_dataset(
     run: str | os.PathLike[str] | RunDataset | Sequence[Any],
 ) -> tuple[RunDataset | None, SummaryRows, list[dict[str, Any]], dict[str, Any], set[tuple[str, float]]]:
     """(the dataset when there is one, its rows, unit stats, meta, object-scales tried); a
-    sequence of :class:`RunDataset` is read one at a time (meta: the first one's)."""
+    sequence of run folders is read one run at a time, its meta left out."""
     if isinstance(run, (str, os.PathLike)):
         run = load_run(run)
     if isinstance(run, RunDataset):
         tried = {(o, round(float(s), 6)) for o, s in (u.key.object_scale for u in run.units)}
         return run, summary_rows(run.columns), [u.stats for u in run.units], run.meta, tried
     items: list[Any] = list(run)
-    if items and all(isinstance(r, RunDataset) for r in items):
+    if items and all(isinstance(r, (str, os.PathLike)) for r in items):
         parts, stats, tried = [], [], set()
-        for ds in items:
+        for folder in items:  # each run's columns are dropped with it before the next is read
+            ds = load_run(folder)
             parts.append(summary_rows(ds.columns))
             stats += [u.stats for u in ds.units]
             tried |= {(o, round(float(s), 6)) for o, s in (u.key.object_scale for u in ds.units)}
-            ds.__dict__.pop("columns", None)  # drop the cached columns before the next run
-            ds.__dict__.pop("_shard_columns", None)
         return None, _concat(parts), stats, {}, tried
     keyed = [UnitPayload(UnitKey(g.object_id, g.object_scale), (g,)) for g in items]
     cols = encode_units(keyed) if keyed else None
@@ -237,7 +236,8 @@ def summarise_run(
     """The summary of a run (the keys of :data:`SUMMARY_KEYS`, plus a few more).
 
     Args:
-        run: a run folder, a :class:`RunDataset`, or a sequence of Grasp records.
+        run: a run folder, a :class:`RunDataset`, a sequence of Grasp records, or a sequence of
+            run folders (summarised as one, one run's columns in memory at a time).
         meta: overrides of the run meta (``hand``, ``type``, ``friction``, ``seed``, ``versions``,
             ``attempts_per_object_scale``, ``object_scales``, ``attempts_requested``,
             ``attempts_requested_by_type``, ``peak_rss_mb``, ``seconds_by_stage``,
