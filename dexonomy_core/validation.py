@@ -264,15 +264,12 @@ def validate(
         chunk,
         progress,
     )
-    friction_name = friction_name or friction
-    order, failed, file_of = given.order, given.failed, given.file_of
-    source, rejected = given.source, given.rejected
     report = ValidationReport(
-        grasps=[judged.get(i) or failed[i] for i in order],
-        source=source,
-        friction=friction_name,
-        skipped_rejected_by_refinement=rejected,
-        paths=file_of,
+        grasps=[judged.get(i) or given.failed[i] for i in given.order],
+        source=given.source,
+        friction=friction_name or friction,
+        skipped_rejected_by_refinement=given.rejected,
+        paths=given.file_of,
     )
     if out is not None:
         report.out = Path(out)
