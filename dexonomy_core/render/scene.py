@@ -144,7 +144,7 @@ def view_rotation(hand: LoadedHand) -> np.ndarray:
 # ----------------------------------------------------------------------------- scene
 
 
-def _visual_geom_ids(model: mujoco.MjModel) -> set[int]:
+def visual_geom_ids(model: mujoco.MjModel) -> set[int]:
     """The hand geoms to draw: the visual group (2, Menagerie's convention) if any, else all."""
     groups = model.geom_group
     if (groups == 2).any():
@@ -159,7 +159,7 @@ def _build(
 
     spec = hand.spec.copy()
     spec.compiler.discardvisual = False  # URDF-born hands set it; it would drop the object and sky
-    visual = _visual_geom_ids(hand.model)
+    visual = visual_geom_ids(hand.model)
     for i, g in enumerate(spec.geoms):
         if i in visual:
             g.group = HAND_GROUP

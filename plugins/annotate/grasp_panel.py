@@ -247,7 +247,6 @@ class GraspPanel(Panel):
                 count=self.count,
                 on_round=progress,
             )
-            self._found = found
             st.grasps, st.distances_m = list(found.grasps), list(found.distances_m)
             if found.grasps:
                 self.show(0)

@@ -54,12 +54,6 @@ def _geom_mesh(model: Any, g: int) -> tuple[np.ndarray, np.ndarray] | None:
     return np.asarray(m.vertices, float), np.asarray(m.faces, np.int32)
 
 
-def _visual_geoms(model: Any) -> list[int]:
-    """Menagerie's visual group (2) if the model has one, else every geom (a URDF hand)."""
-    groups = np.asarray(model.geom_group)
-    return [int(i) for i in np.flatnonzero(groups == 2)] if (groups == 2).any() else list(range(model.ngeom))
-
-
 @dataclass
 class LinkPick:
     """A point a click put on a hand link: the link, the point in its frame and in the world."""
@@ -90,13 +84,18 @@ class HandDrawing:
     ) -> None:
         import mujoco
 
+        from dexonomy_core.render.scene import visual_geom_ids
+
         self.server, self.hand, self.name = server, hand, name
         self.model = hand.model
         self.data = mujoco.MjData(self.model)
         self._handles: dict[int, Any] = {}
-        self._meshes = {
-            g: mesh for g in _visual_geoms(self.model) if (mesh := _geom_mesh(self.model, g)) is not None
-        }
+        visual = sorted(visual_geom_ids(self.model))
+        self._meshes = {g: mesh for g in visual if (mesh := _geom_mesh(self.model, g)) is not None}
+        m = self.model
+        self._collides = np.array([bool(m.geom_contype[g] or m.geom_conaffinity[g]) for g in range(m.ngeom)])
+        self._collision_groups = np.zeros(6, np.uint8)
+        self._collision_groups[[int(x) for x in set(m.geom_group[self._collides]) if x < 6]] = 1
         for g, (v, f) in self._meshes.items():
             self._handles[g] = server.scene.add_mesh_simple(
                 f"{name}/geom{g}", vertices=v.astype(np.float32), faces=f, color=color, opacity=opacity
@@ -136,11 +135,7 @@ class HandDrawing:
         import mujoco
 
         m, d = self.model, self.data
-        collide = np.array([1 if (m.geom_contype[g] or m.geom_conaffinity[g]) else 0 for g in range(m.ngeom)])
-        groups = np.zeros(6, np.uint8)
-        for grp in set(int(x) for x in m.geom_group[collide == 1]):
-            if grp < 6:
-                groups[grp] = 1
+        collide, groups = self._collides, self._collision_groups
         vec = np.asarray(direction, float)
         vec = vec / np.linalg.norm(vec)
         pnt = np.asarray(origin, float)

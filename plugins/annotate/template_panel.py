@@ -165,9 +165,8 @@ class TemplatePanel(Panel):
         normals = [self.drawing.link_rotation(c.link) @ np.asarray(c.normal, float) for c in contacts]
         if self.visible:
             self.markers.show(points, normals)
-        for link, handle in self._targets.items():
-            if not getattr(handle, "_dragging", False):
-                handle.position = tuple(float(x) for x in self.drawing.link_to_world(link, np.zeros(3)))
+        for link, handle in self._targets.items():  # each target follows its tip
+            handle.position = tuple(float(x) for x in self.drawing.link_to_world(link, np.zeros(3)))
         self._schedule_checks()
 
     # ----------------------------------------------------------------- IK targets
