@@ -33,15 +33,12 @@ def _object_folders(source: Path) -> dict[str, Path]:
     """Object id -> prepared folder, from the runs' configs (a build: each unit's)."""
     from dexonomy_core.build import run_folders
 
-    out: dict[str, Path] = {}
-    for run in run_folders(source):
-        config = run / "config.json"
-        if config.is_file():
-            objects_dir = Path(json.loads(config.read_text())["synth"]["objects_dir"])
-            out.update(
-                {p.name: p for p in objects_dir.iterdir() if p.is_dir()} if objects_dir.is_dir() else {}
-            )
-    return out
+    dirs = dict.fromkeys(
+        Path(json.loads(config.read_text())["synth"]["objects_dir"])
+        for run in run_folders(source)
+        if (config := run / "config.json").is_file()
+    )  # a build's units share a few folders: each is listed once, in run order
+    return {p.name: p for d in dirs if d.is_dir() for p in d.iterdir() if p.is_dir()}
 
 
 def prepare_learning_set(
